@@ -104,6 +104,7 @@ class CellExtractor {
     mesh.triangles.resize(triangles);
     out_ = &mesh;
     tbb::parallel_for(tbb::blocked_range<Index>(0, nz_), [&](const tbb::blocked_range<Index>& r) { fill(r.begin(), r.end()); });
+    if (!g_.axis_aligned()) orient(mesh);
     return mesh;
   }
 
@@ -176,6 +177,22 @@ class CellExtractor {
         rows_[row_index(j, k)] = rc;
       }
     }
+  }
+
+  // Rotated or mirrored grids: the cells were meshed in the grid's own frame
+  // (origin + index * spacing); turn positions and normals into the world
+  // frame, and rewind the triangles if the axes mirror, so that they still
+  // wind counter-clockwise seen from outside.
+  void orient(IndexedMesh& mesh) const {
+    const glm::dmat3& r = g_.axes;
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.positions.size()), [&](const tbb::blocked_range<std::size_t>& b) {
+      for (std::size_t v = b.begin(); v < b.end(); ++v) {
+        mesh.positions[v] = g_.origin + r * (mesh.positions[v] - g_.origin);
+        if (!mesh.normals.empty()) mesh.normals[v] = Vec3f(r * Vec3(mesh.normals[v]));
+      }
+    });
+    if (glm::determinant(r) < 0.0)
+      for (Triangle& t : mesh.triangles) std::swap(t[1], t[2]);
   }
 
   // Central-difference gradient at a sample, one-sided at the border.
