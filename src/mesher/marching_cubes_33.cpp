@@ -15,9 +15,9 @@
 // holds no critical point inside, so its surface is disks bounded by its
 // face-decided loops (Carr, "(No) More Marching Cubes", splits cells the same
 // way). Gluing the sub-blocks' loops tells which of the cell's loops belong to
-// one surface component: a component with two loops is a tube, meshed as a
-// strip between them, around a ring of vertices inside the cell; all other
-// loops are meshed as disks.
+// one surface component: a component with two loops is a tube, meshed as two
+// cuffs that join each loop to a waist ring of vertices inside the cell
+// (tube_cuffs); all other loops are meshed as disks.
 #include "isomesh/mesher/marching_cubes_33.h"
 
 #include "cell_extractor.h"
@@ -279,6 +279,9 @@ glm::dvec3 crossing_point(const double* g, int e) {
 // where a neighbouring cell's vertex could coincide with it.
 glm::dvec3 keep_inside(const glm::dvec3& p) { return 0.8 * p + glm::dvec3(0.1); }
 
+// The last resort for a tube when tube_cuffs finds no centre and axis (not
+// seen in the tests: 0 of the tubes in the topology suite and in 3000 white
+// noise fields of 10 x 11 x 12 samples; its strips can cross themselves).
 // A tube joining loop A (kept in its winding) and loop B (walked against its
 // winding), which makes the tube's orientation agree with both loops. Over
 // every starting pair, a dynamic programme picks the strip of chords between
@@ -406,6 +409,207 @@ int tube_strip(const double* g, const std::int8_t* la, int na, const std::int8_t
   return t;
 }
 
+// A tube as two cuffs around a waist ring on the interpolant's own surface.
+// The ring lies in a plane through a centre c, normal to an axis: best, c is
+// the interior critical point at the tube's neck and the axis its Hessian's
+// (neck_axis). The ring's vertices are where rays from c in that plane first
+// cross the surface (just inside the cell's face where a ray finds none).
+// Each loop is joined to the ring by a strip merged by angle around the axis.
+// A candidate (c, axis) is taken only if loop A lies strictly on one side of
+// the plane and loop B on the other and each loop turns monotonically around
+// the axis: the cuffs then lie in opposite half-spaces and each advances
+// around the axis, which keeps them from crossing each other or themselves
+// (the topology tests confirm it with CGAL). No cuff edge joins two points on
+// the cell's faces, so no edge can be shared with a neighbouring cell.
+// Returns the triangle count, or -1 if no candidate passes.
+constexpr int kRingVertices = 8;
+
+// The axis of a tube's neck at interior critical point c: the Hessian of a
+// trilinear has a zero diagonal, so its eigenvalues sum to zero and one of
+// them has the sign no other has. A neck of the inside (f(c) > 0) curves up
+// along the tube and down across it: the lone eigenvalue is positive, and
+// det H = product of the eigenvalues > 0; for a neck of the outside both
+// signs flip. The axis is the lone eigenvalue's eigenvector. False if c is
+// not such a neck.
+bool neck_axis(const Trilinear& f, const glm::dvec3& c, glm::dvec3& axis) {
+  const double* k = f.k;
+  const double a = k[4] + k[7] * c.z, b = k[5] + k[7] * c.y, d = k[6] + k[7] * c.x;  // f_uv, f_uw, f_vw
+  const double fc = f(c.x, c.y, c.z);
+  const double det = 2.0 * a * b * d, p = a * a + b * b + d * d;
+  if (!(p > 0.0) || det == 0.0 || (det > 0.0) != (fc > 0.0)) return false;
+  // Roots of l^3 - p l - det = 0 (trigonometric form); the lone-sign one is
+  // the largest in magnitude, with the sign of det.
+  const double r = 2.0 * std::sqrt(p / 3.0);
+  const double phase = std::acos(std::clamp(1.5 * det / p * std::sqrt(3.0 / p), -1.0, 1.0)) / 3.0;
+  const double lambda = det > 0.0 ? r * std::cos(phase) : r * std::cos(phase + 2.0 * M_PI / 3.0);
+  const glm::dvec3 r0(-lambda, a, b), r1(a, -lambda, d), r2(b, d, -lambda);
+  glm::dvec3 best = glm::cross(r0, r1);
+  for (const glm::dvec3& v : {glm::cross(r0, r2), glm::cross(r1, r2)})
+    if (glm::dot(v, v) > glm::dot(best, best)) best = v;
+  const double len = glm::length(best);
+  if (!(len > 1e-12 * p)) return false;
+  axis = best / len;
+  return true;
+}
+
+int tube_cuffs(const double* g, const std::int8_t* la, int na, const std::int8_t* lb, int nb, const std::array<glm::dvec3, 2>& crit,
+               int ncrit, std::int8_t* out, detail::CellExtras& extras) {
+  if (extras.count + kRingVertices > detail::kMaxCellExtras) return -1;
+  std::array<glm::dvec3, 12> pa, pb;
+  glm::dvec3 ca(0.0), cb(0.0);
+  for (int n = 0; n < na; ++n) ca += pa[std::size_t(n)] = crossing_point(g, la[n]);
+  for (int n = 0; n < nb; ++n) cb += pb[std::size_t(n)] = crossing_point(g, lb[n]);
+  ca /= double(na);
+  cb /= double(nb);
+  const Trilinear f(g);
+  glm::dvec3 e1, e2;
+  auto angle = [&](const glm::dvec3& p, const glm::dvec3& c) { return std::atan2(glm::dot(p - c, e2), glm::dot(p - c, e1)); };
+  // Angles of a loop's vertices around the axis through c, unwrapped and
+  // signed so that they increase; false unless the loop turns once, strictly
+  // monotonically, around the axis.
+  auto loop_angles = [&](const std::array<glm::dvec3, 12>& p, int n, const glm::dvec3& c, std::array<double, 13>& phi, int& sense) {
+    double total = 0.0;
+    std::array<double, 12> step{};
+    for (int i = 0; i < n; ++i) {
+      double d = angle(p[std::size_t((i + 1) % n)], c) - angle(p[std::size_t(i)], c);
+      if (d > M_PI) d -= 2.0 * M_PI;
+      if (d < -M_PI) d += 2.0 * M_PI;
+      step[std::size_t(i)] = d;
+      total += d;
+    }
+    if (std::abs(std::abs(total) - 2.0 * M_PI) > 1e-6) return false;
+    sense = total > 0.0 ? 1 : -1;
+    phi[0] = 0.0;
+    for (int i = 0; i < n; ++i) {
+      if (!(sense * step[std::size_t(i)] > 1e-9)) return false;
+      phi[std::size_t(i + 1)] = phi[std::size_t(i)] + sense * step[std::size_t(i)];
+    }
+    return true;
+  };
+  // One (centre, axis) candidate: -1 unless the loops lie on opposite sides
+  // of the plane through the centre and each turns monotonically around the
+  // axis, in opposite senses.
+  auto try_candidate = [&](const glm::dvec3& c, glm::dvec3 axis) -> int {
+    if (glm::dot(cb - ca, axis) < 0.0) axis = -axis;
+    const glm::dvec3 helper = std::abs(axis.x) < 0.6 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+    e1 = glm::normalize(glm::cross(axis, helper));
+    e2 = glm::cross(axis, e1);
+    for (int n = 0; n < na; ++n)
+      if (!(glm::dot(pa[std::size_t(n)] - c, axis) < -1e-6)) return -1;
+    for (int n = 0; n < nb; ++n)
+      if (!(glm::dot(pb[std::size_t(n)] - c, axis) > 1e-6)) return -1;
+    std::array<double, 13> phi_a{}, phi_b{};
+    int sense_a = 0, sense_b = 0;
+    if (!loop_angles(pa, na, c, phi_a, sense_a) || !loop_angles(pb, nb, c, phi_b, sense_b) || sense_a == sense_b) return -1;
+    const double fc = f(c.x, c.y, c.z);
+    // The ring: on each ray, the first crossing of the surface inside the cell.
+    std::array<glm::dvec3, kRingVertices> ring;
+    for (int r = 0; r < kRingVertices; ++r) {
+      const double theta = 2.0 * M_PI * r / kRingVertices;
+      const glm::dvec3 d = std::cos(theta) * e1 + std::sin(theta) * e2;
+      double exit = 1e300;
+      for (int a = 0; a < 3; ++a) {
+        if (d[a] > 1e-12) exit = std::min(exit, (1.0 - c[a]) / d[a]);
+        if (d[a] < -1e-12) exit = std::min(exit, -c[a] / d[a]);
+      }
+      constexpr int kSteps = 16;
+      double lo = 0.0, hi = -1.0;
+      for (int s2 = 1; s2 <= kSteps; ++s2) {
+        const double t = exit * s2 / kSteps;
+        const glm::dvec3 q = c + t * d;
+        if ((f(q.x, q.y, q.z) > 0.0) != (fc > 0.0)) {
+          hi = t;
+          break;
+        }
+        lo = t;
+      }
+      if (hi < 0.0) {
+        // No crossing before the cell's face (the centre is not inside the
+        // tube, or the waist leaves the cell): the ring vertex stays just
+        // inside the face, off the surface; the cuffs stay embedded.
+        ring[std::size_t(r)] = c + 0.98 * exit * d;
+        continue;
+      }
+      for (int it = 0; it < 40; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        const glm::dvec3 q = c + mid * d;
+        ((f(q.x, q.y, q.z) > 0.0) == (fc > 0.0) ? lo : hi) = mid;
+      }
+      // Strictly inside the cell, so that no ring vertex lies on a face.
+      ring[std::size_t(r)] = c + std::min(0.5 * (lo + hi), 0.98 * exit) * d;
+    }
+    const int base = 12 + extras.count;
+    for (const glm::dvec3& q : ring) extras.position[std::size_t(extras.count++)] = q;
+    int t = 0;
+    // One cuff: the loop in its own winding, the ring in the loop's sense of
+    // turning, merged by angle; winds like the loop's own disk would.
+    auto cuff = [&](const std::int8_t* loop, const std::array<glm::dvec3, 12>& p, int n, const std::array<double, 13>& phi, int sense) {
+      const double a0 = angle(p[0], c);
+      // The ring vertex nearest in angle to the loop's first vertex, and the
+      // ring's angles relative to it in the loop's sense.
+      double best = 1e300;
+      int j0 = 0;
+      for (int r = 0; r < kRingVertices; ++r) {
+        double d = sense * (2.0 * M_PI * r / kRingVertices - a0);
+        d = std::remainder(d, 2.0 * M_PI);
+        if (std::abs(d) < best) {
+          best = std::abs(d);
+          j0 = r;
+        }
+      }
+      const double psi0 = std::remainder(sense * (2.0 * M_PI * j0 / kRingVertices - a0), 2.0 * M_PI);
+      auto ring_id = [&](int m) { return std::int8_t(base + ((j0 + sense * m) % kRingVertices + kRingVertices) % kRingVertices); };
+      auto psi = [&](int m) { return psi0 + 2.0 * M_PI * m / kRingVertices; };
+      int i = 0, m = 0;
+      while (i < n || m < kRingVertices) {
+        const bool on_loop = m == kRingVertices || (i < n && phi[std::size_t(i + 1)] <= psi(m + 1));
+        if (on_loop) {
+          out[3 * t] = loop[i];
+          out[3 * t + 1] = loop[(i + 1) % n];
+          out[3 * t + 2] = ring_id(m);
+          ++i;
+        } else {
+          out[3 * t] = loop[i % n];
+          out[3 * t + 1] = ring_id(m + 1);
+          out[3 * t + 2] = ring_id(m);
+          ++m;
+        }
+        ++t;
+      }
+    };
+    cuff(la, pa, na, phi_a, sense_a);
+    cuff(lb, pb, nb, phi_b, sense_b);
+    return t;
+  };
+  // Candidates, best first: each critical point with its neck axis; the
+  // critical points and the centroids' midpoint with the axis between the
+  // centroids, with the loops' area vector (Newell's; the loops face
+  // opposite ways), and with the 13 directions of the cube's symmetry axes.
+  int t = -1;
+  for (int ci = 0; ci < ncrit && t < 0; ++ci) {
+    glm::dvec3 axis;
+    if (neck_axis(f, crit[std::size_t(ci)], axis)) t = try_candidate(crit[std::size_t(ci)], axis);
+  }
+  glm::dvec3 area(0.0);
+  for (int n = 0; n < na; ++n) area += glm::cross(pa[std::size_t(n)], pa[std::size_t((n + 1) % na)]);
+  for (int n = 0; n < nb; ++n) area -= glm::cross(pb[std::size_t(n)], pb[std::size_t((n + 1) % nb)]);
+  std::array<glm::dvec3, 15> axes{cb - ca, area};
+  int naxes = 2;
+  for (int x = -1; x <= 1; ++x)
+    for (int y = -1; y <= 1; ++y)
+      for (int z = -1; z <= 1; ++z)
+        if (x > 0 || (x == 0 && y > 0) || (x == 0 && y == 0 && z > 0)) axes[std::size_t(naxes++)] = glm::dvec3(x, y, z);
+  const std::array<glm::dvec3, 3> centres{crit[0], crit[1], 0.5 * (ca + cb)};
+  for (int ai = 0; ai < naxes && t < 0; ++ai) {
+    const double len = glm::length(axes[std::size_t(ai)]);
+    if (!(len > 1e-9)) continue;
+    for (int ci = 0; ci < 3 && t < 0; ++ci)
+      if (ci >= ncrit && ci < 2) continue;
+      else t = try_candidate(centres[std::size_t(ci)], axes[std::size_t(ai)] / len);
+  }
+  return t;
+}
+
 struct TopologyCells {
   const LoopTable& table = loop_table();
 
@@ -429,9 +633,10 @@ struct TopologyCells {
     const LoopSet& s = table.get(cs, needs_values(cs) ? joined_faces(g, amb) : 0u);
     std::array<int, kMaxLoops> component{};
     for (int l = 0; l < kMaxLoops; ++l) component[std::size_t(l)] = -1 - l;
+    std::array<glm::dvec3, 2> crit{};
+    int ncrit = 0;
     if (s.loop_count >= 2) {
-      std::array<glm::dvec3, 2> crit;
-      const int ncrit = interior_critical_points(Trilinear(g), crit);
+      ncrit = interior_critical_points(Trilinear(g), crit);
       if (ncrit > 0) loop_components(g, s, crit, ncrit, component);
     }
     int t = 0;
@@ -446,6 +651,14 @@ struct TopologyCells {
         }
       if (members == 2) {
         done[std::size_t(partner)] = true;
+        const int cuffs = tube_cuffs(g, &s.loop_edges[s.loop_begin[std::size_t(l)]], s.loop_begin[std::size_t(l + 1)] - s.loop_begin[std::size_t(l)],
+                                     &s.loop_edges[s.loop_begin[std::size_t(partner)]],
+                                     s.loop_begin[std::size_t(partner + 1)] - s.loop_begin[std::size_t(partner)], crit, ncrit, out + 3 * t, extras);
+        if (cuffs >= 0) {
+          t += cuffs;
+          done[std::size_t(l)] = true;
+          continue;
+        }
         t += tube_strip(g, &s.loop_edges[s.loop_begin[std::size_t(l)]], s.loop_begin[std::size_t(l + 1)] - s.loop_begin[std::size_t(l)],
                         &s.loop_edges[s.loop_begin[std::size_t(partner)]],
                         s.loop_begin[std::size_t(partner + 1)] - s.loop_begin[std::size_t(partner)], out + 3 * t, extras);

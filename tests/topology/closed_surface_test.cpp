@@ -63,24 +63,9 @@ Check check_mesh(const IndexedMesh& mesh, const Topology& reference, bool inside
   return c;
 }
 
-// Known defects of a method, reported instead of failed so that the suite
-// stays green while the method is being fixed: the test ends as skipped with
-// the figures. Delete the entry once the method is fixed.
-//  - mc33: CGAL finds self-intersecting triangle pairs, in cells with
-//    tunnels or interior vertices (e.g. "embedded cells, border outside"
-//    item 54: 18 pairs among the tunnel's triangles).
-const std::vector<std::string> kKnownSelfIntersections{"mc33"};
-
-bool known_self_intersections(MeshMethod m) {
-  for (const std::string& name : kKnownSelfIntersections)
-    if (to_string(m) == name) return true;
-  return false;
-}
-
 struct Totals {
   std::size_t items = 0, skipped = 0, cgal_runs = 0;
   std::vector<std::size_t> topology, closed, manifold, oriented, side, degenerate, coincident, cgal_closed, cgal_orientation, cgal_intersect;
-  std::vector<std::string> first_intersections;  // per method: the first few self-intersecting items
 };
 
 Totals run_closed_set(const std::string& name, std::size_t n, const std::function<DenseVolume(std::size_t)>& make, double iso, bool inside_out,
@@ -100,7 +85,6 @@ Totals run_closed_set(const std::string& name, std::size_t n, const std::functio
   for (auto* v : {&t.topology, &t.closed, &t.manifold, &t.oriented, &t.side, &t.degenerate, &t.coincident, &t.cgal_closed, &t.cgal_orientation,
                   &t.cgal_intersect})
     v->assign(methods.size(), 0);
-  t.first_intersections.assign(methods.size(), "");
   std::vector<int> shown(methods.size(), 0);
   for (std::size_t i = 0; i < n; ++i) {
     const Item& item = items[i];
@@ -119,9 +103,8 @@ Totals run_closed_set(const std::string& name, std::size_t n, const std::functio
       t.cgal_closed[k] += c.cgal_not_closed;
       t.cgal_orientation[k] += c.cgal_wrong_orientation;
       t.cgal_intersect[k] += c.cgal_self_intersects;
-      if (c.cgal_self_intersects && t.cgal_intersect[k] <= 3) t.first_intersections[k].append(" ").append(std::to_string(i));
       const bool bad = c.not_closed || c.not_manifold || c.not_oriented || c.wrong_side || c.degenerate || c.coincident || c.cgal_not_closed ||
-                       c.cgal_wrong_orientation || (c.cgal_self_intersects && !known_self_intersections(methods[k])) ||
+                       c.cgal_wrong_orientation || c.cgal_self_intersects ||
                        (topo && methods[k] != MeshMethod::mc);
       if (bad && shown[k]++ < 5)
         ADD_FAILURE() << name << ": " << to_string(methods[k]) << " on item " << i << ": topology " << to_string(c.topology) << " (reference "
@@ -159,9 +142,7 @@ void check(const Totals& t, std::size_t expected_mc_differences) {
     EXPECT_EQ(t.coincident[k], 0u);
     EXPECT_EQ(t.cgal_closed[k], 0u);
     EXPECT_EQ(t.cgal_orientation[k], 0u);
-    if (!known_self_intersections(methods[k])) {
-      EXPECT_EQ(t.cgal_intersect[k], 0u);
-    }
+    EXPECT_EQ(t.cgal_intersect[k], 0u);
     if (methods[k] == MeshMethod::mc) {
       EXPECT_GT(t.topology[k], 0u);
       EXPECT_EQ(t.topology[k], expected_mc_differences) << "mc's count changed: mc, the reference or the seeds changed";
@@ -169,18 +150,6 @@ void check(const Totals& t, std::size_t expected_mc_differences) {
       EXPECT_EQ(t.topology[k], 0u);
     }
   }
-  std::string known;
-  for (std::size_t k = 0; k < methods.size(); ++k)
-    if (known_self_intersections(methods[k]) && t.cgal_intersect[k] > 0)
-      known.append(to_string(methods[k]))
-          .append(" self-intersects on ")
-          .append(std::to_string(t.cgal_intersect[k]))
-          .append(" of ")
-          .append(std::to_string(t.cgal_runs))
-          .append(" (items")
-          .append(t.first_intersections[k])
-          .append(", ...); ");
-  if (!known.empty()) GTEST_SKIP() << "known defect, everything else checked: " << known;
 }
 
 // The cell's corners are the 8 inner samples of the 4^3 grid; all 56 others
