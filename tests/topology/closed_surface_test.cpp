@@ -203,6 +203,18 @@ TEST(ClosedSurfaces, WhiteNoiseFields) {
   check(t, 399);
 }
 
+// Larger white-noise fields: many tunnels next to each other.
+TEST(ClosedSurfaces, LargerWhiteNoiseFields) {
+  const Totals t = run_closed_set(
+      "white noise 10x11x12", 80,
+      [](std::size_t i) {
+        Random r(15, i);
+        return noise_volume(10, 11, 12, 0.0, r);
+      },
+      0.0, false, 1);
+  check(t, 80);
+}
+
 // A smooth random field (sums of sines with random directions and phases)
 // fading to outside at the grid's border, at several thresholds.
 DenseVolume smooth_volume(Index n, std::uint64_t seed) {
