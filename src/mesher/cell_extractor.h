@@ -28,6 +28,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <optional>
 #include <stdexcept>
@@ -84,6 +85,7 @@ class CellExtractor {
     mask_.emplace(vol_, iso_);
     words_ = mask_->words_per_row();
     rows_.assign(std::size_t(ny_ * nz_), RowCounts{});
+    cell_cache_.assign(std::size_t(nz_), {});
     tbb::parallel_for(tbb::blocked_range<Index>(0, nz_), [&](const tbb::blocked_range<Index>& r) { count(r.begin(), r.end()); });
 
     // Prefix sums in row order give every row its vertex and triangle offsets.
@@ -147,10 +149,34 @@ class CellExtractor {
     return cells_.triangles(cs, g, edges, extras);
   }
 
+  // Cells whose triangles depend on their values are worked out once, in the
+  // count pass, and kept per z-layer in cell order (the fill pass visits them
+  // in the same order): triangle count, extra-vertex count, the triangles'
+  // local vertex ids, the extra vertices' positions.
+  static void store_cell(std::vector<std::uint8_t>& cache, int ntri, const std::int8_t* edges, const CellExtras& extras) {
+    const std::size_t at = cache.size();
+    const std::size_t edge_bytes = std::size_t(3 * ntri), extra_bytes = std::size_t(extras.count) * sizeof(glm::dvec3);
+    cache.resize(at + 2 + edge_bytes + extra_bytes);
+    cache[at] = std::uint8_t(ntri);
+    cache[at + 1] = std::uint8_t(extras.count);
+    std::memcpy(cache.data() + at + 2, edges, edge_bytes);
+    if (extra_bytes) std::memcpy(cache.data() + at + 2 + edge_bytes, extras.position.data(), extra_bytes);
+  }
+  static int load_cell(const std::uint8_t*& cursor, std::int8_t* edges, CellExtras& extras) {
+    const int ntri = cursor[0];
+    extras.count = cursor[1];
+    const std::size_t edge_bytes = std::size_t(3 * ntri), extra_bytes = std::size_t(extras.count) * sizeof(glm::dvec3);
+    std::memcpy(edges, cursor + 2, edge_bytes);
+    if (extra_bytes) std::memcpy(extras.position.data(), cursor + 2 + edge_bytes, extra_bytes);
+    cursor += 2 + edge_bytes + extra_bytes;
+    return ntri;
+  }
+
   void count(Index k0, Index k1) {
     std::int8_t edges[3 * kMaxCellTriangles];
     CellExtras extras;
     for (Index k = k0; k < k1; ++k) {
+      std::vector<std::uint8_t>& cache = cell_cache_[std::size_t(k)];
       for (Index j = 0; j < ny_; ++j) {
         const std::uint64_t* a = bits(j, k);
         const std::uint64_t* b = j + 1 < ny_ ? bits(j + 1, k) : nullptr;
@@ -166,7 +192,9 @@ class CellExtractor {
               const Index i = w * 64 + std::countr_zero(m);
               const int cs = cell_case(a, b, c, d, i);
               if (cells_.needs_values(cs)) {
-                rc.triangles += std::uint32_t(cell_triangles(cs, i, j, k, edges, extras));
+                const int ntri = cell_triangles(cs, i, j, k, edges, extras);
+                store_cell(cache, ntri, edges, extras);
+                rc.triangles += std::uint32_t(ntri);
                 rc.interior += std::uint32_t(extras.count);
               } else {
                 rc.triangles += cells_.triangle_count(cs);
@@ -270,6 +298,7 @@ class CellExtractor {
     };
 
     for (Index k = k0; k < k1; ++k) {
+      const std::uint8_t* cached = cell_cache_[std::size_t(k)].data();
       for (Index j = 0; j < ny_; ++j) {
         const std::uint64_t* a = bits(j, k);
         const std::uint64_t* b = j + 1 < ny_ ? bits(j + 1, k) : nullptr;
@@ -302,7 +331,7 @@ class CellExtractor {
           for (std::uint64_t m = active_cells(a, b, c, d, w); m; m &= m - 1) {
             const Index i = w * 64 + std::countr_zero(m);
             const int cs = cell_case(a, b, c, d, i);
-            const int ntri = cell_triangles(cs, i, j, k, edges, extras);
+            const int ntri = cells_.needs_values(cs) ? load_cell(cached, edges, extras) : cell_triangles(cs, i, j, k, edges, extras);
             const std::uint64_t yi00 = by00 + rank(y00.bits.data(), y00.prefix.data(), i);
             const std::uint64_t yi01 = by01 + rank(y01.bits.data(), y01.prefix.data(), i);
             const std::uint64_t zi00 = bz00 + rank(z00.bits.data(), z00.prefix.data(), i);
@@ -339,6 +368,7 @@ class CellExtractor {
   Index words_ = 0;
   std::optional<InsideMask> mask_;
   std::vector<RowCounts> rows_;
+  std::vector<std::vector<std::uint8_t>> cell_cache_;  // per z-layer, see store_cell
   std::vector<std::uint64_t> vertex_base_, triangle_base_;
   IndexedMesh* out_ = nullptr;
 };

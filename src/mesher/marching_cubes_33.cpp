@@ -530,7 +530,7 @@ int tube_cuffs(const double* g, const std::int8_t* la, int na, const std::int8_t
         ring[std::size_t(r)] = c + 0.98 * exit * d;
         continue;
       }
-      for (int it = 0; it < 40; ++it) {
+      for (int it = 0; it < 24; ++it) {
         const double mid = 0.5 * (lo + hi);
         const glm::dvec3 q = c + mid * d;
         ((f(q.x, q.y, q.z) > 0.0) == (fc > 0.0) ? lo : hi) = mid;
@@ -539,7 +539,8 @@ int tube_cuffs(const double* g, const std::int8_t* la, int na, const std::int8_t
       ring[std::size_t(r)] = c + std::min(0.5 * (lo + hi), 0.98 * exit) * d;
     }
     const int base = 12 + extras.count;
-    for (const glm::dvec3& q : ring) extras.position[std::size_t(extras.count++)] = q;
+    std::copy(ring.begin(), ring.end(), extras.position.begin() + extras.count);
+    extras.count += kRingVertices;
     int t = 0;
     // One cuff: the loop in its own winding, the ring in the loop's sense of
     // turning, merged by angle; winds like the loop's own disk would.
