@@ -13,6 +13,14 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(ISOMESH_BUILD_TESTS "Build the test suite" ON)
 option(ISOMESH_BUILD_BENCH "Build the benchmarks" ON)
+# Where scripts/fetch_data.sh puts the real scans the tests read (the same
+# ISOMESH_DATA_DIR environment variable steers both; set it before the first configure).
+if(DEFINED ENV{ISOMESH_DATA_DIR} AND NOT "$ENV{ISOMESH_DATA_DIR}" STREQUAL "")
+  set(_isomesh_default_data_dir "$ENV{ISOMESH_DATA_DIR}")
+else()
+  set(_isomesh_default_data_dir "${PROJECT_SOURCE_DIR}/cache/data")
+endif()
+set(ISOMESH_DATA_DIR "${_isomesh_default_data_dir}" CACHE PATH "Folder of the fetched test data (scripts/fetch_data.sh)")
 
 # Order matters: VTK before OpenVDB, or the TBB targets clash at configure time.
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel FiltersCore IOImage)

@@ -1,6 +1,6 @@
 isomesh_add_test(test_io io
-  SOURCES nrrd_test.cpp nrrd_vtk_test.cpp
-  LIBS isomesh_io ZLIB::ZLIB VTK::IOImage VTK::CommonDataModel)
+  SOURCES nrrd_test.cpp nrrd_vtk_test.cpp data_cache_test.cpp
+  LIBS isomesh_io isomesh_test_data ZLIB::ZLIB VTK::IOImage VTK::CommonDataModel)
 
 # Fuzz target for the NRRD parser (clang's libFuzzer). The reader is compiled
 # into the target so that it is instrumented.
