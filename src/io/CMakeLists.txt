@@ -1,6 +1,8 @@
 add_library(isomesh_io
   nrrd_reader.cpp
   nrrd_writer.cpp
+  dicom_parser.cpp
+  dicom_reader.cpp
   mesh_writer.cpp
   atomic_output.cpp
   input_source.cpp
