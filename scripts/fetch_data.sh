@@ -32,10 +32,9 @@ unpack_deb() {
     fi
     (cd "$dir" && apt-get download -q "$pkg" >/dev/null 2>&1) || fail "apt-get download $pkg failed"
   fi
-  local deb
-  deb=$(ls "$dir"/*.deb 2>/dev/null | head -n 1)
-  [[ -n $deb ]] || fail "apt-get download $pkg left no .deb file"
-  dpkg-deb -x "$deb" "$dir/root" || fail "dpkg-deb could not unpack $deb"
+  local debs=("$dir"/*.deb)
+  [[ -f ${debs[0]} ]] || fail "apt-get download $pkg left no .deb file"
+  dpkg-deb -x "${debs[0]}" "$dir/root" || fail "dpkg-deb could not unpack ${debs[0]}"
 }
 
 # Moves $1 to $2 (same file system: an atomic rename).
