@@ -2,5 +2,7 @@ add_library(isomesh_volume
   dense_volume.cpp
   voxelizer.cpp
   non_finite.cpp
+  histogram.cpp
+  resample.cpp
 )
 target_link_libraries(isomesh_volume PUBLIC isomesh_core isomesh_field PRIVATE TBB::tbb isomesh_build_options)

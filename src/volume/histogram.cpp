@@ -1,0 +1,65 @@
+#include "isomesh/volume/histogram.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace isomesh {
+
+ValueHistogram value_histogram(const DenseVolume& volume, int bins) {
+  if (bins < 1) throw std::invalid_argument("value_histogram: bins must be at least 1");
+  ValueHistogram h;
+  h.counts.assign(std::size_t(bins), 0);
+  const ValueRange r = volume.range();
+  if (!r.has_finite) return h;
+  h.min = r.min;
+  h.max = r.max;
+  const double span = h.max - h.min;
+  const float* v = volume.data();
+  for (std::size_t i = 0; i < volume.size(); ++i) {
+    if (!std::isfinite(v[i])) continue;
+    std::size_t b = 0;
+    if (span > 0.0) b = std::min(std::size_t(bins - 1), std::size_t((double(v[i]) - h.min) / span * bins));
+    ++h.counts[b];
+    ++h.total;
+  }
+  return h;
+}
+
+double ValueHistogram::percentile(double q) const {
+  if (total == 0) return min;
+  const double target = std::clamp(q, 0.0, 1.0) * double(total);
+  double below = 0.0;
+  for (std::size_t b = 0; b < counts.size(); ++b) {
+    const double c = double(counts[b]);
+    if (c > 0.0 && below + c >= target) return min + (double(b) + (target - below) / c) * bin_width();
+    below += c;
+  }
+  return max;
+}
+
+double otsu_threshold(const ValueHistogram& h) {
+  // Class sums over bins 0..t-1 (below) and t..n-1 (above); maximise
+  // w0 w1 (mu0 - mu1)^2 over the boundary t.
+  double sum_all = 0.0, n = 0.0;
+  for (std::size_t b = 0; b < h.counts.size(); ++b) {
+    sum_all += double(h.counts[b]) * h.bin_centre(b);
+    n += double(h.counts[b]);
+  }
+  double best = -1.0, best_t = h.min, w0 = 0.0, sum0 = 0.0;
+  for (std::size_t t = 1; t < h.counts.size(); ++t) {
+    w0 += double(h.counts[t - 1]);
+    sum0 += double(h.counts[t - 1]) * h.bin_centre(t - 1);
+    const double w1 = n - w0;
+    if (w0 == 0.0 || w1 == 0.0) continue;
+    const double mu0 = sum0 / w0, mu1 = (sum_all - sum0) / w1;
+    const double between = w0 * w1 * (mu0 - mu1) * (mu0 - mu1);
+    if (between > best) {
+      best = between;
+      best_t = h.min + double(t) * h.bin_width();
+    }
+  }
+  return best_t;
+}
+
+}  // namespace isomesh

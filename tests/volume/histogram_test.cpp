@@ -1,0 +1,77 @@
+// Histogram, percentiles and Otsu's threshold against direct computations
+// on the samples.
+#include "isomesh/volume/histogram.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+namespace {
+
+using namespace isomesh;
+
+DenseVolume volume_of(const std::vector<float>& values) {
+  GridGeometry g;
+  g.dims = {Index(values.size()), 1, 1};
+  DenseVolume v(g);
+  std::copy(values.begin(), values.end(), v.data());
+  return v;
+}
+
+TEST(Histogram, CountsFiniteSamplesOnly) {
+  std::vector<float> values;
+  for (int i = 0; i < 1000; ++i) values.push_back(float(i));
+  values.push_back(std::numeric_limits<float>::quiet_NaN());
+  values.push_back(std::numeric_limits<float>::infinity());
+  const ValueHistogram h = value_histogram(volume_of(values), 10);
+  EXPECT_EQ(h.total, 1000u);
+  EXPECT_EQ(h.min, 0.0);
+  EXPECT_EQ(h.max, 999.0);
+  // Bin b holds [b * 99.9, (b + 1) * 99.9): 100 values each.
+  for (std::uint64_t c : h.counts) EXPECT_EQ(c, 100u);
+  EXPECT_NEAR(h.percentile(0.5), 499.5, h.bin_width());
+  EXPECT_NEAR(h.percentile(0.01), 9.5, h.bin_width());
+  EXPECT_EQ(h.percentile(1.0), 999.0);
+}
+
+TEST(Histogram, ConstantVolumeAndNoFiniteSample) {
+  const ValueHistogram c = value_histogram(volume_of({3.f, 3.f, 3.f}), 8);
+  EXPECT_EQ(c.counts[0], 3u);
+  EXPECT_EQ(otsu_threshold(c), 3.0);
+  const ValueHistogram n = value_histogram(volume_of({std::numeric_limits<float>::quiet_NaN()}), 8);
+  EXPECT_EQ(n.total, 0u);
+  EXPECT_THROW(value_histogram(volume_of({1.f}), 0), std::invalid_argument);
+}
+
+// Otsu on two noisy classes: the threshold maximises the between-class
+// variance computed directly from the samples, to within a bin.
+TEST(Histogram, OtsuMatchesBruteForceOnTheSamples) {
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 5; ++trial) {
+    std::normal_distribution<float> dark(20.f + 5.f * float(trial), 6.f), bright(140.f, 15.f + 3.f * float(trial));
+    std::vector<float> values;
+    for (int i = 0; i < 3000; ++i) values.push_back(dark(rng));
+    for (int i = 0; i < 1000 + 500 * trial; ++i) values.push_back(bright(rng));
+    const ValueHistogram h = value_histogram(volume_of(values), 256);
+    const double t = otsu_threshold(h);
+    auto between = [&](double thr) {
+      double n0 = 0, n1 = 0, s0 = 0, s1 = 0;
+      for (float v : values) (v < thr ? (n0 += 1, s0 += v) : (n1 += 1, s1 += v));
+      if (n0 == 0 || n1 == 0) return 0.0;
+      const double d = s0 / n0 - s1 / n1;
+      return n0 * n1 * d * d;
+    };
+    double best = -1, best_t = 0;
+    for (double thr = h.min; thr <= h.max; thr += h.bin_width() / 4) {
+      const double b = between(thr);
+      if (b > best) best = b, best_t = thr;
+    }
+    EXPECT_GT(t, 40.0);
+    EXPECT_LT(t, 120.0);
+    EXPECT_GE(between(t), best * 0.999) << "trial " << trial << ": otsu " << t << ", brute force " << best_t;
+  }
+}
+
+}  // namespace
