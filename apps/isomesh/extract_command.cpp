@@ -99,10 +99,7 @@ void run_extract(const ExtractArgs& args) {
 
   Report r;
   r.add("input", args.input, args.input + " (" + to_string(in.kind) + (in.description.empty() ? "" : ": " + in.description) + ")");
-  r.add("grid", {{"dims", {g.nx(), g.ny(), g.nz()}}, {"spacing", {g.spacing.x, g.spacing.y, g.spacing.z}}, {"origin", {g.origin.x, g.origin.y, g.origin.z}}},
-        std::to_string(g.nx()) + " x " + std::to_string(g.ny()) + " x " + std::to_string(g.nz()) + ", spacing " +
-            format_number(g.spacing.x) + " " + format_number(g.spacing.y) + " " + format_number(g.spacing.z) + ", origin " +
-            format_number(g.origin.x) + " " + format_number(g.origin.y) + " " + format_number(g.origin.z));
+  add_grid(r, g);
   r.add("value_range", {range.min, range.max}, "[" + format_number(range.min) + ", " + format_number(range.max) + "]");
   non_finite.report(r);
   r.add("method", args.method);

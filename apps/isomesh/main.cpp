@@ -1,5 +1,6 @@
 // isomesh: isosurface meshes from density fields. One program with subcommands.
 #include "extract_command.h"
+#include "info_command.h"
 #include "sweep_command.h"
 
 #include "isomesh/core/error.h"
@@ -16,6 +17,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "isomesh 0.1.0");
   isomesh::cli::add_extract_command(app);
   isomesh::cli::add_sweep_command(app);
+  isomesh::cli::add_info_command(app);
   std::string names;
   bool known = false;
   for (const CLI::App* sub : app.get_subcommands({})) {

@@ -54,4 +54,20 @@ std::string join_names(const std::vector<std::string>& names, const std::string&
   return s;
 }
 
+void add_grid(Report& r, const GridGeometry& g) {
+  r.add("grid", {{"dims", {g.nx(), g.ny(), g.nz()}}, {"spacing", {g.spacing.x, g.spacing.y, g.spacing.z}}, {"origin", {g.origin.x, g.origin.y, g.origin.z}}},
+        std::to_string(g.nx()) + " x " + std::to_string(g.ny()) + " x " + std::to_string(g.nz()) + ", spacing " + format_number(g.spacing.x) + " " +
+            format_number(g.spacing.y) + " " + format_number(g.spacing.z) + ", origin " + format_number(g.origin.x) + " " +
+            format_number(g.origin.y) + " " + format_number(g.origin.z));
+  if (g.axis_aligned()) return;
+  nlohmann::json axes = nlohmann::json::array();
+  std::string line;
+  for (int c = 0; c < 3; ++c) {
+    axes.push_back({g.axes[c].x, g.axes[c].y, g.axes[c].z});
+    line += std::string(c ? "; " : "") + "ijk"[c] + " -> (" + format_number(g.axes[c].x, 4) + " " + format_number(g.axes[c].y, 4) + " " +
+            format_number(g.axes[c].z, 4) + ")";
+  }
+  r.add("axes", axes, line);
+}
+
 }  // namespace isomesh::cli

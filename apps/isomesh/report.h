@@ -1,6 +1,8 @@
 #pragma once
 // The figures a command prints: an ordered list of named values shown as an
 // aligned summary on stdout and, with --stats, saved as JSON.
+#include "isomesh/core/grid_geometry.h"
+
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
@@ -30,5 +32,8 @@ std::string format_number(double v, int precision = 6);
 // The shortest text that reads back as exactly v (for CSV and thresholds to pass on).
 std::string format_exact(double v);
 std::string join_names(const std::vector<std::string>& names, const std::string& separator = ", ");
+
+// "grid": dims, spacing, origin; and "axes" when the grid is rotated or mirrored.
+void add_grid(Report& report, const GridGeometry& grid);
 
 }  // namespace isomesh::cli

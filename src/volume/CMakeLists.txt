@@ -4,5 +4,6 @@ add_library(isomesh_volume
   non_finite.cpp
   histogram.cpp
   resample.cpp
+  threshold_suggestions.cpp
 )
 target_link_libraries(isomesh_volume PUBLIC isomesh_core isomesh_field PRIVATE TBB::tbb isomesh_build_options)

@@ -1,6 +1,7 @@
 // Histogram, percentiles and Otsu's threshold against direct computations
 // on the samples.
 #include "isomesh/volume/histogram.h"
+#include "isomesh/volume/threshold_suggestions.h"
 
 #include <gtest/gtest.h>
 
@@ -72,6 +73,29 @@ TEST(Histogram, OtsuMatchesBruteForceOnTheSamples) {
     EXPECT_LT(t, 120.0);
     EXPECT_GE(between(t), best * 0.999) << "trial " << trial << ": otsu " << t << ", brute force " << best_t;
   }
+}
+
+// CT-like values get the air | soft tissue | bone boundaries; others only Otsu's.
+TEST(ThresholdSuggestions, HounsfieldBoundariesOnlyForCtValues) {
+  std::vector<float> ct;
+  for (int i = 0; i < 500; ++i) ct.push_back(-1000.f + float(i % 7));  // air
+  for (int i = 0; i < 500; ++i) ct.push_back(40.f + float(i % 11));    // soft tissue
+  for (int i = 0; i < 200; ++i) ct.push_back(900.f + float(i % 13));   // bone
+  const ValueHistogram h = value_histogram(volume_of(ct), 256);
+  const auto s = suggest_thresholds(h, false);
+  ASSERT_EQ(s.size(), 3u);
+  EXPECT_EQ(s[0].name, "otsu");
+  EXPECT_EQ(s[1].name, "skin");
+  EXPECT_EQ(s[1].value, -500.0);
+  EXPECT_EQ(s[2].name, "bone");
+  EXPECT_EQ(s[2].value, 300.0);
+
+  std::vector<float> mri;
+  for (int i = 0; i < 1000; ++i) mri.push_back(float(i % 256));
+  const ValueHistogram m = value_histogram(volume_of(mri), 256);
+  ASSERT_EQ(suggest_thresholds(m, false).size(), 1u);
+  // Said to be HU by the scanner, but the range holds neither boundary.
+  EXPECT_EQ(suggest_thresholds(m, true).size(), 1u);
 }
 
 }  // namespace

@@ -1,0 +1,104 @@
+// isomesh info INPUT [--bins N] [--stats FILE.json]: what a volume holds
+// (grid, orientation, values, their distribution) and thresholds to try.
+#include "info_command.h"
+
+#include "grid_options.h"
+#include "report.h"
+
+#include "isomesh/core/error.h"
+#include "isomesh/core/parallel.h"
+#include "isomesh/io/atomic_output.h"
+#include "isomesh/io/input_source.h"
+#include "isomesh/volume/histogram.h"
+#include "isomesh/volume/threshold_suggestions.h"
+
+#include <algorithm>
+#include <iostream>
+#include <memory>
+
+namespace isomesh::cli {
+namespace {
+
+struct InfoArgs {
+  std::string input;
+  GridArgs grid;
+  int bins = 16;
+  std::string stats;
+};
+
+// One text line per bin: its value range, count and a bar.
+std::string histogram_lines(const ValueHistogram& h) {
+  std::string out;
+  const std::uint64_t top = h.counts.empty() ? 0 : *std::max_element(h.counts.begin(), h.counts.end());
+  for (std::size_t b = 0; b < h.counts.size(); ++b) {
+    const double lo = h.min + double(b) * h.bin_width(), hi = lo + h.bin_width();
+    std::string line = "  [" + format_number(lo, 5) + ", " + format_number(hi, 5) + (b + 1 == h.counts.size() ? "]" : ")");
+    line.resize(std::max<std::size_t>(line.size(), 26), ' ');
+    std::string count = std::to_string(h.counts[b]);
+    count.insert(count.begin(), std::max<std::size_t>(count.size(), 11) - count.size(), ' ');
+    const std::size_t bar = top ? std::size_t(40.0 * double(h.counts[b]) / double(top) + 0.5) : 0;
+    out += "\n" + line + count + "  " + std::string(bar, '#');
+  }
+  return out;
+}
+
+void run_info(const InfoArgs& args) {
+  if (args.bins < 1 || args.bins > 4096) throw InputError("--bins: " + std::to_string(args.bins) + " is not in 1..4096");
+  if (!args.stats.empty()) check_writable(args.stats);
+  ThreadLimit limit(args.grid.threads);
+  const LoadedInput in = load_input(args.input, args.grid.voxelize());
+  const GridGeometry& g = in.volume.geometry();
+  const ValueRange range = in.volume.range();
+
+  Report r;
+  r.add("input", args.input, args.input + " (" + to_string(in.kind) + (in.description.empty() ? "" : ": " + in.description) + ")");
+  add_grid(r, g);
+  r.add("samples", g.sample_count());
+  r.add("value_range", {range.min, range.max}, range.has_finite ? "[" + format_number(range.min) + ", " + format_number(range.max) + "]" : "no finite sample");
+  r.add("nan_samples", range.nan_count);
+  r.add("inf_samples", range.inf_count);
+
+  const ValueHistogram fine = value_histogram(in.volume, 1024);
+  nlohmann::json pct = nlohmann::json::object();
+  std::string pct_line;
+  for (double q : {0.01, 0.05, 0.25, 0.5, 0.75, 0.95, 0.99}) {
+    const double v = fine.percentile(q);
+    const std::string name = format_number(100.0 * q, 3) + "%";
+    pct[name] = v;
+    pct_line += (pct_line.empty() ? "" : ", ") + name + " " + format_number(v, 5);
+  }
+  r.add("percentiles", pct, fine.total ? pct_line : "none");
+  const ValueHistogram coarse = value_histogram(in.volume, args.bins);
+  r.add("histogram", {{"min", coarse.min}, {"max", coarse.max}, {"counts", coarse.counts}},
+        std::to_string(coarse.counts.size()) + " bins" + (coarse.total ? histogram_lines(coarse) : std::string(" (no finite sample)")));
+
+  const bool hu = looks_like_hounsfield(fine, false);
+  nlohmann::json sj = nlohmann::json::array();
+  std::string s_line;
+  for (const ThresholdSuggestion& s : suggest_thresholds(fine, false)) {
+    sj.push_back({{"name", s.name}, {"value", s.value}, {"reason", s.reason}});
+    s_line += "\n  --iso " + format_number(s.value, 6) + "   " + s.name + ": " + s.reason;
+  }
+  r.add("values_look_like_hounsfield", hu, hu ? "yes (they reach air and bone)" : "no");
+  r.add("suggested_thresholds", sj, sj.empty() ? "none (constant or empty volume)" : std::to_string(sj.size()) + s_line);
+  r.print(std::cout);
+  if (!args.stats.empty()) r.save(args.stats);
+}
+
+}  // namespace
+
+void add_info_command(CLI::App& app) {
+  auto args = std::make_shared<InfoArgs>();
+  CLI::App* cmd = app.add_subcommand("info", "Describe a volume: grid, orientation, values, histogram, thresholds to try");
+  cmd->footer(
+      "INPUT is anything extract takes; scenes are voxelized first (--resolution).\n"
+      "Suggested thresholds: Otsu's two-class threshold; for CT numbers in Hounsfield\n"
+      "units also skin (-500) and bone (300). Percentiles and Otsu use 1024 bins.");
+  cmd->add_option("input", args->input, "Scene name, scene file or volume file")->required();
+  add_grid_options(*cmd, args->grid);
+  cmd->add_option("--bins", args->bins, "Bins of the printed histogram")->capture_default_str();
+  cmd->add_option("--stats", args->stats, "Also write the printed figures as JSON to this file");
+  cmd->callback([args] { run_info(*args); });
+}
+
+}  // namespace isomesh::cli
