@@ -4,6 +4,8 @@
 
 #include "isomesh/core/error.h"
 
+#include "index_axes.h"
+
 #include <zlib.h>
 
 #include <algorithm>
@@ -479,10 +481,9 @@ Layout interpret(const Header& h, const fs::path& source) {
   }
 
   // Geometry. Spacing per volume axis from the space directions (their norms)
-  // or the spacings; origin from the space origin or the axis mins. The volume
-  // has no orientation yet (the scans issue adds it): rotated, permuted or
-  // mirrored directions keep only their lengths, and info.orientation_dropped
-  // says so.
+  // or the spacings; axes from the directions' unit vectors; origin from the
+  // space origin or the axis mins. Sheared directions keep only their
+  // lengths, and info.orientation_dropped says so.
   std::array<Vec3, 3> directions{Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1)};
   int space_dim = 0;
   if (const Field* f = h.find("space")) {
@@ -569,13 +570,10 @@ Layout interpret(const Header& h, const fs::path& source) {
   L.info.directions = directions;
   L.geometry.dims = L.dims;
   L.geometry.origin = origin;
-  for (int i = 0; i < 3; ++i) {
-    const Vec3& d = directions[std::size_t(i)];
-    L.geometry.spacing[i] = glm::length(d);
-    for (int c = 0; c < 3; ++c) {
-      if ((c == i && d[c] < 0.0) || (c != i && d[c] != 0.0)) L.info.orientation_dropped = true;
-    }
-  }
+  for (int i = 0; i < 3; ++i) L.geometry.spacing[i] = glm::length(directions[std::size_t(i)]);
+  const detail::IndexAxes axes = detail::index_axes_from_directions(directions);
+  L.geometry.axes = axes.axes;
+  L.info.orientation_dropped = !axes.orthogonal;
   return L;
 }
 

@@ -100,8 +100,13 @@ void write_nrrd(std::ostream& out, const DenseVolume& volume, NrrdEncoding encod
   h += "dimension: 3\n";
   h += "space: 3D-right-handed\n";
   h += "sizes: " + std::to_string(g.nx()) + " " + std::to_string(g.ny()) + " " + std::to_string(g.nz()) + "\n";
-  h += "space directions: (" + number(g.spacing.x) + ",0,0) (0," + number(g.spacing.y) + ",0) (0,0," +
-       number(g.spacing.z) + ")\n";
+  h += "space directions:";
+  for (int a = 0; a < 3; ++a) {
+    // Column a of the axes, scaled by the spacing: one sample step along axis a in world space.
+    const Vec3 step = g.axes[a] * g.spacing[a];
+    h += " (" + number(step.x) + "," + number(step.y) + "," + number(step.z) + ")";
+  }
+  h += "\n";
   h += "space origin: (" + number(g.origin.x) + "," + number(g.origin.y) + "," + number(g.origin.z) + ")\n";
   h += "endian: little\n";
   h += std::string("encoding: ") + (encoding == NrrdEncoding::gzip ? "gzip" : "raw") + "\n";

@@ -66,6 +66,7 @@ void expect_identical(const DenseVolume& a, const DenseVolume& b) {
   ASSERT_EQ(a.dims(), b.dims());
   EXPECT_EQ(a.geometry().spacing, b.geometry().spacing);
   EXPECT_EQ(a.geometry().origin, b.geometry().origin);
+  EXPECT_EQ(a.geometry().axes, b.geometry().axes);
   ASSERT_EQ(a.size(), b.size());
   EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(float)), 0);
 }
@@ -291,7 +292,7 @@ TEST_F(Nrrd, SpaceDirectionsAndOrigin) {
   EXPECT_EQ(v.at(1, 2, 3), 7.0f);
 }
 
-TEST_F(Nrrd, RotatedDirectionsKeepTheirLengths) {
+TEST_F(Nrrd, RotatedDirectionsBecomeAxes) {
   const double c = std::sqrt(0.5);
   std::ostringstream h;
   h.precision(17);
@@ -300,12 +301,79 @@ TEST_F(Nrrd, RotatedDirectionsKeepTheirLengths) {
   NrrdInfo info;
   std::istringstream in(h.str());
   const DenseVolume v = read_nrrd(in, "rot.nrrd", &info);
-  EXPECT_NEAR(v.geometry().spacing.x, 2.0, 1e-15);
-  EXPECT_NEAR(v.geometry().spacing.y, 1.0, 1e-15);
-  EXPECT_EQ(v.geometry().spacing.z, 3.0);
-  EXPECT_EQ(v.geometry().origin, Vec3(1, 2, 3));
-  EXPECT_TRUE(info.orientation_dropped);
+  const GridGeometry& g = v.geometry();
+  EXPECT_NEAR(g.spacing.x, 2.0, 1e-15);
+  EXPECT_NEAR(g.spacing.y, 1.0, 1e-15);
+  EXPECT_EQ(g.spacing.z, 3.0);
+  EXPECT_EQ(g.origin, Vec3(1, 2, 3));
+  EXPECT_FALSE(info.orientation_dropped);
   EXPECT_EQ(info.directions[2], Vec3(0, 0, -3));
+  // Every sample lands where the directions put it: origin + i d0 + j d1 + k d2.
+  for (int k = 0; k < 2; ++k) {
+    for (int j = 0; j < 2; ++j) {
+      for (int i = 0; i < 2; ++i) {
+        const Vec3 expected = Vec3(1, 2, 3) + double(i) * Vec3(2 * c, 2 * c, 0) + double(j) * Vec3(-c, c, 0) + double(k) * Vec3(0, 0, -3);
+        const Vec3 got = g.world(i, j, k);
+        for (int a = 0; a < 3; ++a) EXPECT_NEAR(got[a], expected[a], 1e-14) << i << j << k;
+      }
+    }
+  }
+  EXPECT_EQ(g.axes[2], Vec3(0, 0, -1));  // exact: an axis-aligned direction stays exact
+  EXPECT_NEAR(glm::determinant(g.axes), -1.0, 1e-15);
+}
+
+TEST_F(Nrrd, LpsPermutedAndMirroredDirectionsAreExactAxes) {
+  // An LPS scan stored with k along x: directions (0,0,-2.5) (-0.5,0,0) (0,0.75,0).
+  const fs::path p = file("lps.nrrd", "NRRD0004\ntype: uint8\ndimension: 3\nspace: left-posterior-superior\n"
+                                      "sizes: 2 3 4\nspace directions: (0,0,-2.5) (-0.5,0,0) (0,0.75,0)\n"
+                                      "space origin: (10,-20,30)\nencoding: raw\n\n" + Bytes(24, '\x07'));
+  NrrdInfo info;
+  const DenseVolume v = read_nrrd(p, &info);
+  const GridGeometry& g = v.geometry();
+  EXPECT_FALSE(info.orientation_dropped);
+  EXPECT_EQ(g.spacing, Vec3(2.5, 0.5, 0.75));
+  EXPECT_EQ(g.axes, glm::dmat3(Vec3(0, 0, -1), Vec3(-1, 0, 0), Vec3(0, 1, 0)));
+  EXPECT_EQ(g.world(1, 2, 3), Vec3(10 - 2 * 0.5, -20 + 3 * 0.75, 30 - 2.5));
+}
+
+TEST_F(Nrrd, ShearedDirectionsDropTheOrientation) {
+  std::istringstream in("NRRD0004\ntype: uint8\ndimension: 3\nsizes: 2 2 2\n"
+                        "space directions: (1,0,0) (1,1,0) (0,0,1)\nspace origin: (1,2,3)\nencoding: raw\n\n" +
+                        Bytes(8, '\0'));
+  NrrdInfo info;
+  const DenseVolume v = read_nrrd(in, "shear.nrrd", &info);
+  EXPECT_TRUE(info.orientation_dropped);
+  EXPECT_TRUE(v.geometry().axis_aligned());
+  EXPECT_EQ(v.geometry().spacing, Vec3(1.0, std::sqrt(2.0), 1.0));
+  EXPECT_EQ(v.geometry().origin, Vec3(1, 2, 3));
+}
+
+TEST_F(Nrrd, OrientedVolumesRoundTripThroughTheWriter) {
+  const double c = std::sqrt(0.5);
+  const glm::dmat3 frames[] = {
+      glm::dmat3(Vec3(0, 0, -1), Vec3(-1, 0, 0), Vec3(0, 1, 0)),  // permuted and mirrored: exact
+      glm::dmat3(Vec3(-1, 0, 0), Vec3(0, -1, 0), Vec3(0, 0, 1)),  // LPS-like
+      glm::dmat3(Vec3(c, c, 0), Vec3(-c, c, 0), Vec3(0, 0, 1)),   // rotated 45 degrees about z
+  };
+  for (std::size_t f = 0; f < 3; ++f) {
+    SCOPED_TRACE(f);
+    GridGeometry g = geometry(4, 3, 2, Vec3(0.5, 1.25, 3.0), Vec3(-12.5, 7.0, 0.1));
+    g.axes = frames[f];
+    DenseVolume v(g);
+    for (std::size_t n = 0; n < v.size(); ++n) v.data()[n] = float(n) * 0.5f;
+    write_nrrd(path("o.nrrd"), v);
+    const DenseVolume r = read_nrrd(path("o.nrrd"));
+    if (f < 2) {
+      expect_identical(v, r);
+    } else {
+      EXPECT_EQ(std::memcmp(v.data(), r.data(), v.size() * sizeof(float)), 0);
+      for (int a = 0; a < 3; ++a) {
+        EXPECT_NEAR(r.geometry().spacing[a], g.spacing[a], 1e-15);
+        for (int b = 0; b < 3; ++b) EXPECT_NEAR(r.geometry().axes[a][b], g.axes[a][b], 1e-15);
+      }
+      EXPECT_EQ(r.geometry().origin, g.origin);
+    }
+  }
 }
 
 TEST_F(Nrrd, SpacingsAndAxisMinsWithoutSpaceFields) {
@@ -314,9 +382,10 @@ TEST_F(Nrrd, SpacingsAndAxisMinsWithoutSpaceFields) {
                        bytes_of(std::vector<float>{1.5f, -2.5f}, std::endian::little));
   NrrdInfo info;
   const DenseVolume v = read_nrrd(s, "spacings.nrrd", &info);
-  EXPECT_EQ(v.geometry().spacing, Vec3(0.25, 1.0, 2.0));  // NaN: unknown, 1; -2 mirrored
+  EXPECT_EQ(v.geometry().spacing, Vec3(0.25, 1.0, 2.0));  // NaN: unknown, 1
+  EXPECT_EQ(v.geometry().axes, glm::dmat3(Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, -1)));  // -2 mirrors k
   EXPECT_EQ(v.geometry().origin, Vec3(5, 6, 7));
-  EXPECT_TRUE(info.orientation_dropped);
+  EXPECT_FALSE(info.orientation_dropped);
   EXPECT_EQ(v.at(0, 0, 1), -2.5f);
 }
 

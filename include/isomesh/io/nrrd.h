@@ -41,10 +41,12 @@ struct NrrdInfo {
   // Sample step along the volume's i, j, k axes in world space: the space
   // directions, or spacing times the unit axis when only spacings are given.
   std::array<Vec3, 3> directions{Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1)};
-  // The volume has no orientation yet: its spacing is the length of each
-  // direction and its origin the space origin. When the directions are not a
-  // positive diagonal (rotated, permuted or mirrored axes, e.g. LPS scans),
-  // world positions in the volume differ from the scanner's, and this is set.
+  // The volume's spacing is the length of each direction, its origin the
+  // space origin, and its axes the directions' unit vectors (rotated,
+  // permuted or mirrored axes, e.g. LPS scans, carry through). Only
+  // directions that are not orthogonal (sheared, beyond 1e-6) cannot be
+  // axes: then the axes stay the identity, world positions in the volume
+  // differ from the file's, and this is set.
   bool orientation_dropped = false;
   std::filesystem::path data_file;  // the detached data file, or empty
   std::uint64_t data_bytes = 0;     // decoded bytes read (samples times type size)
@@ -57,8 +59,9 @@ DenseVolume read_nrrd(const std::filesystem::path& path, NrrdInfo* info = nullpt
 // messages, and its folder is where detached data files are looked for.
 DenseVolume read_nrrd(std::istream& in, const std::filesystem::path& source, NrrdInfo* info = nullptr);
 
-// Writes a float32 NRRD (NRRD0004, little endian, space directions and space
-// origin from the volume's geometry, exact to the last bit). The file is
+// Writes a float32 NRRD (NRRD0004, little endian, space directions (axes
+// times spacing) and space origin from the volume's geometry, exact to the
+// last bit for axis-aligned, permuted or mirrored axes). The file is
 // written under a temporary name and renamed into place; failures throw
 // OutputError "<path>: <problem>" and leave no file. Throws
 // std::invalid_argument for an empty volume.
