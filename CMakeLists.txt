@@ -15,7 +15,7 @@ option(ISOMESH_BUILD_TESTS "Build the test suite" ON)
 option(ISOMESH_BUILD_BENCH "Build the benchmarks" ON)
 
 # Order matters: VTK before OpenVDB, or the TBB targets clash at configure time.
-find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel FiltersCore IOImage)
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel FiltersCore IOImage IOXML IOLegacy)
 list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
 find_package(OpenVDB REQUIRED)
 find_package(TBB REQUIRED)

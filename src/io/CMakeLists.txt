@@ -4,5 +4,16 @@ add_library(isomesh_io
   mesh_writer.cpp
   atomic_output.cpp
   input_source.cpp
+  volume_reader.cpp
+  volume_file.cpp
+  vtk_reading.cpp
+  vtk_image_geometry.cpp
+  raw_reader.cpp
+  metaimage_reader.cpp
+  vti_reader.cpp
+  vtk_legacy_reader.cpp
+  nifti_reader.cpp
 )
-target_link_libraries(isomesh_io PUBLIC isomesh_core isomesh_field isomesh_volume isomesh_mesh PRIVATE ZLIB::ZLIB OpenMeshCore isomesh_build_options)
+target_link_libraries(isomesh_io PUBLIC isomesh_core isomesh_field isomesh_volume isomesh_mesh
+  PRIVATE ZLIB::ZLIB OpenMeshCore VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOImage
+  VTK::IOXML VTK::IOLegacy isomesh_build_options)

@@ -1,6 +1,7 @@
 isomesh_add_test(test_io io
-  SOURCES nrrd_test.cpp nrrd_vtk_test.cpp
-  LIBS isomesh_io ZLIB::ZLIB VTK::IOImage VTK::CommonDataModel)
+  SOURCES nrrd_test.cpp nrrd_vtk_test.cpp volume_reader_test.cpp raw_reader_test.cpp metaimage_reader_test.cpp
+          vti_reader_test.cpp vtk_legacy_reader_test.cpp nifti_reader_test.cpp
+  LIBS isomesh_io ZLIB::ZLIB VTK::IOImage VTK::IOXML VTK::IOLegacy VTK::CommonDataModel VTK::CommonCore)
 
 # Fuzz target for the NRRD parser (clang's libFuzzer). The reader is compiled
 # into the target so that it is instrumented.

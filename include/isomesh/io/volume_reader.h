@@ -1,18 +1,34 @@
 #pragma once
 // One entry point for every volume file format: read_volume(path, options)
-// picks the reader from the extension (or a folder: a DICOM series) and
-// returns the project's DenseVolume with spacing, origin and orientation in
-// physical units (millimetres for scans). Values are converted to float32
-// once, after the format's own scaling (NIfTI scl_slope/scl_inter, DICOM
-// rescale slope/intercept: Hounsfield units for CT).
+// picks the reader from the lower-case extension (or a folder: a DICOM
+// series) and returns the project's DenseVolume with spacing, origin and
+// orientation (GridGeometry::axes) in physical units (millimetres for scans),
+// in the file's own world frame (NIfTI: RAS+; NRRD: its "space"). Values are
+// converted to float32 once, after the format's own scaling (NIfTI
+// scl_slope/scl_inter, MetaImage ElementToIntensityFunction, DICOM rescale
+// slope/intercept: Hounsfield units for CT).
 //
-// Every failure throws InputError with one line "<path>: <problem>".
+//   .nrrd .nhdr      NRRD (own parser; see nrrd.h)
+//   .mha .mhd        MetaImage, .mhd with detached .raw or .zraw data (VTK's vtkMetaImageReader)
+//   .vti             VTK XML image data (vtkXMLImageDataReader)
+//   .vtk             legacy VTK STRUCTURED_POINTS (vtkStructuredPointsReader)
+//   .nii .nii.gz     NIfTI-1 single file (vtkNIFTIImageReader)
+//   .raw .bin        headerless samples laid out by a RawLayout (own code)
+//   a folder         DICOM series; .inr .inr.gz INRIMAGE; .vdb OpenVDB (other readers)
+// VTK-backed formats: one scalar component, the first point-data scalar
+// array. Headers are checked by this project before VTK sees the file, and
+// the sizes VTK reports are checked against the file.
+//
+// Every failure throws InputError with one line "<path>: <problem>"; sizes
+// are checked before anything big is allocated (at most 2^36 samples).
 #include "isomesh/volume/dense_volume.h"
 
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace isomesh {
@@ -20,7 +36,13 @@ namespace isomesh {
 enum class RawSampleType { uint8, int8, uint16, int16, uint32, int32, float32, float64 };
 enum class ByteOrder { little, big };
 
-// How to read a headerless raw file: given on the command line.
+// "uint8" ... "float64"; nullopt for other names.
+std::optional<RawSampleType> raw_sample_type_from_name(std::string_view name);
+const char* to_string(RawSampleType type);
+std::size_t sample_bytes(RawSampleType type);
+
+// How to read a headerless raw file: given on the command line. The file
+// must hold exactly header_bytes + nx * ny * nz * sample_bytes(type) bytes.
 struct RawLayout {
   Index3 dims{0, 0, 0};
   RawSampleType type = RawSampleType::uint8;
@@ -31,13 +53,13 @@ struct RawLayout {
 };
 
 struct ReadOptions {
-  std::optional<RawLayout> raw;  // needed for .raw files
+  std::optional<RawLayout> raw;  // needed for .raw files; given, any file is read as raw
   std::string grid_name;         // .vdb: the grid to read (default: the first float grid)
 };
 
 // What a file said, beyond the volume itself (for `isomesh info` and tests).
 struct VolumeInfo {
-  std::string format;        // "NRRD", "MetaImage", "VTK image data", "NIfTI-1", "DICOM", "INRIMAGE", "OpenVDB", "raw"
+  std::string format;        // "NRRD", "MetaImage", "VTK image data" (.vti), "VTK legacy" (.vtk), "NIfTI-1", "DICOM", "INRIMAGE", "OpenVDB", "raw"
   std::string sample_type;   // as stored: uint8 int16 float32 ...
   std::string modality;      // DICOM's Modality ("CT", "MR"), or ""
   bool hounsfield = false;   // values are CT numbers in HU
@@ -49,6 +71,9 @@ struct VolumeInfo {
 
 // Lower-case extensions that read_volume takes, with the dot (".nii.gz" too).
 const std::vector<std::string>& volume_file_extensions();
+
+// The lower-case extension with the dot, two parts for ".nii.gz" and ".inr.gz".
+std::string volume_file_extension(const std::filesystem::path& path);
 
 // True if `path` names something read_volume would try: a file with one of
 // those extensions, or an existing folder (a DICOM series).

@@ -1,0 +1,18 @@
+#pragma once
+// The per-format readers behind read_volume (internal to the io layer; one
+// .cpp per format). Each fills every field of `info` it knows and throws
+// InputError "<path>: <problem>" on any failure.
+#include "isomesh/io/volume_reader.h"
+
+#include <filesystem>
+
+namespace isomesh::detail {
+
+DenseVolume read_nrrd_volume(const std::filesystem::path& path, VolumeInfo& info);          // .nrrd .nhdr
+DenseVolume read_metaimage(const std::filesystem::path& path, VolumeInfo& info);            // .mha .mhd
+DenseVolume read_vtk_xml_image(const std::filesystem::path& path, VolumeInfo& info);        // .vti
+DenseVolume read_vtk_legacy_image(const std::filesystem::path& path, VolumeInfo& info);     // .vtk
+DenseVolume read_nifti(const std::filesystem::path& path, VolumeInfo& info);                // .nii .nii.gz
+DenseVolume read_raw(const std::filesystem::path& path, const RawLayout& layout, VolumeInfo& info);  // .raw .bin
+
+}  // namespace isomesh::detail

@@ -1,0 +1,118 @@
+// read_volume: picks the reader from the lower-case extension. The readers
+// of DICOM series, INRIMAGE and OpenVDB are written elsewhere; their hooks
+// below are marked HOOK and throw until they are wired in.
+#include "isomesh/io/volume_reader.h"
+
+#include "isomesh/core/error.h"
+#include "isomesh/io/nrrd.h"
+
+#include "volume_file.h"
+#include "volume_formats.h"
+
+#include <algorithm>
+#include <system_error>
+
+namespace isomesh {
+namespace fs = std::filesystem;
+
+namespace detail {
+
+DenseVolume read_nrrd_volume(const fs::path& path, VolumeInfo& info) {
+  info = {};
+  NrrdInfo nrrd;
+  DenseVolume volume = read_nrrd(path, &nrrd);
+  info.format = "NRRD";
+  // teem's names, as this project writes them.
+  info.sample_type = nrrd.type == "float" ? "float32" : nrrd.type == "double" ? "float64" : nrrd.type;
+  info.files = {path};
+  if (!nrrd.data_file.empty()) info.files.push_back(nrrd.data_file);
+  if (!nrrd.space.empty()) info.notes.push_back("world frame: " + nrrd.space + " (the file's space)");
+  if (nrrd.orientation_dropped) {
+    info.notes.push_back("space directions are not orthogonal (sheared): orientation dropped; world positions differ from the file's");
+  }
+  return volume;
+}
+
+}  // namespace detail
+
+namespace {
+
+// The formats whose readers other parts of the project provide.
+[[noreturn]] void not_supported_yet(const fs::path& path, const std::string& format) {
+  throw InputError(path.string() + ": " + format + " files are not supported yet");
+}
+
+std::string extension_list() {
+  std::string out;
+  for (const std::string& e : volume_file_extensions()) out += (out.empty() ? "" : " ") + e;
+  return out;
+}
+
+}  // namespace
+
+const std::vector<std::string>& volume_file_extensions() {
+  static const std::vector<std::string> extensions = {
+      ".nrrd", ".nhdr", ".mha", ".mhd", ".vti", ".vtk", ".nii", ".nii.gz", ".raw", ".bin", ".inr", ".inr.gz", ".vdb",
+  };
+  return extensions;
+}
+
+std::string volume_file_extension(const fs::path& path) {
+  std::string name = path.filename().string();
+  std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  for (const char* two : {".nii.gz", ".inr.gz"}) {
+    const std::string t(two);
+    if (name.size() > t.size() && name.compare(name.size() - t.size(), t.size(), t) == 0) return t;
+  }
+  const std::size_t dot = name.rfind('.');
+  return dot == std::string::npos || dot == 0 ? std::string() : name.substr(dot);
+}
+
+bool is_volume_path(const fs::path& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) return true;
+  const std::string ext = volume_file_extension(path);
+  const auto& known = volume_file_extensions();
+  return std::find(known.begin(), known.end(), ext) != known.end();
+}
+
+DenseVolume read_volume(const fs::path& path, const ReadOptions& options, VolumeInfo* info) {
+  VolumeInfo local;
+  VolumeInfo& out = info ? *info : local;
+  out = {};
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (ec && ec != std::errc::no_such_file_or_directory) detail::fail(path, "cannot access (" + ec.message() + ")");
+  if (!fs::exists(status)) detail::fail(path, "no such file");
+
+  if (options.raw) {
+    if (fs::is_directory(status)) detail::fail(path, "is a directory");
+    return detail::read_raw(path, *options.raw, out);
+  }
+  if (fs::is_directory(status)) {
+    // HOOK(dicom): return read_dicom_series(path, &out);
+    not_supported_yet(path, "DICOM");
+  }
+  const std::string ext = volume_file_extension(path);
+  if (ext == ".nrrd" || ext == ".nhdr") return detail::read_nrrd_volume(path, out);
+  if (ext == ".mha" || ext == ".mhd") return detail::read_metaimage(path, out);
+  if (ext == ".vti") return detail::read_vtk_xml_image(path, out);
+  if (ext == ".vtk") return detail::read_vtk_legacy_image(path, out);
+  if (ext == ".nii" || ext == ".nii.gz") return detail::read_nifti(path, out);
+  if (ext == ".raw" || ext == ".bin") {
+    detail::fail(path, "a raw volume needs its layout (dims, sample type, byte order; on the command line "
+                       "--raw-dims X,Y,Z --raw-type TYPE)");
+  }
+  if (ext == ".inr" || ext == ".inr.gz") {
+    // HOOK(inrimage): return read_inrimage(path, &out);
+    not_supported_yet(path, "INRIMAGE");
+  }
+  if (ext == ".vdb") {
+    // HOOK(openvdb): return read_openvdb(path, options.grid_name, &out);
+    not_supported_yet(path, "OpenVDB");
+  }
+  detail::fail(path, "unknown volume file type " + (ext.empty() ? std::string("(no extension)") : "'" + ext + "'") +
+                         " (known: " + extension_list() + ")");
+}
+
+}  // namespace isomesh
