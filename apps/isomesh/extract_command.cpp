@@ -5,6 +5,7 @@
 
 #include "non_finite_options.h"
 #include "grid_options.h"
+#include "volume_options.h"
 #include "report.h"
 
 #include "isomesh/core/error.h"
@@ -30,6 +31,7 @@ struct ExtractArgs {
   std::optional<double> iso;
   std::string method = "mc";
   GridArgs grid;
+  VolumeArgs volume;
   std::string output;
   std::string stats;
   bool ascii = false;
@@ -54,7 +56,7 @@ void run_extract(const ExtractArgs& args) {
   const MeshMethod method = mesh_method_from_name(args.method);
   ThreadLimit limit(args.grid.threads);
 
-  LoadedInput in = load_input(args.input, args.grid.voxelize());
+  LoadedInput in = load_input(args.input, args.grid.voxelize(), args.volume.read_options());
   const GridGeometry& g = in.volume.geometry();
   const ValueRange range = in.volume.range();
   const NonFinitePlan non_finite = plan_non_finite(args.input, in.volume, args.non_finite);
@@ -99,10 +101,34 @@ void run_extract(const ExtractArgs& args) {
 
   Report r;
   r.add("input", args.input, args.input + " (" + to_string(in.kind) + (in.description.empty() ? "" : ": " + in.description) + ")");
-  r.add("grid", {{"dims", {g.nx(), g.ny(), g.nz()}}, {"spacing", {g.spacing.x, g.spacing.y, g.spacing.z}}, {"origin", {g.origin.x, g.origin.y, g.origin.z}}},
-        std::to_string(g.nx()) + " x " + std::to_string(g.ny()) + " x " + std::to_string(g.nz()) + ", spacing " +
-            format_number(g.spacing.x) + " " + format_number(g.spacing.y) + " " + format_number(g.spacing.z) + ", origin " +
-            format_number(g.origin.x) + " " + format_number(g.origin.y) + " " + format_number(g.origin.z));
+  nlohmann::json grid = {{"dims", {g.nx(), g.ny(), g.nz()}}, {"spacing", {g.spacing.x, g.spacing.y, g.spacing.z}},
+                         {"origin", {g.origin.x, g.origin.y, g.origin.z}}};
+  std::string grid_line = std::to_string(g.nx()) + " x " + std::to_string(g.ny()) + " x " + std::to_string(g.nz()) +
+                          ", spacing " + format_number(g.spacing.x) + " " + format_number(g.spacing.y) + " " +
+                          format_number(g.spacing.z) + ", origin " + format_number(g.origin.x) + " " +
+                          format_number(g.origin.y) + " " + format_number(g.origin.z);
+  if (!g.axis_aligned()) {
+    // The world directions of the i, j, k axes (columns of GridGeometry::axes).
+    grid["axes"] = nlohmann::json::array();
+    grid_line += ", axes";
+    for (int a = 0; a < 3; ++a) {
+      grid["axes"].push_back({g.axes[a].x, g.axes[a].y, g.axes[a].z});
+      grid_line += " (" + format_number(g.axes[a].x) + " " + format_number(g.axes[a].y) + " " + format_number(g.axes[a].z) + ")";
+    }
+  }
+  r.add("grid", grid, grid_line);
+  if (in.volume_info) {
+    const VolumeInfo& v = *in.volume_info;
+    nlohmann::json files = nlohmann::json::array();
+    for (const auto& f : v.files) files.push_back(f.string());
+    std::string line = v.format + ", " + v.sample_type;
+    if (v.rescale_slope != 1.0 || v.rescale_intercept != 0.0) {
+      line += ", values " + format_number(v.rescale_slope) + " * stored + " + format_number(v.rescale_intercept);
+    }
+    for (const std::string& n : v.notes) line += "; " + n;
+    r.add("volume_file", {{"format", v.format}, {"sample_type", v.sample_type}, {"files", files},
+                     {"rescale", {v.rescale_slope, v.rescale_intercept}}, {"notes", v.notes}}, line);
+  }
   r.add("value_range", {range.min, range.max}, "[" + format_number(range.min) + ", " + format_number(range.max) + "]");
   non_finite.report(r);
   r.add("method", args.method);
@@ -150,7 +176,7 @@ void add_extract_command(CLI::App& app) {
   auto args = std::make_shared<ExtractArgs>();
   CLI::App* cmd = app.add_subcommand("extract", "Extract an isosurface mesh from a scene or a volume");
   cmd->footer(std::string(
-      "INPUT is a built-in scene name, a scene file (.json) or an NRRD volume (.nrrd, .nhdr).\n"
+      "INPUT is a built-in scene name, a scene file (.json) or a volume file.\n") + volume_help + std::string(
       "Inside is where the value is at or above the threshold; distance fields are stored\n"
       "negated, so --iso 0 is their surface. A threshold outside the value range gives an\n"
       "empty mesh and a warning; so does a constant volume (all inside or all outside).\n"
@@ -161,12 +187,13 @@ void add_extract_command(CLI::App& app) {
       non_finite_help +
       "\nOutput formats by extension: .ply and .stl binary (text with --ascii), .obj and .off\n"
       "text. Exit codes: 0 ok, 2 bad input or option or unwritable output, 1 internal failure.");
-  cmd->add_option("input", args->input, "Scene name, scene file or volume file")->required();
+  cmd->add_option("input", args->input, "Scene name, scene file (.json) or volume file")->required();
   cmd->add_option("--iso", args->iso, "Threshold (default: the scene's, or the middle of a volume's value range)");
   cmd->add_option("--method", args->method, "Meshing method: " + join_names(mesh_method_names()))
       ->check(CLI::IsMember(mesh_method_names()))
       ->capture_default_str();
   add_grid_options(*cmd, args->grid);
+  add_volume_options(*cmd, args->volume);
   cmd->add_option("-o,--output", args->output, "Output mesh file (.ply, .obj, .stl, .off)")->required();
   cmd->add_option("--stats", args->stats, "Also write the printed figures as JSON to this file");
   add_non_finite_options(*cmd, args->non_finite);

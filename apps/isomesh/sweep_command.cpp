@@ -10,6 +10,7 @@
 #include "chart.h"
 #include "non_finite_options.h"
 #include "grid_options.h"
+#include "volume_options.h"
 #include "report.h"
 
 #include "isomesh/core/error.h"
@@ -39,6 +40,7 @@ struct SweepArgs {
   std::string csv;
   std::string chart;
   GridArgs grid;
+  VolumeArgs volume;
   bool quiet = false;
   NonFiniteArgs non_finite;
 };
@@ -144,7 +146,7 @@ void run_sweep(const SweepArgs& args) {
   }
   ThreadLimit limit(args.grid.threads);
 
-  const LoadedInput in = load_input(args.input, args.grid.voxelize());
+  const LoadedInput in = load_input(args.input, args.grid.voxelize(), args.volume.read_options());
   const ValueRange range = in.volume.range();
   const NonFinitePlan non_finite = plan_non_finite(args.input, in.volume, args.non_finite);
   if ((!args.from || !args.to) && !range.has_finite)
@@ -261,10 +263,10 @@ void add_sweep_command(CLI::App& app) {
       "line per method, with gnuplot (Debian's gnuplot-nox; $ISOMESH_GNUPLOT overrides).\n"
       "Inside is where the value is at or above the threshold; samples equal to it are inside\n"
       "(vertices kept 1e-6 of an edge from them unless --raw).\n") +
-      non_finite_help +
+      volume_help + non_finite_help +
       "\nExit codes: 0 ok, 2 bad input or option or unwritable output (no file is written),\n"
       "1 internal failure (including gnuplot failing).");
-  cmd->add_option("input", args->input, "Scene name, scene file (.json) or volume file (.nrrd, .nhdr)")->required();
+  cmd->add_option("input", args->input, "Scene name, scene file (.json) or volume file")->required();
   cmd->add_option("--from", args->from, "First threshold (default: the smallest finite sample)");
   cmd->add_option("--to", args->to, "Last threshold (default: the largest finite sample)");
   cmd->add_option("--count,-n", args->count, "Number of thresholds")->check(CLI::Range(Index(1), Index(100000)))->capture_default_str();
@@ -273,6 +275,7 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_option("--csv", args->csv, "Also write the rows as CSV to this file");
   cmd->add_option("--chart", args->chart, "Also draw area, components and Euler characteristic against threshold (PNG)");
   add_grid_options(*cmd, args->grid);
+  add_volume_options(*cmd, args->volume);
   add_non_finite_options(*cmd, args->non_finite);
   cmd->add_flag("--quiet,-q", args->quiet, "Print no table and no progress (only write the files)");
   cmd->callback([args] { run_sweep(*args); });

@@ -1,7 +1,7 @@
 #include "isomesh/io/input_source.h"
 
 #include "isomesh/core/error.h"
-#include "isomesh/io/nrrd.h"
+#include "isomesh/io/volume_reader.h"
 
 #include <algorithm>
 #include <chrono>
@@ -11,18 +11,12 @@ namespace isomesh {
 namespace fs = std::filesystem;
 namespace {
 
-std::string lower_extension(const fs::path& p) {
-  std::string ext = p.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return ext;
-}
-
-bool is_volume_extension(const std::string& ext) { return ext == ".nrrd" || ext == ".nhdr"; }
-
 std::string known_inputs() {
   std::string names;
   for (const std::string& n : builtin_scene_names()) names += (names.empty() ? "" : ", ") + n;
-  return "a scene file (.json), a volume file (.nrrd, .nhdr) or a built-in scene (" + names + ")";
+  std::string extensions;
+  for (const std::string& e : volume_file_extensions()) extensions += (extensions.empty() ? "" : ", ") + e;
+  return "a scene file (.json), a volume file (" + extensions + ", or a DICOM folder) or a built-in scene (" + names + ")";
 }
 
 }  // namespace
@@ -36,18 +30,22 @@ std::string to_string(InputKind kind) {
   return "input";
 }
 
-InputKind classify_input(const std::string& input) {
+InputKind classify_input(const std::string& input, const ReadOptions& read) {
   if (input.empty()) throw InputError("no input given: expected " + known_inputs());
   const fs::path path(input);
-  const std::string ext = lower_extension(path);
+  const std::string ext = volume_file_extension(path);
   std::error_code ec;
   const bool exists = fs::exists(path, ec);
+  if (read.raw) {
+    if (!exists) throw InputError(input + ": no such file");
+    return InputKind::volume_file;
+  }
   if (!exists && is_builtin_scene(input)) return InputKind::builtin_scene;
   if (ext == ".json") {
     if (!exists) throw InputError(input + ": no such file");
     return InputKind::scene_file;
   }
-  if (is_volume_extension(ext)) {
+  if (is_volume_path(path)) {
     if (!exists) throw InputError(input + ": no such file");
     return InputKind::volume_file;
   }
@@ -56,14 +54,19 @@ InputKind classify_input(const std::string& input) {
   throw InputError(input + ": no such file");
 }
 
-LoadedInput load_input(const std::string& input, const VoxelizeOptions& voxelize_options) {
+LoadedInput load_input(const std::string& input, const VoxelizeOptions& voxelize_options, const ReadOptions& read) {
   LoadedInput out;
   out.input = input;
-  out.kind = classify_input(input);
+  out.kind = classify_input(input, read);
+  if (!read.grid_name.empty() && (out.kind != InputKind::volume_file || read.raw || volume_file_extension(input) != ".vdb")) {
+    throw InputError("--grid " + read.grid_name + ": " + input + " is not an OpenVDB file (.vdb): only those have named grids");
+  }
   const auto start = std::chrono::steady_clock::now();
   if (out.kind == InputKind::volume_file) {
-    out.volume = read_nrrd(fs::path(input));
-    out.description = "NRRD volume";
+    VolumeInfo info;
+    out.volume = read_volume(fs::path(input), read, &info);
+    out.description = info.format + " volume" + (info.sample_type.empty() ? "" : ", " + info.sample_type);
+    out.volume_info = std::move(info);
   } else {
     Scene scene = out.kind == InputKind::builtin_scene ? builtin_scene(input) : load_scene_file(fs::path(input));
     out.description = scene.description;

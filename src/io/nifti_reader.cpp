@@ -111,13 +111,15 @@ DenseVolume read_nifti(const fs::path& path, VolumeInfo& info) {
 
   // The header.
   std::string bytes;
+  bool cut = false;
   if (gzip) {
-    (void)inflate_count(path, 0, std::numeric_limits<std::uint64_t>::max(), kHeaderBytes, path, "", &bytes, kHeaderBytes);
+    cut = !inflate_count(path, 0, std::numeric_limits<std::uint64_t>::max(), kHeaderBytes, path, "", &bytes, kHeaderBytes).complete;
   } else {
     bytes = read_file_bytes(path, 0, std::size_t(std::min<std::uint64_t>(file_size, kHeaderBytes)), path);
   }
   if (bytes.size() < kHeaderBytes) {
-    fail(path, "truncated header: " + std::to_string(bytes.size()) + " bytes, a NIfTI-1 header has 348");
+    fail(path, "truncated header: " + std::to_string(bytes.size()) + " bytes" + (cut ? " (the gzip data is cut short)" : "") +
+                   ", a NIfTI-1 header has 348");
   }
   std::uint32_t sizeof_hdr = 0;
   std::memcpy(&sizeof_hdr, bytes.data(), 4);

@@ -1,8 +1,9 @@
 #pragma once
 // Turns the INPUT argument of a command into a volume: a built-in scene name,
-// a scene file (.json) or a volume file (.nrrd, .nhdr). Procedural inputs are
-// voxelized; files are read.
+// a scene file (.json) or a volume file (every format read_volume takes; with
+// a raw layout, any file). Procedural inputs are voxelized; files are read.
 #include "isomesh/field/scene.h"
+#include "isomesh/io/volume_reader.h"
 #include "isomesh/volume/dense_volume.h"
 #include "isomesh/volume/voxelizer.h"
 
@@ -20,14 +21,18 @@ struct LoadedInput {
   std::string description;   // one line
   std::optional<Scene> scene;          // procedural inputs only
   std::optional<double> default_iso;   // the scene's threshold, if it has one
+  std::optional<VolumeInfo> volume_info;  // volume files only
   DenseVolume volume;
   double seconds = 0.0;      // voxelizing or reading
 };
 
 // Which kind of input `input` names; throws InputError naming the problem
-// (no such file, unknown scene, unknown file type).
-InputKind classify_input(const std::string& input);
+// (no such file, unknown scene, unknown file type). With read.raw set, any
+// existing file is a volume file.
+InputKind classify_input(const std::string& input, const ReadOptions& read = {});
 
-LoadedInput load_input(const std::string& input, const VoxelizeOptions& voxelize);
+// Throws InputError if `read` asks for what the input cannot give (a grid
+// name for anything but an OpenVDB file).
+LoadedInput load_input(const std::string& input, const VoxelizeOptions& voxelize, const ReadOptions& read = {});
 
 }  // namespace isomesh

@@ -1,0 +1,123 @@
+#include "volume_options.h"
+
+#include <charconv>
+#include <cmath>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+namespace isomesh::cli {
+namespace {
+
+std::vector<std::string_view> split_commas(std::string_view s) {
+  std::vector<std::string_view> parts;
+  for (;;) {
+    const std::size_t comma = s.find(',');
+    parts.push_back(s.substr(0, comma));
+    if (comma == std::string_view::npos) return parts;
+    s.remove_prefix(comma + 1);
+  }
+}
+
+std::optional<Index3> parse_dims(std::string_view s) {
+  const auto parts = split_commas(s);
+  if (parts.size() != 3) return std::nullopt;
+  Index3 dims{};
+  for (std::size_t a = 0; a < 3; ++a) {
+    const std::string_view p = parts[a];
+    const auto [end, ec] = std::from_chars(p.data(), p.data() + p.size(), dims[a]);
+    if (ec != std::errc() || end != p.data() + p.size() || p.empty() || dims[a] < 1) return std::nullopt;
+  }
+  return dims;
+}
+
+std::optional<Vec3> parse_spacing(std::string_view s) {
+  const auto parts = split_commas(s);
+  if (parts.size() != 3) return std::nullopt;
+  Vec3 v(0.0);
+  for (std::size_t a = 0; a < 3; ++a) {
+    const std::string_view p = parts[a];
+    double x = 0.0;
+    const auto [end, ec] = std::from_chars(p.data(), p.data() + p.size(), x);
+    if (ec != std::errc() || end != p.data() + p.size() || p.empty() || !(x > 0.0) || !std::isfinite(x)) return std::nullopt;
+    v[int(a)] = x;
+  }
+  return v;
+}
+
+std::string shown(const std::string& s) { return "'" + (s.size() > 40 ? s.substr(0, 40) + "..." : s) + "'"; }
+
+}  // namespace
+
+const char* const volume_help =
+    "Volume files: NRRD (.nrrd, .nhdr), MetaImage (.mha, .mhd), VTK image data (.vti, and\n"
+    "legacy .vtk STRUCTURED_POINTS), NIfTI-1 (.nii, .nii.gz), raw (.raw, .bin). Spacing,\n"
+    "origin and orientation carry through: mesh coordinates are the file's world coordinates\n"
+    "(millimetres for scans). A raw file needs --raw-dims X,Y,Z and --raw-type T (uint8 int8\n"
+    "uint16 int16 uint32 int32 float32 float64); --raw-endian little|big (default little),\n"
+    "--spacing X,Y,Z (default 1,1,1), --raw-header BYTES to skip; the file must hold exactly\n"
+    "the header and the samples. Given --raw-dims, INPUT is read as raw whatever its name.\n";
+
+ReadOptions VolumeArgs::read_options() const {
+  ReadOptions o;
+  o.grid_name = grid;
+  if (raw_dims.empty()) return o;
+  RawLayout l;
+  l.dims = *parse_dims(raw_dims);  // checked by the option's validator
+  l.type = *raw_sample_type_from_name(raw_type);
+  l.byte_order = raw_endian == "big" ? ByteOrder::big : ByteOrder::little;
+  if (!spacing.empty()) l.spacing = *parse_spacing(spacing);
+  l.header_bytes = raw_header;
+  o.raw = l;
+  return o;
+}
+
+void add_volume_options(CLI::App& cmd, VolumeArgs& args) {
+  const CLI::Validator dims_check(
+      [](std::string& s) -> std::string {
+        return parse_dims(s) ? std::string() : "expected three sizes of at least 1, X,Y,Z, got " + shown(s);
+      },
+      "X,Y,Z");
+  const CLI::Validator spacing_check(
+      [](std::string& s) -> std::string {
+        return parse_spacing(s) ? std::string() : "expected three positive numbers, X,Y,Z, got " + shown(s);
+      },
+      "X,Y,Z");
+  const CLI::Validator type_check(
+      [](std::string& s) -> std::string {
+        return raw_sample_type_from_name(s) ? std::string()
+                                            : "unknown sample type " + shown(s) +
+                                                  " (uint8 int8 uint16 int16 uint32 int32 float32 float64)";
+      },
+      "TYPE");
+  const CLI::Validator endian_check(
+      [](std::string& s) -> std::string {
+        return s == "little" || s == "big" ? std::string() : "expected little or big, got " + shown(s);
+      },
+      "little|big");
+  const CLI::Validator bytes_check(
+      [](std::string& s) -> std::string {
+        std::uint64_t v = 0;
+        const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+        return ec == std::errc() && end == s.data() + s.size() && !s.empty()
+                   ? std::string()
+                   : "expected a byte count (a whole number, 0 or more), got " + shown(s);
+      },
+      "BYTES");
+  auto* dims = cmd.add_option("--raw-dims", args.raw_dims, "Read INPUT as raw samples: sizes X,Y,Z (x fastest)")
+                   ->check(dims_check);
+  auto* type = cmd.add_option("--raw-type", args.raw_type, "Raw sample type: uint8 int8 uint16 int16 uint32 int32 float32 float64")
+                   ->check(type_check);
+  auto* endian = cmd.add_option("--raw-endian", args.raw_endian, "Raw byte order: little or big")->check(endian_check)->capture_default_str();
+  auto* spacing = cmd.add_option("--spacing", args.spacing, "Raw sample spacing X,Y,Z (default 1,1,1)")->check(spacing_check);
+  auto* header = cmd.add_option("--raw-header", args.raw_header, "Raw: bytes to skip at the start of the file")
+                     ->check(bytes_check);
+  dims->needs(type);
+  type->needs(dims);
+  endian->needs(dims);
+  spacing->needs(dims);
+  header->needs(dims);
+  cmd.add_option("--grid", args.grid, "OpenVDB input (.vdb): the grid to read (default: the first float grid)");
+}
+
+}  // namespace isomesh::cli

@@ -1,0 +1,32 @@
+#pragma once
+// How to read a volume file, shared by the commands that take one as INPUT:
+// the layout of a headerless raw file (--raw-dims, --raw-type, --raw-endian,
+// --spacing, --raw-header; given --raw-dims, INPUT is read as raw whatever
+// its extension) and the grid of an OpenVDB file (--grid). Bad values are
+// option errors (exit code 2, one line).
+#include "isomesh/io/volume_reader.h"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdint>
+#include <string>
+
+namespace isomesh::cli {
+
+struct VolumeArgs {
+  std::string raw_dims;      // "X,Y,Z", empty: not raw
+  std::string raw_type;      // uint8 ... float64
+  std::string raw_endian = "little";
+  std::string spacing;       // "X,Y,Z", empty: 1,1,1
+  std::uint64_t raw_header = 0;
+  std::string grid;
+
+  ReadOptions read_options() const;
+};
+
+void add_volume_options(CLI::App& cmd, VolumeArgs& args);
+
+// Help text for the command's footer: the input formats and the raw options.
+extern const char* const volume_help;
+
+}  // namespace isomesh::cli
