@@ -321,6 +321,9 @@ DenseVolume read_metaimage(const fs::path& path, VolumeInfo& info) {
     data_offset = 0;
     info.files.push_back(data_path);
   }
+  if (header_size != 0 && lower(data_name) == "local") {
+    fail(path, "HeaderSize with LOCAL data is not supported (it skips bytes of a detached data file)");
+  }
   if (header_size == -1) {
     if (compressed) fail(path, "HeaderSize -1 needs uncompressed data");
     if (available < data_bytes) {
@@ -345,6 +348,10 @@ DenseVolume read_metaimage(const fs::path& path, VolumeInfo& info) {
     }
     if (available > data_bytes) info.notes.push_back(std::to_string(available - data_bytes) + " bytes after the data ignored");
   } else {
+    if (!compressed_size && lower(data_name) == "local") {
+      // MetaIO then takes the rest of the file for the stream and fails to inflate it.
+      fail(path, "compressed LOCAL data without CompressedDataSize is not supported (VTK's reader cannot find its end)");
+    }
     if (compressed_size && *compressed_size > available) {
       fail(path, what + "CompressedDataSize " + std::to_string(*compressed_size) + " is more than the " +
                      std::to_string(available) + " bytes there");

@@ -271,7 +271,9 @@ DenseVolume read_nifti(const fs::path& path, VolumeInfo& info) {
   guard.watch(reader);
   reader->SetFileName(path.c_str());
   reader->Update();
-  guard.throw_if_failed("vtkNIFTIImageReader");
+  // VTK warns when the sform and the qform differ in handedness: this reader
+  // takes the sform, in file order, whatever VTK does with its matrices.
+  guard.throw_if_failed("vtkNIFTIImageReader", {"SFormMatrix is flipped"});
   vtkImageData* image = reader->GetOutput();
   vtkDataArray* scalars = image ? image->GetPointData()->GetScalars() : nullptr;
   int vtk_dims[3] = {0, 0, 0};

@@ -23,8 +23,10 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace isomesh::detail {
 namespace fs = std::filesystem;
@@ -70,6 +72,13 @@ std::size_t find_tag(std::string_view xml, std::string_view name, std::size_t fr
     }
   }
   return std::string_view::npos;
+}
+
+std::vector<std::string> words_of(const std::string& s) {
+  std::vector<std::string> out;
+  std::istringstream in(s);
+  for (std::string w; in >> w;) out.push_back(w);
+  return out;
 }
 
 std::size_t value_bytes(const std::string& type) {
@@ -156,6 +165,17 @@ Declared scan_header(const fs::path& path, std::uint64_t file_size) {
       d.dims[std::size_t(n)] = std::uint64_t(e[2 * n + 1] - e[2 * n] + 1);
     }
     d.samples = checked_sample_count(d.dims, path, "WholeExtent");
+  }
+  // One piece covering the whole extent: VTK leaves what pieces do not cover
+  // unset, without a word.
+  const std::string whole = a["WholeExtent"];
+  const std::size_t piece_tag = find_tag(xml, "Piece", at);
+  if (piece_tag == std::string_view::npos) fail(path, "no <Piece> element");
+  if (find_tag(xml, "Piece", piece_tag + 2) != std::string_view::npos) fail(path, "several pieces: only single-piece files are read");
+  at = parse_tag(xml, piece_tag, a);
+  if (at == std::string_view::npos) fail(path, "the <Piece> element is cut short");
+  if (words_of(a["Extent"]) != words_of(whole)) {
+    fail(path, "the piece's Extent " + shown(a["Extent"]) + " is not the WholeExtent " + shown(whole));
   }
 
   const std::size_t point_tag = find_tag(xml, "PointData", at);

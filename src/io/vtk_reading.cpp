@@ -54,17 +54,26 @@ std::string one_line(const std::string& text) {
   return out;
 }
 
-// Collects what reaches the output window while a guard lives.
+struct Messages {
+  std::vector<std::string> errors, warnings;  // in the order VTK gave them
+};
+
+// Collects what reaches the output window while a guard lives (errors of
+// objects nobody observes: parsers, compressors, executives).
 class CaptureWindow : public vtkOutputWindow {
  public:
   static CaptureWindow* New();
   vtkTypeMacro(CaptureWindow, vtkOutputWindow)
-  void DisplayText(const char* text) override { other.push_back(one_line(text ? text : "")); }
-  void DisplayErrorText(const char* text) override { errors.push_back(one_line(text ? text : "")); }
-  void DisplayWarningText(const char* text) override { warnings.push_back(one_line(text ? text : "")); }
-  void DisplayGenericWarningText(const char* text) override { warnings.push_back(one_line(text ? text : "")); }
+  void DisplayText(const char* text) override {
+    if (messages) messages->warnings.push_back(one_line(text ? text : ""));
+  }
+  void DisplayErrorText(const char* text) override {
+    if (messages) messages->errors.push_back(one_line(text ? text : ""));
+  }
+  void DisplayWarningText(const char* text) override { DisplayText(text); }
+  void DisplayGenericWarningText(const char* text) override { DisplayText(text); }
   void DisplayDebugText(const char*) override {}
-  std::vector<std::string> errors, warnings, other;
+  Messages* messages = nullptr;
 };
 vtkStandardNewMacro(CaptureWindow);
 
@@ -77,7 +86,7 @@ struct VtkReadGuard::State {
   vtkLogger::Verbosity previous_verbosity = vtkLogger::VERBOSITY_INFO;
   std::ostringstream cerr_text;
   std::streambuf* previous_cerr = nullptr;
-  std::vector<std::string> errors, warnings;  // from observers
+  Messages messages;  // from observers and the output window
   std::vector<vtkSmartPointer<vtkCallbackCommand>> commands;
 };
 
@@ -87,9 +96,9 @@ void on_event(vtkObject*, unsigned long event, void* client, void* call) {
   auto* state = static_cast<VtkReadGuard::State*>(client);
   const std::string text = one_line(call ? static_cast<const char*>(call) : "");
   if (event == vtkCommand::ErrorEvent) {
-    state->errors.push_back(text);
+    state->messages.errors.push_back(text);
   } else {
-    state->warnings.push_back(text);
+    state->messages.warnings.push_back(text);
   }
 }
 
@@ -97,6 +106,7 @@ void on_event(vtkObject*, unsigned long event, void* client, void* call) {
 
 VtkReadGuard::VtkReadGuard(std::filesystem::path source) : source_(std::move(source)), state_(std::make_unique<State>()) {
   state_->previous_window = vtkOutputWindow::GetInstance();
+  state_->window->messages = &state_->messages;
   vtkOutputWindow::SetInstance(state_->window);
   state_->previous_verbosity = vtkLogger::GetCurrentVerbosityCutoff();
   vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
@@ -118,24 +128,36 @@ void VtkReadGuard::watch(vtkObject* object) {
   state_->commands.push_back(command);
 }
 
-void VtkReadGuard::throw_if_failed(const std::string& reader) const {
+void VtkReadGuard::throw_if_failed(const std::string& reader, const std::vector<std::string>& harmless) const {
+  // The first error is the cause (a compressor's, a parser's); the reader's
+  // own follow it.
   std::string first;
-  if (!state_->errors.empty()) {
-    first = state_->errors.front();
-  } else if (!state_->window->errors.empty()) {
-    first = state_->window->errors.front();
-  } else if (!state_->cerr_text.str().empty()) {
+  bool failed = !state_->messages.errors.empty();
+  for (const std::string& e : state_->messages.errors) {
+    if (!e.empty()) {
+      first = e;
+      break;
+    }
+  }
+  if (!failed) {
+    for (const std::string& w : state_->messages.warnings) {
+      bool known = false;
+      for (const std::string& h : harmless) known |= w.rfind(h, 0) == 0;
+      if (!known) {
+        failed = true;
+        first = w;
+        break;
+      }
+    }
+  }
+  if (!failed && !state_->cerr_text.str().empty()) {
+    failed = true;
     first = one_line(state_->cerr_text.str());
   }
-  if (first.empty() && (!state_->errors.empty() || !state_->window->errors.empty())) first = "unknown error";
-  if (!first.empty()) fail(source_, first + " (VTK's " + reader + ")");
+  if (failed) fail(source_, (first.empty() ? std::string("unknown error") : first) + " (VTK's " + reader + ")");
 }
 
-std::vector<std::string> VtkReadGuard::warnings() const {
-  std::vector<std::string> all = state_->warnings;
-  all.insert(all.end(), state_->window->warnings.begin(), state_->window->warnings.end());
-  return all;
-}
+std::vector<std::string> VtkReadGuard::warnings() const { return state_->messages.warnings; }
 
 std::string vtk_sample_type_name(int type) {
   switch (type) {

@@ -27,8 +27,10 @@ class VtkReadGuard {
   void watch(vtkObject* object);
 
   // Throws InputError "<source>: <VTK's first error> (VTK's <reader>)" if
-  // anything reported an error or MetaIO printed a complaint.
-  void throw_if_failed(const std::string& reader) const;
+  // anything reported an error, MetaIO printed a complaint, or VTK warned
+  // (its readers warn of short data and carry on with zeros) other than a
+  // warning starting with one of `harmless`.
+  void throw_if_failed(const std::string& reader, const std::vector<std::string>& harmless = {}) const;
 
   // Warnings VTK gave, one line each.
   std::vector<std::string> warnings() const;

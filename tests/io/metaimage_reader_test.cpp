@@ -155,6 +155,9 @@ TEST_F(MetaImage, DetachedDataWithHeaderSizeCompressedLocalAndScaling) {
   EXPECT_EQ(b.data()[0], float(twelve()[0]));
 
   const Bytes packed = zlib(bytes_of(twelve()));
+  file("nosize.zraw", packed);  // detached: CompressedDataSize may be left out
+  const DenseVolume d = read_volume(file("nosize.mhd", header("CompressedData = True\n", "MET_SHORT", "nosize.zraw")));
+  EXPECT_EQ(d.data()[7], float(twelve()[7]));
   const fs::path c = file("z.mha", header("CompressedData = True\nCompressedDataSize = " + std::to_string(packed.size()) + "\n") + packed);
   const DenseVolume z = read_volume(c);
   for (std::size_t n = 0; n < 12; ++n) EXPECT_EQ(z.data()[n], float(twelve()[n]));
@@ -183,6 +186,7 @@ TEST_F(MetaImage, BadFiles) {
   expect_error(file("small.mhd", header("", "MET_SHORT", "small.raw")),
                "data file " + path("small.raw").string() + ": expected 24 bytes of data");
   expect_error(file("skip.mhd", header("HeaderSize = 100\n", "MET_SHORT", "small.raw")), "HeaderSize 100 runs past the end");
+  expect_error(file("localskip.mha", header("HeaderSize = 4\n") + data), "HeaderSize with LOCAL data is not supported");
   expect_error(file("type.mha", header("", "MET_QUATERNION") + data), "unknown element type 'MET_QUATERNION'");
   expect_error(file("long.mha", header("", "MET_LONG") + data), "MET_LONG is not supported");
   expect_error(file("vec.mha", header("", "MET_FLOAT_ARRAY") + data), "MET_FLOAT_ARRAY is not supported");
@@ -223,6 +227,7 @@ TEST_F(MetaImage, BadFiles) {
                "compressed data holds 20 bytes, expected 24");
   expect_error(compressed("claim.mha", packed, packed.size() + 100), "CompressedDataSize " + std::to_string(packed.size() + 100));
   expect_error(compressed("notz.mha", Bytes(40, 'x'), 40), "corrupt zlib data");
+  expect_error(file("nosize.mha", header("CompressedData = True\n") + packed), "compressed LOCAL data without CompressedDataSize");
   file("bad.zraw", corrupt);
   expect_error(file("bad.mhd", header("CompressedData = True\n", "MET_SHORT", "bad.zraw")), "corrupt zlib data");
 }

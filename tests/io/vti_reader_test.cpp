@@ -154,15 +154,22 @@ TEST_F(Vti, BadFiles) {
     if (at != Bytes::npos) b.replace(at, from.size(), to);
     return b;
   };
+  // Both the WholeExtent and the piece's Extent.
+  auto with_extent = [](Bytes b, const std::string& to) {
+    for (std::size_t at = b.find("\"0 4 0 3 0 2\""); at != Bytes::npos; at = b.find("\"0 4 0 3 0 2\"", at + 1)) {
+      b.replace(at, 13, "\"" + to + "\"");
+    }
+    return b;
+  };
   expect_error(path("missing.vti"), "no such file");
   expect_error(file("empty.vti", ""), "empty file");
   expect_error(file("text.vti", "hello\n"), "not a VTK XML file");
   expect_error(file("poly.vti", replaced(raw, "type=\"ImageData\"", "type=\"PolyData\"")), "a VTK XML file of type 'PolyData', not ImageData");
   expect_error(file("huge.vti", replaced(raw, "WholeExtent=\"0 4 0 3 0 2\"", "WholeExtent=\"0 99999 0 99999 0 99999\"")),
                "is more than 2^36 samples");
-  expect_error(file("big.vti", replaced(raw, "WholeExtent=\"0 4 0 3 0 2\"", "WholeExtent=\"0 4000 0 3000 0 200\"")),
+  expect_error(file("big.vti", with_extent(raw, "0 4000 0 3000 0 200")),
                "more than the");
-  expect_error(file("bigz.vti", replaced(packed, "WholeExtent=\"0 4 0 3 0 2\"", "WholeExtent=\"0 4000 0 3000 0 200\"")),
+  expect_error(file("bigz.vti", with_extent(packed, "0 4000 0 3000 0 200")),
                "more than the");
   expect_error(file("int.vti", replaced(raw, "WholeExtent=\"0 4 0 3 0 2\"", "WholeExtent=\"0 4 0 3 0 99999999999\"")),
                "expected 6 integers");
@@ -172,17 +179,23 @@ TEST_F(Vti, BadFiles) {
   expect_error(file("head.vti", raw.substr(0, 200)), "");
   expect_error(file("type.vti", replaced(raw, "type=\"Float32\"", "type=\"String\"")), "type 'String' is not supported");
   expect_error(file("comp.vti", replaced(packed, "vtkZLibDataCompressor", "vtkBogusCompressor")), "unknown compressor");
-  expect_error(file("count.vti", replaced(raw, "WholeExtent=\"0 4 0 3 0 2\"", "WholeExtent=\"0 4 0 3 0 1\"")),
+  expect_error(file("count.vti", with_extent(raw, "0 4 0 3 0 1")),
                "its data header says 240 bytes, the extent and type 160");
-  expect_error(file("countz.vti", replaced(packed, "WholeExtent=\"0 4 0 3 0 2\"", "WholeExtent=\"0 4 0 3 0 1\"")),
+  expect_error(file("countz.vti", with_extent(packed, "0 4 0 3 0 1")),
                "its compressed blocks hold 240 bytes, the extent and type 160");
   expect_error(file("offset.vti", replaced(raw, "offset=\"0\"", "offset=\"100000\"")), "is past the end of the file");
   expect_error(file("nodata.vti", replaced(raw, "<DataArray", "<NotAnArray")), "no point data array");
+  expect_error(file("piece.vti", replaced(raw, "<Piece Extent=\"0 4 0 3 0 2\"", "<Piece Extent=\"0 4 0 3 0 1\"")),
+               "the piece's Extent '0 4 0 3 0 1' is not the WholeExtent '0 4 0 3 0 2'");
+  expect_error(file("pieces.vti", replaced(raw, "</Piece>", "</Piece><Piece Extent=\"0 4 0 3 0 2\"></Piece>")),
+               "several pieces");
+  expect_error(file("endian.vti", replaced(raw, "LittleEndian", "MiddleEndian")), "unknown byte_order 'MiddleEndian'");
+  expect_error(file("header.vti", replaced(raw, "UInt32", "UInt16")), "unknown header_type 'UInt16'");
   // Compressed data whose blocks are damaged: zlib fails inside VTK.
   Bytes damaged = packed;
-  const std::size_t start = damaged.find("_") + 40;
+  const std::size_t start = damaged.find("_", damaged.find("<AppendedData")) + 40;
   for (std::size_t n = start; n < start + 40 && n < damaged.size() - 20; ++n) damaged[n] = 'A';
-  expect_error(file("damaged.vti", damaged), "");
+  expect_error(file("damaged.vti", damaged), "Zlib error while uncompressing data. (VTK's vtkXMLImageDataReader)");
 }
 
 TEST_F(Vti, DamagedFilesOnlyEverThrowInputError) {
@@ -212,7 +225,7 @@ TEST_F(Vti, InlineDataThatDisagreesWithTheExtent) {
   const std::size_t last = ascii.rfind("127");
   ASSERT_NE(last, Bytes::npos);
   ascii.erase(last, 3);
-  expect_error(file("ascii-short.vti", ascii), "");
+  expect_error(file("ascii-short.vti", ascii), "Error reading extent 0 4 0 3 0 2 from piece 0 (VTK's vtkXMLImageDataReader)");
   Bytes binary = slurp(path("binary.vti"));
   const std::size_t end = binary.find("</DataArray>");
   ASSERT_NE(end, Bytes::npos);
