@@ -23,7 +23,7 @@ endif()
 set(ISOMESH_DATA_DIR "${_isomesh_default_data_dir}" CACHE PATH "Folder of the fetched test data (scripts/fetch_data.sh)")
 
 # Order matters: VTK before OpenVDB, or the TBB targets clash at configure time.
-find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel FiltersCore IOImage)
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel FiltersCore IOImage IOXML IOLegacy)
 list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
 find_package(OpenVDB REQUIRED)
 find_package(TBB REQUIRED)

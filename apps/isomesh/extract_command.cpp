@@ -5,6 +5,7 @@
 
 #include "non_finite_options.h"
 #include "grid_options.h"
+#include "volume_options.h"
 #include "report.h"
 
 #include "isomesh/core/error.h"
@@ -30,6 +31,7 @@ struct ExtractArgs {
   std::optional<double> iso;
   std::string method = "mc";
   GridArgs grid;
+  VolumeArgs volume;
   std::string output;
   std::string stats;
   bool ascii = false;
@@ -54,7 +56,7 @@ void run_extract(const ExtractArgs& args) {
   const MeshMethod method = mesh_method_from_name(args.method);
   ThreadLimit limit(args.grid.threads);
 
-  LoadedInput in = load_input(args.input, args.grid.voxelize());
+  LoadedInput in = load_input(args.input, args.grid.voxelize(), args.volume.read_options());
   const GridGeometry& g = in.volume.geometry();
   const ValueRange range = in.volume.range();
   const NonFinitePlan non_finite = plan_non_finite(args.input, in.volume, args.non_finite);
@@ -100,6 +102,7 @@ void run_extract(const ExtractArgs& args) {
   Report r;
   r.add("input", args.input, args.input + " (" + to_string(in.kind) + (in.description.empty() ? "" : ": " + in.description) + ")");
   add_grid(r, g);
+  if (in.volume_info) add_volume_file(r, *in.volume_info);
   r.add("value_range", {range.min, range.max}, "[" + format_number(range.min) + ", " + format_number(range.max) + "]");
   non_finite.report(r);
   r.add("method", args.method);
@@ -147,7 +150,7 @@ void add_extract_command(CLI::App& app) {
   auto args = std::make_shared<ExtractArgs>();
   CLI::App* cmd = app.add_subcommand("extract", "Extract an isosurface mesh from a scene or a volume");
   cmd->footer(std::string(
-      "INPUT is a built-in scene name, a scene file (.json) or an NRRD volume (.nrrd, .nhdr).\n"
+      "INPUT is a built-in scene name, a scene file (.json) or a volume file.\n") + volume_help + std::string(
       "Inside is where the value is at or above the threshold; distance fields are stored\n"
       "negated, so --iso 0 is their surface. A threshold outside the value range gives an\n"
       "empty mesh and a warning; so does a constant volume (all inside or all outside).\n"
@@ -158,12 +161,13 @@ void add_extract_command(CLI::App& app) {
       non_finite_help +
       "\nOutput formats by extension: .ply and .stl binary (text with --ascii), .obj and .off\n"
       "text. Exit codes: 0 ok, 2 bad input or option or unwritable output, 1 internal failure.");
-  cmd->add_option("input", args->input, "Scene name, scene file or volume file")->required();
+  cmd->add_option("input", args->input, "Scene name, scene file (.json) or volume file")->required();
   cmd->add_option("--iso", args->iso, "Threshold (default: the scene's, or the middle of a volume's value range)");
   cmd->add_option("--method", args->method, "Meshing method: " + join_names(mesh_method_names()))
       ->check(CLI::IsMember(mesh_method_names()))
       ->capture_default_str();
   add_grid_options(*cmd, args->grid);
+  add_volume_options(*cmd, args->volume);
   cmd->add_option("-o,--output", args->output, "Output mesh file (.ply, .obj, .stl, .off)")->required();
   cmd->add_option("--stats", args->stats, "Also write the printed figures as JSON to this file");
   add_non_finite_options(*cmd, args->non_finite);

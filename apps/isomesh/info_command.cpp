@@ -3,6 +3,7 @@
 #include "info_command.h"
 
 #include "grid_options.h"
+#include "volume_options.h"
 #include "report.h"
 
 #include "isomesh/core/error.h"
@@ -22,6 +23,7 @@ namespace {
 struct InfoArgs {
   std::string input;
   GridArgs grid;
+  VolumeArgs volume;
   int bins = 16;
   std::string stats;
 };
@@ -46,13 +48,14 @@ void run_info(const InfoArgs& args) {
   if (args.bins < 1 || args.bins > 4096) throw InputError("--bins: " + std::to_string(args.bins) + " is not in 1..4096");
   if (!args.stats.empty()) check_writable(args.stats);
   ThreadLimit limit(args.grid.threads);
-  const LoadedInput in = load_input(args.input, args.grid.voxelize());
+  const LoadedInput in = load_input(args.input, args.grid.voxelize(), args.volume.read_options());
   const GridGeometry& g = in.volume.geometry();
   const ValueRange range = in.volume.range();
 
   Report r;
   r.add("input", args.input, args.input + " (" + to_string(in.kind) + (in.description.empty() ? "" : ": " + in.description) + ")");
   add_grid(r, g);
+  if (in.volume_info) add_volume_file(r, *in.volume_info);
   r.add("samples", g.sample_count());
   r.add("value_range", {range.min, range.max}, range.has_finite ? "[" + format_number(range.min) + ", " + format_number(range.max) + "]" : "no finite sample");
   r.add("nan_samples", range.nan_count);
@@ -72,14 +75,15 @@ void run_info(const InfoArgs& args) {
   r.add("histogram", {{"min", coarse.min}, {"max", coarse.max}, {"counts", coarse.counts}},
         std::to_string(coarse.counts.size()) + " bins" + (coarse.total ? histogram_lines(coarse) : std::string(" (no finite sample)")));
 
-  const bool hu = looks_like_hounsfield(fine, false);
+  const bool said_hu = in.volume_info && in.volume_info->hounsfield;
+  const bool hu = looks_like_hounsfield(fine, said_hu);
   nlohmann::json sj = nlohmann::json::array();
   std::string s_line;
-  for (const ThresholdSuggestion& s : suggest_thresholds(fine, false)) {
+  for (const ThresholdSuggestion& s : suggest_thresholds(fine, said_hu)) {
     sj.push_back({{"name", s.name}, {"value", s.value}, {"reason", s.reason}});
     s_line += "\n  --iso " + format_number(s.value, 6) + "   " + s.name + ": " + s.reason;
   }
-  r.add("values_look_like_hounsfield", hu, hu ? "yes (they reach air and bone)" : "no");
+  r.add("values_look_like_hounsfield", hu, said_hu ? "yes (the scanner says so)" : hu ? "yes (a guess: they reach air and bone)" : "no");
   r.add("suggested_thresholds", sj, sj.empty() ? "none (constant or empty volume)" : std::to_string(sj.size()) + s_line);
   r.print(std::cout);
   if (!args.stats.empty()) r.save(args.stats);
@@ -90,12 +94,13 @@ void run_info(const InfoArgs& args) {
 void add_info_command(CLI::App& app) {
   auto args = std::make_shared<InfoArgs>();
   CLI::App* cmd = app.add_subcommand("info", "Describe a volume: grid, orientation, values, histogram, thresholds to try");
-  cmd->footer(
+  cmd->footer(std::string(
       "INPUT is anything extract takes; scenes are voxelized first (--resolution).\n"
       "Suggested thresholds: Otsu's two-class threshold; for CT numbers in Hounsfield\n"
-      "units also skin (-500) and bone (300). Percentiles and Otsu use 1024 bins.");
+      "units also skin (-500) and bone (300). Percentiles and Otsu use 1024 bins.\n") + volume_help);
   cmd->add_option("input", args->input, "Scene name, scene file or volume file")->required();
   add_grid_options(*cmd, args->grid);
+  add_volume_options(*cmd, args->volume);
   cmd->add_option("--bins", args->bins, "Bins of the printed histogram")->capture_default_str();
   cmd->add_option("--stats", args->stats, "Also write the printed figures as JSON to this file");
   cmd->callback([args] { run_info(*args); });

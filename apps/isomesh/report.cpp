@@ -55,19 +55,37 @@ std::string join_names(const std::vector<std::string>& names, const std::string&
 }
 
 void add_grid(Report& r, const GridGeometry& g) {
-  r.add("grid", {{"dims", {g.nx(), g.ny(), g.nz()}}, {"spacing", {g.spacing.x, g.spacing.y, g.spacing.z}}, {"origin", {g.origin.x, g.origin.y, g.origin.z}}},
-        std::to_string(g.nx()) + " x " + std::to_string(g.ny()) + " x " + std::to_string(g.nz()) + ", spacing " + format_number(g.spacing.x) + " " +
-            format_number(g.spacing.y) + " " + format_number(g.spacing.z) + ", origin " + format_number(g.origin.x) + " " +
-            format_number(g.origin.y) + " " + format_number(g.origin.z));
-  if (g.axis_aligned()) return;
-  nlohmann::json axes = nlohmann::json::array();
-  std::string line;
-  for (int c = 0; c < 3; ++c) {
-    axes.push_back({g.axes[c].x, g.axes[c].y, g.axes[c].z});
-    line += std::string(c ? "; " : "") + "ijk"[c] + " -> (" + format_number(g.axes[c].x, 4) + " " + format_number(g.axes[c].y, 4) + " " +
-            format_number(g.axes[c].z, 4) + ")";
+  nlohmann::json grid = {{"dims", {g.nx(), g.ny(), g.nz()}}, {"spacing", {g.spacing.x, g.spacing.y, g.spacing.z}},
+                         {"origin", {g.origin.x, g.origin.y, g.origin.z}}};
+  std::string line = std::to_string(g.nx()) + " x " + std::to_string(g.ny()) + " x " + std::to_string(g.nz()) + ", spacing " +
+                     format_number(g.spacing.x) + " " + format_number(g.spacing.y) + " " + format_number(g.spacing.z) + ", origin " +
+                     format_number(g.origin.x) + " " + format_number(g.origin.y) + " " + format_number(g.origin.z);
+  if (!g.axis_aligned()) {
+    // The world directions of the i, j, k axes (columns of GridGeometry::axes).
+    grid["axes"] = nlohmann::json::array();
+    line += ", axes";
+    for (int a = 0; a < 3; ++a) {
+      grid["axes"].push_back({g.axes[a].x, g.axes[a].y, g.axes[a].z});
+      line += " (" + format_number(g.axes[a].x) + " " + format_number(g.axes[a].y) + " " + format_number(g.axes[a].z) + ")";
+    }
   }
-  r.add("axes", axes, line);
+  r.add("grid", grid, line);
+}
+
+void add_volume_file(Report& r, const VolumeInfo& v) {
+  nlohmann::json files = nlohmann::json::array();
+  for (const auto& f : v.files) files.push_back(f.string());
+  std::string line = v.format + ", " + v.sample_type;
+  if (!v.modality.empty()) line += ", " + v.modality;
+  if (v.rescale_slope != 1.0 || v.rescale_intercept != 0.0)
+    line += ", values " + format_number(v.rescale_slope) + " * stored + " + format_number(v.rescale_intercept);
+  if (v.hounsfield) line += " (HU)";
+  if (v.files.size() > 1) line += ", " + std::to_string(v.files.size()) + " files";
+  for (const std::string& n : v.notes) line += "; " + n;
+  r.add("volume_file",
+        {{"format", v.format}, {"sample_type", v.sample_type}, {"modality", v.modality}, {"hounsfield", v.hounsfield}, {"files", files},
+         {"rescale", {v.rescale_slope, v.rescale_intercept}}, {"notes", v.notes}},
+        line);
 }
 
 }  // namespace isomesh::cli

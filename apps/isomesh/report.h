@@ -2,6 +2,7 @@
 // The figures a command prints: an ordered list of named values shown as an
 // aligned summary on stdout and, with --stats, saved as JSON.
 #include "isomesh/core/grid_geometry.h"
+#include "isomesh/io/volume_reader.h"
 
 #include <nlohmann/json.hpp>
 
@@ -33,7 +34,9 @@ std::string format_number(double v, int precision = 6);
 std::string format_exact(double v);
 std::string join_names(const std::vector<std::string>& names, const std::string& separator = ", ");
 
-// "grid": dims, spacing, origin; and "axes" when the grid is rotated or mirrored.
+// "grid": dims, spacing, origin, and the axes when the grid is rotated or mirrored.
 void add_grid(Report& report, const GridGeometry& grid);
+// "volume_file": what a volume file's header said (format, type, rescale, files, notes).
+void add_volume_file(Report& report, const VolumeInfo& info);
 
 }  // namespace isomesh::cli
