@@ -1,9 +1,11 @@
-// read_volume: picks the reader from the lower-case extension. The readers
-// of DICOM series, INRIMAGE and OpenVDB are written elsewhere; their hooks
-// below are marked HOOK and throw until they are wired in.
+// read_volume: picks the reader from the lower-case extension, or the DICOM
+// series reader for a folder. The readers of INRIMAGE and OpenVDB are
+// written elsewhere; their hooks below are marked HOOK and throw until they
+// are wired in.
 #include "isomesh/io/volume_reader.h"
 
 #include "isomesh/core/error.h"
+#include "isomesh/io/dicom.h"
 #include "isomesh/io/nrrd.h"
 
 #include "volume_file.h"
@@ -90,8 +92,7 @@ DenseVolume read_volume(const fs::path& path, const ReadOptions& options, Volume
     return detail::read_raw(path, *options.raw, out);
   }
   if (fs::is_directory(status)) {
-    // HOOK(dicom): return read_dicom_series(path, &out);
-    not_supported_yet(path, "DICOM");
+    return read_dicom_series(path, &out);
   }
   const std::string ext = volume_file_extension(path);
   if (ext == ".nrrd" || ext == ".nhdr") return detail::read_nrrd_volume(path, out);

@@ -1,4 +1,4 @@
-// The dispatcher: extensions, folders, the hooks for formats read elsewhere,
+// The dispatcher: extensions, folders (DICOM series), the hooks for formats read elsewhere,
 // and NRRD through read_volume.
 #include "isomesh/io/nrrd.h"
 
@@ -32,8 +32,13 @@ TEST_F(Dispatch, FormatsReadElsewhereAreNotSupportedYet) {
   expect_error(file("skull.inr", "#INRIMAGE-4#{\n"), "INRIMAGE files are not supported yet");
   expect_error(file("skull.INR.gz", Bytes(10, '\0')), "INRIMAGE files are not supported yet");
   expect_error(file("cloud.vdb", Bytes(10, '\0')), "OpenVDB files are not supported yet");
+}
+
+TEST_F(Dispatch, AFolderIsReadAsADicomSeries) {
   fs::create_directories(path("series"));
-  expect_error(path("series"), "DICOM files are not supported yet");
+  expect_error(path("series"), "empty folder (no files to read as a DICOM series)");
+  file("series/notes.txt", "not DICOM");
+  expect_error(path("series"), "no DICOM images among its 1 files");
 }
 
 TEST_F(Dispatch, MissingAndUnknownFiles) {
