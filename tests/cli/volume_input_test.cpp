@@ -65,7 +65,6 @@ class VolumeInput : public isomesh::test::CliTest {
     for (const auto& e : fs::directory_iterator(dir_)) EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
   }
 
-  fs::path dir_;
 };
 
 // A ball of int16 values (1000 at the centre, falling by 100 per mm) on a
