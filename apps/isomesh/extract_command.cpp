@@ -57,6 +57,8 @@ void run_extract(const ExtractArgs& args) {
   ThreadLimit limit(args.grid.threads);
 
   LoadedInput in = load_input(args.input, args.grid.voxelize(), args.volume.read_options());
+
+  args.volume.reduce(in);
   const GridGeometry& g = in.volume.geometry();
   const ValueRange range = in.volume.range();
   const NonFinitePlan non_finite = plan_non_finite(args.input, in.volume, args.non_finite);

@@ -48,7 +48,8 @@ void run_info(const InfoArgs& args) {
   if (args.bins < 1 || args.bins > 4096) throw InputError("--bins: " + std::to_string(args.bins) + " is not in 1..4096");
   if (!args.stats.empty()) check_writable(args.stats);
   ThreadLimit limit(args.grid.threads);
-  const LoadedInput in = load_input(args.input, args.grid.voxelize(), args.volume.read_options());
+  LoadedInput in = load_input(args.input, args.grid.voxelize(), args.volume.read_options());
+  args.volume.reduce(in);
   const GridGeometry& g = in.volume.geometry();
   const ValueRange range = in.volume.range();
 

@@ -146,7 +146,9 @@ void run_sweep(const SweepArgs& args) {
   }
   ThreadLimit limit(args.grid.threads);
 
-  const LoadedInput in = load_input(args.input, args.grid.voxelize(), args.volume.read_options());
+  LoadedInput in = load_input(args.input, args.grid.voxelize(), args.volume.read_options());
+
+  args.volume.reduce(in);
   const ValueRange range = in.volume.range();
   const NonFinitePlan non_finite = plan_non_finite(args.input, in.volume, args.non_finite);
   if ((!args.from || !args.to) && !range.has_finite)

@@ -1,5 +1,7 @@
 #include "volume_options.h"
 
+#include "isomesh/volume/resample.h"
+
 #include <charconv>
 #include <cmath>
 #include <optional>
@@ -45,6 +47,25 @@ std::optional<Vec3> parse_spacing(std::string_view s) {
   return v;
 }
 
+// Six whole numbers of at least 0: the two corners of a sample box.
+std::optional<SampleBox> parse_roi(std::string_view s) {
+  const auto parts = split_commas(s);
+  if (parts.size() != 6) return std::nullopt;
+  SampleBox box;
+  for (std::size_t n = 0; n < 6; ++n) {
+    const std::string_view p = parts[n];
+    Index v = 0;
+    const auto [end, ec] = std::from_chars(p.data(), p.data() + p.size(), v);
+    if (ec != std::errc() || end != p.data() + p.size() || p.empty() || v < 0) return std::nullopt;
+    (n < 3 ? box.lo : box.hi)[n % 3] = v;
+  }
+  for (int a = 0; a < 3; ++a)
+    if (box.lo[a] > box.hi[a]) return std::nullopt;
+  return box;
+}
+
+std::string dims_text(const Index3& d) { return std::to_string(d[0]) + " x " + std::to_string(d[1]) + " x " + std::to_string(d[2]); }
+
 std::string shown(const std::string& s) { return "'" + (s.size() > 40 ? s.substr(0, 40) + "..." : s) + "'"; }
 
 }  // namespace
@@ -56,7 +77,10 @@ const char* const volume_help =
     "(millimetres for scans). A raw file needs --raw-dims X,Y,Z and --raw-type T (uint8 int8\n"
     "uint16 int16 uint32 int32 float32 float64); --raw-endian little|big (default little),\n"
     "--spacing X,Y,Z (default 1,1,1), --raw-header BYTES to skip; the file must hold exactly\n"
-    "the header and the samples. Given --raw-dims, INPUT is read as raw whatever its name.\n";
+    "the header and the samples. Given --raw-dims, INPUT is read as raw whatever its name.\n"
+    "--roi X0,Y0,Z0,X1,Y1,Z1 keeps the samples X0..X1, Y0..Y1, Z0..Z1 (indices from 0, both\n"
+    "ends kept; for scenes, of the voxelized grid); --downsample K then averages K x K x K\n"
+    "blocks (spacing times K; the last samples of an axis that fill no whole block are dropped).\n";
 
 ReadOptions VolumeArgs::read_options() const {
   ReadOptions o;
@@ -70,6 +94,20 @@ ReadOptions VolumeArgs::read_options() const {
   l.header_bytes = raw_header;
   o.raw = l;
   return o;
+}
+
+void VolumeArgs::reduce(LoadedInput& in) const {
+  const Index3 before = in.volume.dims();
+  std::string note;
+  if (!roi.empty()) {
+    in.volume = crop(in.volume, *parse_roi(roi));  // parsed by the option's validator; crop checks the dims
+    note += "cropped to samples " + roi;
+  }
+  if (downsample > 1) {
+    in.volume = isomesh::downsample(in.volume, downsample);
+    note += std::string(note.empty() ? "" : ", then ") + "averaged in blocks of " + std::to_string(downsample) + "^3";
+  }
+  if (!note.empty()) in.description += "; " + note + " (from " + dims_text(before) + ")";
 }
 
 void add_volume_options(CLI::App& cmd, VolumeArgs& args) {
@@ -118,6 +156,15 @@ void add_volume_options(CLI::App& cmd, VolumeArgs& args) {
   spacing->needs(dims);
   header->needs(dims);
   cmd.add_option("--grid", args.grid, "OpenVDB input (.vdb): the grid to read (default: the first float grid)");
+  const CLI::Validator roi_check(
+      [](std::string& s) -> std::string {
+        return parse_roi(s) ? std::string() : "expected sample indices X0,Y0,Z0,X1,Y1,Z1 (0 or more, X0 <= X1 ...), got " + shown(s);
+      },
+      "X0,Y0,Z0,X1,Y1,Z1");
+  cmd.add_option("--roi", args.roi, "Keep only the samples in this index box (both corners kept)")->check(roi_check);
+  cmd.add_option("--downsample", args.downsample, "Average K x K x K blocks of samples into one")
+      ->check(CLI::Range(1, 1024))
+      ->capture_default_str();
 }
 
 }  // namespace isomesh::cli

@@ -7,6 +7,7 @@
 #include "isomesh/io/nrrd.h"
 #include "isomesh/io/volume_reader.h"
 #include "isomesh/volume/histogram.h"
+#include "isomesh/volume/resample.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -85,6 +86,35 @@ TEST_F(Scans, InfoSuggestsSkinAndBoneForCtNumbers) {
   EXPECT_EQ(mj["components"], 1);
   EXPECT_EQ(mj["euler"], 2);
   EXPECT_EQ(mj["closed"], true);
+}
+
+// --roi and --downsample mesh exactly what the library's crop and downsample
+// give; a box outside the volume or a bad factor is a one-line error.
+TEST_F(Scans, RoiAndDownsampleMeshTheReducedVolume) {
+  GridGeometry g;
+  g.dims = {30, 26, 22};
+  g.spacing = Vec3(0.5, 0.7, 0.9);
+  g.origin = Vec3(-3, 4, 10);
+  DenseVolume v(g);
+  const Vec3 c = g.bounds().center();
+  for (Index k = 0; k < g.nz(); ++k)
+    for (Index j = 0; j < g.ny(); ++j)
+      for (Index i = 0; i < g.nx(); ++i) v.at(i, j, k) = float(5.0 - glm::length(g.world(double(i), double(j), double(k)) - c));
+  write_nrrd(path("ball.nrrd"), v);
+  write_nrrd(path("reduced.nrrd"), downsample(crop(v, {{2, 3, 1}, {27, 24, 20}}), 2));
+  auto figures = [&](const std::string& args) {
+    const test::CliResult r = run("extract " + args + " --iso 0 -o " + path("m.ply") + " --stats " + path("s.json"));
+    EXPECT_EQ(r.exit_code, 0) << args << ": " << r.err;
+    const nlohmann::json j = read_json(path("s.json"));
+    return std::vector<nlohmann::json>{j["grid"], j["vertices"], j["triangles"], j["area"], j["volume"]};
+  };
+  const auto reduced = figures(path("ball.nrrd") + " --roi 2,3,1,27,24,20 --downsample 2");
+  EXPECT_EQ(reduced, figures(path("reduced.nrrd")));
+  EXPECT_EQ(reduced[0]["dims"], nlohmann::json({13, 11, 10}));
+  test::expect_bad_input(run("extract " + path("ball.nrrd") + " --roi 0,0,0,30,5,5 -o " + path("x.ply")), "dims 30 x 26 x 22");
+  test::expect_bad_input(run("extract " + path("ball.nrrd") + " --roi 5,0,0,4,5,5 -o " + path("x.ply")), "--roi");
+  test::expect_bad_input(run("extract " + path("ball.nrrd") + " --downsample 0 -o " + path("x.ply")), "--downsample");
+  EXPECT_FALSE(std::filesystem::exists(path("x.ply")));
 }
 
 TEST_F(Scans, InfoRejectsBadOptions) {
