@@ -11,6 +11,12 @@ isomesh_add_test(test_io_dicom io
   LIBS isomesh_io isomesh_mesher isomesh_peers isomesh_test_data VTK::IOImage VTK::CommonDataModel)
 target_include_directories(test_io_dicom PRIVATE ${PROJECT_SOURCE_DIR}/src/io)
 
+# Real scans from the data cache through read_volume, meshed and compared
+# with vtkFlyingEdges3D.
+isomesh_add_test(test_io_scans io
+  SOURCES nifti_head_test.cpp
+  LIBS isomesh_io isomesh_mesher isomesh_mesh isomesh_peers isomesh_test_data)
+
 # Fuzz target for the NRRD parser (clang's libFuzzer). The reader is compiled
 # into the target so that it is instrumented.
 if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
