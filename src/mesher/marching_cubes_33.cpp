@@ -591,6 +591,7 @@ int tube_cuffs(const double* g, const std::int8_t* la, int na, const std::int8_t
     glm::dvec3 axis;
     if (neck_axis(f, crit[std::size_t(ci)], axis)) t = try_candidate(crit[std::size_t(ci)], axis);
   }
+  if (t >= 0) return t;
   glm::dvec3 area(0.0);
   for (int n = 0; n < na; ++n) area += glm::cross(pa[std::size_t(n)], pa[std::size_t((n + 1) % na)]);
   for (int n = 0; n < nb; ++n) area -= glm::cross(pb[std::size_t(n)], pb[std::size_t((n + 1) % nb)]);
