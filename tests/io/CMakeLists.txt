@@ -10,3 +10,11 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   target_link_options(fuzz_nrrd PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_libraries(fuzz_nrrd PRIVATE isomesh_volume ZLIB::ZLIB)
 endif()
+
+# INRIMAGE (CGAL's ImageIO) and OpenVDB readers; the real CT test meshes the
+# scan and compares with VTK's flying edges (tests/mesher/vtk_agreement.h).
+target_sources(test_io PRIVATE inrimage_test.cpp openvdb_test.cpp)
+target_include_directories(test_io PRIVATE ${PROJECT_SOURCE_DIR}/tests/mesher)
+target_link_libraries(test_io PRIVATE isomesh_mesher isomesh_peers isomesh_test_cgal CGAL::CGAL_ImageIO OpenVDB::openvdb)
+# Until tests/support/test_data.h lands: the data cache's default folder.
+target_compile_definitions(test_io PRIVATE ISOMESH_CACHE_DATA_DIR="${PROJECT_SOURCE_DIR}/cache/data")
