@@ -411,9 +411,18 @@ TEST(InrimageRealData, SkullCt) {
                 "closed %s, manifold %s\n",
                 to_string(method).c_str(), m.vertices, m.triangles, m.components, m.euler, m.boundary_edges,
                 m.closed() ? "yes" : "no", m.manifold() ? "yes" : "no");
+    // The skull stays inside the scan: closed (as CGAL's Mesh_3 demo finds).
+    EXPECT_TRUE(m.closed());
     EXPECT_TRUE(m.manifold());
     EXPECT_TRUE(m.oriented());
     EXPECT_EQ(m.degenerate_triangles, 0u);
+    EXPECT_GT(m.volume, 0.0);
+    const test::CgalChecks cgal = test::cgal_check(to_trimesh(mesh));
+    EXPECT_TRUE(cgal.closed);
+    EXPECT_TRUE(cgal.outward_oriented);
+    EXPECT_FALSE(cgal.self_intersects);
+    std::printf("  CGAL: closed %s, outward %s, self-intersecting %s\n", cgal.closed ? "yes" : "no",
+                cgal.outward_oriented ? "yes" : "no", cgal.self_intersects ? "yes" : "no");
   }
   // mc: the same triangles as VTK's vtkFlyingEdges3D (counts and vertices).
   test::expect_same_as_vtk(v, 2.9);
