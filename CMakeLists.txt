@@ -13,6 +13,11 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(ISOMESH_BUILD_TESTS "Build the test suite" ON)
 option(ISOMESH_BUILD_BENCH "Build the benchmarks" ON)
+# Sanitizers for our own targets, e.g. "address,undefined" (scripts/sanitize.sh).
+set(ISOMESH_SANITIZE "" CACHE STRING "-fsanitize= list for isomesh's targets (empty: none)")
+# libFuzzer targets (clang only; scripts/fuzz.sh): our targets get coverage
+# instrumentation, tests/io/fuzz/ the fuzz_* executables.
+option(ISOMESH_BUILD_FUZZERS "Build the libFuzzer targets (clang)" OFF)
 
 # Order matters: VTK before OpenVDB, or the TBB targets clash at configure time.
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel FiltersCore IOImage)
@@ -38,6 +43,21 @@ set(ISOMESH_ARCH "x86-64-v2" CACHE STRING "-march for our targets on x86-64 (emp
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND ISOMESH_ARCH)
   target_compile_options(isomesh_build_options INTERFACE -march=${ISOMESH_ARCH})
 endif()
+# On our targets only, not globally: the dependencies' header code (CGAL's
+# ImageIO, nlohmann-json, OpenMesh, OpenVDB templates) is compiled inside our
+# own files and so is instrumented with them; their prebuilt libraries are
+# not, and need not be (ASan and UBSan work across the boundary).
+if(ISOMESH_SANITIZE)
+  target_compile_options(isomesh_build_options INTERFACE -fsanitize=${ISOMESH_SANITIZE} -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined)
+  target_link_options(isomesh_build_options INTERFACE -fsanitize=${ISOMESH_SANITIZE})
+endif()
+if(ISOMESH_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "ISOMESH_BUILD_FUZZERS needs clang (libFuzzer): configure with CMAKE_CXX_COMPILER=clang++")
+  endif()
+  target_compile_options(isomesh_build_options INTERFACE -fsanitize=fuzzer-no-link)
+endif()
 
 add_subdirectory(src/core)
 add_subdirectory(src/field)
@@ -61,4 +81,8 @@ endif()
 if(ISOMESH_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+
+if(ISOMESH_BUILD_FUZZERS)
+  add_subdirectory(tests/io/fuzz)
 endif()

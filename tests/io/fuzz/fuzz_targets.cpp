@@ -1,0 +1,131 @@
+#include "fuzz_targets.h"
+
+#include "isomesh/core/error.h"
+#include "isomesh/field/scene.h"
+#include "isomesh/io/inrimage.h"
+#include "isomesh/io/nrrd.h"
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <string_view>
+
+#include <unistd.h>
+
+namespace isomesh::fuzz {
+namespace fs = std::filesystem;
+namespace {
+
+std::string_view as_text(const std::uint8_t* data, std::size_t size) {
+  return {reinterpret_cast<const char*>(data), size};
+}
+
+// A private folder for the targets that need files, removed at exit.
+class Scratch {
+ public:
+  Scratch() {
+    std::string tmpl = (fs::temp_directory_path() / "isomesh-fuzz-XXXXXX").string();
+    if (!::mkdtemp(tmpl.data())) std::abort();
+    dir_ = tmpl;
+  }
+  ~Scratch() {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+  fs::path write(const std::string& name, std::string_view bytes) const {
+    const fs::path p = dir_ / name;
+    std::ofstream out(p, std::ios::binary | std::ios::trunc);
+    out.write(bytes.data(), std::streamsize(bytes.size()));
+    return p;
+  }
+  const fs::path& dir() const { return dir_; }
+
+ private:
+  fs::path dir_;
+};
+
+const Scratch& scratch() {
+  static const Scratch s;
+  return s;
+}
+
+}  // namespace
+
+bool nrrd(const std::uint8_t* data, std::size_t size) {
+  std::istringstream in{std::string(as_text(data, size))};
+  try {
+    (void)read_nrrd(in, "fuzz.nrrd");
+  } catch (const InputError&) {
+    return false;
+  }
+  return true;
+}
+
+bool nhdr(const std::uint8_t* data, std::size_t size) {
+  const std::string_view all = as_text(data, size);
+  const std::size_t nul = all.find('\0');
+  const std::string_view header = all.substr(0, nul);
+  const std::string_view raw = nul == std::string_view::npos ? std::string_view() : all.substr(nul + 1);
+  scratch().write("fuzz.raw", raw);
+  std::istringstream in{std::string(header)};
+  try {
+    (void)read_nrrd(in, scratch().dir() / "fuzz.nhdr");
+  } catch (const InputError&) {
+    return false;
+  }
+  return true;
+}
+
+bool scene_json(const std::uint8_t* data, std::size_t size) {
+  try {
+    const Scene scene = parse_scene_json(std::string(as_text(data, size)), "fuzz.json");
+    const Box3 b = scene.bounds;
+    volatile double sink = 0.0;
+    for (const Vec3& p : {b.lo, b.hi, b.center(), Vec3(0.0), Vec3(0.3, -0.7, 0.1)}) {
+      sink = sink + scene.field->value(p);
+      const Vec3 g = scene.field->gradient(p);
+      sink = sink + g.x;
+    }
+    (void)sink;
+  } catch (const InputError&) {
+    return false;
+  }
+  return true;
+}
+
+bool inr_header(const std::uint8_t* data, std::size_t size) {
+  try {
+    (void)detail::parse_inr_header(as_text(data, size), "fuzz.inr");
+  } catch (const InputError&) {
+    return false;
+  }
+  return true;
+}
+
+bool inrimage(const std::uint8_t* data, std::size_t size) {
+  const fs::path p = scratch().write("fuzz.inr", as_text(data, size));
+  try {
+    (void)read_inrimage(p);
+  } catch (const InputError&) {
+    return false;
+  }
+  return true;
+}
+
+const std::vector<Target>& targets() {
+  static const std::vector<Target> all = {
+      {"nrrd", &nrrd},
+      {"nhdr", &nhdr},
+      {"scene_json", &scene_json},
+      {"inr_header", &inr_header},
+      {"inrimage", &inrimage},
+      // TODO(dicom): {"dicom", &dicom} once detail::parse_dicom(...) lands: a
+      // function here that calls it on the bytes, catching only InputError;
+      // the CMake list in tests/io/fuzz/CMakeLists.txt gets "dicom" too.
+  };
+  return all;
+}
+
+}  // namespace isomesh::fuzz
