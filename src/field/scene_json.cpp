@@ -458,6 +458,16 @@ Scene parse_scene_json(const std::string& text, const std::string& source_name) 
       if (c == '\n' || c == '\r') c = ' ';
     throw InputError(source_name + ": line " + std::to_string(line) + ", column " + std::to_string(column) + ": " +
                      what);
+  } catch (const json::exception& e) {
+    // The parser's other errors, e.g. a number beyond double's range
+    // (out_of_range 406): one line, without nlohmann's "[json.exception...]".
+    std::string what = e.what();
+    if (const auto end = what.find("] "); what.rfind("[json.exception", 0) == 0 && end != std::string::npos)
+      what = what.substr(end + 2);
+    if (what.size() > 120) what = what.substr(0, 120) + "...";
+    for (char& c : what)
+      if (static_cast<unsigned char>(c) < 32) c = ' ';
+    throw InputError(source_name + ": " + what);
   }
 
   const Parser top(source_name, 0.0);

@@ -188,6 +188,8 @@ TEST(SceneJson, ErrorsNameTheKeyPath) {
       {R"({"field": {"type": 7}})", "scene.json: field.type: expected a string, got 7"},
       {R"([1, 2, 3])", "scene.json: expected a JSON object for a scene"},
       {"", "scene.json: line 1, column 1: syntax error"},
+      // Found by fuzzing (nlohmann's out_of_range escaped as std::terminate).
+      {R"({"field": {"type": "sphere"}, "iso": 1e999})", "scene.json: number overflow parsing '1e999'"},
   };
   for (const auto& [text, expected] : cases) {
     const std::string message = error_of(text);
