@@ -72,7 +72,9 @@ std::string shown(const std::string& s) { return "'" + (s.size() > 40 ? s.substr
 
 const char* const volume_help =
     "Volume files: NRRD (.nrrd, .nhdr), MetaImage (.mha, .mhd), VTK image data (.vti, and\n"
-    "legacy .vtk STRUCTURED_POINTS), NIfTI-1 (.nii, .nii.gz), raw (.raw, .bin). Spacing,\n"
+    "legacy .vtk STRUCTURED_POINTS), NIfTI-1 (.nii, .nii.gz), INRIMAGE (.inr, .inr.gz),\n"
+    "OpenVDB (.vdb: the first float grid, or --grid NAME), raw (.raw, .bin), and a folder\n"
+    "of DICOM slices (one series, ordered by ImagePositionPatient). Spacing,\n"
     "origin and orientation carry through: mesh coordinates are the file's world coordinates\n"
     "(millimetres for scans). A raw file needs --raw-dims X,Y,Z and --raw-type T (uint8 int8\n"
     "uint16 int16 uint32 int32 float32 float64); --raw-endian little|big (default little),\n"

@@ -1,11 +1,11 @@
 // read_volume: picks the reader from the lower-case extension, or the DICOM
-// series reader for a folder. The readers of INRIMAGE and OpenVDB are
-// written elsewhere; their hooks below are marked HOOK and throw until they
-// are wired in.
+// series reader for a folder.
 #include "isomesh/io/volume_reader.h"
 
 #include "isomesh/core/error.h"
 #include "isomesh/io/dicom.h"
+#include "isomesh/io/inrimage.h"
+#include "isomesh/io/openvdb_volume.h"
 #include "isomesh/io/nrrd.h"
 
 #include "volume_file.h"
@@ -38,11 +38,6 @@ DenseVolume read_nrrd_volume(const fs::path& path, VolumeInfo& info) {
 }  // namespace detail
 
 namespace {
-
-// The formats whose readers other parts of the project provide.
-[[noreturn]] void not_supported_yet(const fs::path& path, const std::string& format) {
-  throw InputError(path.string() + ": " + format + " files are not supported yet");
-}
 
 std::string extension_list() {
   std::string out;
@@ -105,12 +100,10 @@ DenseVolume read_volume(const fs::path& path, const ReadOptions& options, Volume
                        "--raw-dims X,Y,Z --raw-type TYPE)");
   }
   if (ext == ".inr" || ext == ".inr.gz") {
-    // HOOK(inrimage): return read_inrimage(path, &out);
-    not_supported_yet(path, "INRIMAGE");
+    return read_inrimage(path, &out);
   }
   if (ext == ".vdb") {
-    // HOOK(openvdb): return read_openvdb(path, options.grid_name, &out);
-    not_supported_yet(path, "OpenVDB");
+    return read_openvdb(path, options.grid_name, &out);
   }
   detail::fail(path, "unknown volume file type " + (ext.empty() ? std::string("(no extension)") : "'" + ext + "'") +
                          " (known: " + extension_list() + ")");

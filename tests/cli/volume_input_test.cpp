@@ -274,7 +274,7 @@ TEST_F(VolumeInput, BadFilesExitWithCode2AndOneLine) {
   expect_rejected(path("v.raw") + " --raw-dims 4,4,8 --raw-type uint8", "v.raw", "file is 64 bytes, expected 128");
   expect_rejected(path("v.raw") + " --raw-dims 4,4,1 --raw-type int16 --raw-header 1", "v.raw", "31 bytes too many");
   write("skull.inr", "#INRIMAGE-4#{\n");
-  expect_rejected(path("skull.inr"), "skull.inr", "INRIMAGE files are not supported yet");
+  expect_rejected(path("skull.inr"), "skull.inr", "truncated header");
 }
 
 TEST_F(VolumeInput, BadRawOptionsExitWithCode2AndOneLine) {

@@ -28,10 +28,10 @@ TEST_F(Dispatch, ExtensionsAreLowerCaseWithTwoPartGzipNames) {
   EXPECT_TRUE(is_volume_path(path("series")));  // a folder: a DICOM series
 }
 
-TEST_F(Dispatch, FormatsReadElsewhereAreNotSupportedYet) {
-  expect_error(file("skull.inr", "#INRIMAGE-4#{\n"), "INRIMAGE files are not supported yet");
-  expect_error(file("skull.INR.gz", Bytes(10, '\0')), "INRIMAGE files are not supported yet");
-  expect_error(file("cloud.vdb", Bytes(10, '\0')), "OpenVDB files are not supported yet");
+TEST_F(Dispatch, InrimageAndOpenVdbGoToTheirReaders) {
+  expect_error(file("skull.inr", "#INRIMAGE-4#{\n"), "skull.inr");
+  expect_error(file("skull.INR.gz", Bytes(10, '\0')), "skull.INR.gz");
+  expect_error(file("cloud.vdb", Bytes(10, '\0')), "cloud.vdb");
 }
 
 TEST_F(Dispatch, AFolderIsReadAsADicomSeries) {
