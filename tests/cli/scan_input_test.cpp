@@ -37,6 +37,20 @@ TEST_F(Scans, ExtractsFromADicomFolder) {
   EXPECT_EQ(j["non_manifold_edges"], 0);
 }
 
+// CGAL's demo CT at the threshold CGAL meshes it at: a closed surface.
+TEST_F(Scans, ExtractsTheInrimageSkullClosed) {
+  ISOMESH_REQUIRE_DATA(skull, "skull_2.9.inr");
+  for (const char* method : {"mc", "mc33"}) {
+    const test::CliResult r = run("extract " + skull.string() + " --iso 2.9 --method " + method + " -o " + path("s.stl") + " --stats " + path("s.json"));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const nlohmann::json j = read_json(path("s.json"));
+    EXPECT_EQ(j["grid"]["dims"], nlohmann::json({64, 64, 64}));
+    EXPECT_EQ(j["volume_file"]["format"], "INRIMAGE");
+    EXPECT_EQ(j["closed"], true) << method;
+    EXPECT_EQ(j["manifold"], true) << method;
+  }
+}
+
 // info's histogram holds every sample, its Otsu threshold is the library's
 // on the same volume, and the grid is the header's.
 TEST_F(Scans, InfoOnTheNiftiHead) {
