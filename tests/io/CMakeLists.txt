@@ -28,5 +28,6 @@ target_compile_definitions(test_io PRIVATE ISOMESH_CACHE_DATA_DIR="${PROJECT_SOU
 # Inputs kept for the fuzz targets (tests/io/fuzz/), replayed here: seeds must
 # parse, inputs that once crashed must return or throw InputError.
 target_sources(test_io PRIVATE fuzz_regression_test.cpp fuzz/fuzz_targets.cpp)
+target_include_directories(test_io PRIVATE ${PROJECT_SOURCE_DIR}/src/io)  # dicom_parser.h, for the dicom target
 target_link_libraries(test_io PRIVATE isomesh_field)
 target_compile_definitions(test_io PRIVATE ISOMESH_FUZZ_INPUTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

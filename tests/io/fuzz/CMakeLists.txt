@@ -1,15 +1,13 @@
 # libFuzzer targets, one executable per parser the project writes itself
 # (fuzz_targets.h); built with ISOMESH_BUILD_FUZZERS=ON and clang, together
 # with ISOMESH_SANITIZE=address,undefined (scripts/fuzz.sh does both).
-set(ISOMESH_FUZZ_TARGETS nrrd nhdr scene_json inr_header inrimage)
-# TODO(dicom): append "dicom" here, and its function in fuzz_targets.h/.cpp,
-# once detail::parse_dicom(...) lands; scripts/fuzz.sh picks it up from the
-# list it prints (fuzz_targets.txt) and wants a tests/io/fuzz_seeds/dicom/.
+set(ISOMESH_FUZZ_TARGETS nrrd nhdr scene_json inr_header inrimage dicom)
 add_custom_target(fuzzers)
 foreach(target IN LISTS ISOMESH_FUZZ_TARGETS)
   add_executable(fuzz_${target} fuzz_main.cpp fuzz_targets.cpp)
   target_compile_definitions(fuzz_${target} PRIVATE ISOMESH_FUZZ_TARGET=${target})
   target_link_libraries(fuzz_${target} PRIVATE isomesh_io isomesh_field isomesh_build_options)
+  target_include_directories(fuzz_${target} PRIVATE ${PROJECT_SOURCE_DIR}/src/io)  # dicom_parser.h
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
   add_dependencies(fuzzers fuzz_${target})
 endforeach()

@@ -5,6 +5,8 @@
 #include "isomesh/io/inrimage.h"
 #include "isomesh/io/nrrd.h"
 
+#include "dicom_parser.h"
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -114,6 +116,21 @@ bool inrimage(const std::uint8_t* data, std::size_t size) {
   return true;
 }
 
+bool dicom(const std::uint8_t* data, std::size_t size) {
+  try {
+    const detail::DicomSlice slice = detail::parse_dicom(data, size, "fuzz.dcm");
+    // parse_dicom has checked that the pixel data holds the frame, so the
+    // output is bounded by the input's size.
+    if (slice.pixel_length > 0) {
+      std::vector<float> out(std::size_t(slice.rows) * slice.columns);
+      detail::decode_dicom_pixels(slice, data, size, out.data(), "fuzz.dcm");
+    }
+  } catch (const InputError&) {
+    return false;
+  }
+  return true;
+}
+
 const std::vector<Target>& targets() {
   static const std::vector<Target> all = {
       {"nrrd", &nrrd},
@@ -121,9 +138,7 @@ const std::vector<Target>& targets() {
       {"scene_json", &scene_json},
       {"inr_header", &inr_header},
       {"inrimage", &inrimage},
-      // TODO(dicom): {"dicom", &dicom} once detail::parse_dicom(...) lands: a
-      // function here that calls it on the bytes, catching only InputError;
-      // the CMake list in tests/io/fuzz/CMakeLists.txt gets "dicom" too.
+      {"dicom", &dicom},
   };
   return all;
 }

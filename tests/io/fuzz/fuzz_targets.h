@@ -33,6 +33,9 @@ bool inr_header(const std::uint8_t* data, std::size_t size);
 // The whole INRIMAGE reader on a file holding the bytes (raw or gzip):
 // the check, the gzip scan and CGAL's ImageIO behind them.
 bool inrimage(const std::uint8_t* data, std::size_t size);
+// One DICOM Part 10 file from memory: the parser, then the pixel decoder
+// when the file has pixel data.
+bool dicom(const std::uint8_t* data, std::size_t size);
 
 // Every target, in a stable order.
 const std::vector<Target>& targets();
