@@ -51,7 +51,8 @@ InsideMask::InsideMask(const DenseVolume& volume, double iso)
     nx_ = ny_ = nz_ = 0;
     return;
   }
-  bits_.assign(std::size_t(words_ * ny_ * nz_), 0);
+  // One zero word past the last row: readers look at word w + 1 (see the header).
+  bits_.assign(std::size_t(words_ * ny_ * nz_) + 1, 0);
   const float threshold = float_threshold(iso);
   const GridGeometry& g = volume.geometry();
   tbb::parallel_for(tbb::blocked_range<Index>(0, ny_ * nz_, 64), [&](const tbb::blocked_range<Index>& r) {

@@ -17,8 +17,9 @@ class InsideMask {
   InsideMask(const DenseVolume& volume, double iso);
 
   // Words of row (j, k); bit b of word w is sample i = 64 w + b. Bits at and
-  // past nx are zero, and there is always one more word than the row needs,
-  // so word w + 1 may be read for any w that holds a sample.
+  // past nx are zero. Word w + 1 may be read for any w < words_per_row(): it
+  // is the row's next word, the next row's first word (whose bits a caller
+  // masks off with valid_below), or, after the last row, a zero word.
   const std::uint64_t* row(Index j, Index k) const { return bits_.data() + std::size_t((j + ny_ * k) * words_); }
   Index words_per_row() const { return words_; }
 
