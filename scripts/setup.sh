@@ -7,6 +7,9 @@ packages=(
   libboost-iostreams-dev libcli11-dev nlohmann-json3-dev zlib1g-dev
   libgtest-dev libbenchmark-dev xvfb
   gnuplot-nox
+  # scripts/fuzz.sh: clang with libFuzzer and the sanitizer runtimes (only
+  # recommended by clang, so not installed where recommends are off).
+  clang libclang-rt-dev
 )
 missing=()
 for p in "${packages[@]}"; do

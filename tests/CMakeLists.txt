@@ -1,10 +1,19 @@
-# One test binary per layer, labelled by layer (ctest -L mesher).
+# One test binary per layer, labelled by layer (ctest -L mesher). HEAVY is a
+# gtest filter of tests labelled <layer>-heavy instead (one label: discovered
+# tests cannot carry a list; -L io and -L heavy both match it): slow under
+# the sanitizers, where scripts/sanitize.sh runs them on a bounded subset of
+# their cases (ISOMESH_HEAVY_STRIDE; see tests/support/heavy_tests.h).
 function(isomesh_add_test name label)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "HEAVY" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main isomesh_build_options)
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  if(ARG_HEAVY)
+    gtest_discover_tests(${name} TEST_FILTER "-${ARG_HEAVY}" PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+    gtest_discover_tests(${name} TEST_FILTER "${ARG_HEAVY}" PROPERTIES LABELS ${label}-heavy DISCOVERY_TIMEOUT 60)
+  else()
+    gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 add_subdirectory(support)

@@ -1,4 +1,6 @@
 isomesh_add_test(test_io io
+  # Each damaged VDB file costs a fork and, under ASan, gigabyte allocations.
+  HEAVY "OpenVdb.DamagedFilesOnlyEverThrowInputError"
   SOURCES nrrd_test.cpp nrrd_vtk_test.cpp
   LIBS isomesh_io ZLIB::ZLIB VTK::IOImage VTK::CommonDataModel)
 

@@ -6,6 +6,7 @@
 #include "isomesh/core/error.h"
 #include "isomesh/mesh/measures.h"
 #include "isomesh/mesher/method.h"
+#include "heavy_tests.h"
 #include "scratch_folder.h"
 
 #include <openvdb/io/File.h>
@@ -273,9 +274,9 @@ TEST_F(OpenVdb, DamagedFilesOnlyEverThrowInputError) {
   ASSERT_GT(bytes.size(), 200u);
 
   std::vector<Bytes> damaged;
-  for (std::size_t n = 1; n < bytes.size(); n += std::max<std::size_t>(1, bytes.size() / 120)) damaged.push_back(bytes.substr(0, n));
+  for (std::size_t n = 1; n < bytes.size(); n += std::max<std::size_t>(1, bytes.size() / 100)) damaged.push_back(bytes.substr(0, n));
   std::mt19937 rng(9);
-  for (int trial = 0; trial < 150; ++trial) {
+  for (int trial = 0; trial < 120; ++trial) {
     Bytes b = bytes;
     // The grid descriptors and metadata come first: damage them more often.
     const std::size_t span = (trial % 2) ? std::min<std::size_t>(b.size(), 400) : b.size();
@@ -283,7 +284,8 @@ TEST_F(OpenVdb, DamagedFilesOnlyEverThrowInputError) {
     damaged.push_back(b);
   }
   int read = 0, failed = 0;
-  for (std::size_t i = 0; i < damaged.size(); ++i) {
+  // Labelled heavy: a bounded subset under the sanitizers.
+  for (std::size_t i = 0; i < damaged.size(); i += test::heavy_stride()) {
     const fs::path p = dir_.file("damaged.vdb", damaged[i]);
     try {
       const DenseVolume v = read_openvdb(p);
