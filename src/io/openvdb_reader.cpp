@@ -80,7 +80,8 @@ std::string quoted(const std::string& name) { return "'" + one_line(name, 60) + 
 
 // "density (float), v (vec3s)", at most ten.
 std::string grid_list(const openvdb::GridPtrVec& grids) {
-  if (grids.empty()) return "the file holds no grids";
+  // (OpenVDB reads a file cut short in its header as one without grids.)
+  if (grids.empty()) return "the file holds no grids (or it is cut short)";
   std::string out = "the file holds ";
   for (std::size_t i = 0; i < grids.size() && i < 10; ++i) {
     if (i) out += ", ";

@@ -260,6 +260,14 @@ TEST_F(OpenVdb, FileErrors) {
   expect_error(dir_.file("empty.vdb", ""), "empty file");
   expect_error(dir_.dir(), "is a directory");
   expect_error(dir_.file("text.vdb", "this is not a VDB file at all\n"), "OpenVDB cannot read it (IoError: not a VDB file)");
+  // Cut short in the grid's data, and in its header.
+  GridGeometry g;
+  g.dims = {6, 5, 4};
+  const fs::path good = dir_.path("good.vdb");
+  write_openvdb(good, sample_volume(g));
+  const Bytes bytes = test::read_bytes(good);
+  expect_error(dir_.file("cut.vdb", bytes.substr(0, bytes.size() * 3 / 4)), "OpenVDB cannot read it");
+  expect_error(dir_.file("cut-header.vdb", bytes.substr(0, 40)), "no float or double grid; the file holds no grids (or it is cut short)");
 }
 
 // Cut short at every length and with bytes changed: a volume or one
