@@ -4,6 +4,8 @@
 
 #include "isomesh/core/error.h"
 
+#include "volume_file.h"
+
 #include "index_axes.h"
 
 #include <zlib.h>
@@ -39,17 +41,8 @@ constexpr std::uint64_t kMaxSamples = std::uint64_t(1) << 36;
 constexpr std::uint64_t kMaxDeflateRatio = 1032;
 constexpr std::size_t kChunk = std::size_t(1) << 18;
 
-[[noreturn]] void fail(const fs::path& source, const std::string& problem) {
-  throw InputError(source.string() + ": " + problem);
-}
-
-// A piece of the header shown in a message: printable and short.
-std::string shown(std::string_view s) {
-  std::string out = "'";
-  for (char c : s.substr(0, 40)) out += (c >= 32 && c < 127) ? c : '?';
-  if (s.size() > 40) out += "...";
-  return out + "'";
-}
+using detail::fail;
+using detail::shown;
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f'; }
 
@@ -882,17 +875,8 @@ DenseVolume read_data(std::istream& in, const Layout& L, const fs::path& source,
 }
 
 std::ifstream open_regular_file(const fs::path& path, const fs::path& source, const std::string& what) {
-  std::error_code ec;
-  const fs::file_status st = fs::status(path, ec);
-  if (ec || !fs::exists(st)) {
-    if (ec && ec != std::errc::no_such_file_or_directory) fail(source, what + "cannot access (" + ec.message() + ")");
-    fail(source, what + "no such file");
-  }
-  if (fs::is_directory(st)) fail(source, what + "is a directory");
-  if (!fs::is_regular_file(st)) fail(source, what + "not a regular file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(source, what + "cannot open (" + std::generic_category().message(errno) + ")");
-  return in;
+  (void)detail::regular_file_size(path, source, what);  // exists, regular, readable
+  return std::ifstream(path, std::ios::binary);
 }
 
 }  // namespace
