@@ -280,9 +280,8 @@ glm::dvec3 crossing_point(const double* g, int e) {
 glm::dvec3 keep_inside(const glm::dvec3& p) { return 0.8 * p + glm::dvec3(0.1); }
 
 // The last resort for a tube when tube_cuffs finds no centre and axis (not
-// reached where it was counted: the 10 240 embedded cells with the border
-// outside and 3000 white-noise fields of 10 x 11 x 12 samples; its strips
-// can cross themselves).
+// reached where it was counted, with a counter since removed: the 10 240
+// embedded cells with the border outside; its strips can cross themselves).
 // A tube joining loop A (kept in its winding) and loop B (walked against its
 // winding), which makes the tube's orientation agree with both loops. Over
 // every starting pair, a dynamic programme picks the strip of chords between
