@@ -210,7 +210,9 @@ inline Bytes encode_slice(const TestSlice& s) {
 
   const std::size_t bytes_per = s.bits_allocated / 8u;
   Bytes pixels;
-  const unsigned shift = unsigned(s.high_bit + 1 - s.bits_stored);
+  // A layout with more bits stored than the high bit allows is written unshifted: the reader must
+  // reject its header, whatever the samples hold.
+  const unsigned shift = s.high_bit + 1 >= s.bits_stored ? unsigned(s.high_bit + 1 - s.bits_stored) : 0u;
   const std::uint64_t mask = s.bits_stored >= 64 ? ~0ull : (1ull << s.bits_stored) - 1;
   const std::uint64_t word_mask = bytes_per >= 8 ? ~0ull : (1ull << (8 * bytes_per)) - 1;
   for (std::int64_t v : s.values) {
