@@ -72,6 +72,7 @@ add_subdirectory(src/field)
 add_subdirectory(src/volume)
 add_subdirectory(src/mesh)
 add_subdirectory(src/mesher)
+add_subdirectory(src/render)
 add_subdirectory(src/io)
 add_subdirectory(apps/isomesh)
 

@@ -15,8 +15,9 @@ add_library(isomesh_io
   vti_reader.cpp
   vtk_legacy_reader.cpp
   nifti_reader.cpp
+  image_writer.cpp
 )
-target_link_libraries(isomesh_io PUBLIC isomesh_core isomesh_field isomesh_volume isomesh_mesh
+target_link_libraries(isomesh_io PUBLIC isomesh_core isomesh_field isomesh_volume isomesh_mesh isomesh_render
   PRIVATE ZLIB::ZLIB OpenMeshCore VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOImage
   VTK::IOXML VTK::IOLegacy isomesh_build_options)
 

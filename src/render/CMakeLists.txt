@@ -1,0 +1,4 @@
+add_library(isomesh_render
+  camera.cpp
+)
+target_link_libraries(isomesh_render PUBLIC isomesh_core isomesh_volume isomesh_mesh PRIVATE TBB::tbb isomesh_build_options)

@@ -1,0 +1,3 @@
+isomesh_add_test(test_render render
+  SOURCES camera_test.cpp
+  LIBS isomesh_render)
