@@ -5,5 +5,6 @@ add_library(isomesh_volume
   histogram.cpp
   resample.cpp
   threshold_suggestions.cpp
+  volume_field.cpp
 )
 target_link_libraries(isomesh_volume PUBLIC isomesh_core isomesh_field PRIVATE TBB::tbb isomesh_build_options)
