@@ -139,7 +139,9 @@ class CellExtractor {
 
   // The 8 samples of cell (i, j, k) relative to iso, corner c = x + 2y + 4z.
   void cell_values(Index i, Index j, Index k, double* g) const {
-    for (int c = 0; c < 8; ++c) g[c] = double(vol_.at(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1))) - iso_;
+    const float* p = vol_.data() + g_.linear(i, j, k);
+    const Index sy = nx_, sz = nx_ * ny_;
+    for (int c = 0; c < 8; ++c) g[c] = double(p[(c & 1) + ((c >> 1) & 1) * sy + ((c >> 2) & 1) * sz]) - iso_;
   }
 
   int cell_triangles(int cs, Index i, Index j, Index k, std::int8_t* edges, CellExtras& extras) const {

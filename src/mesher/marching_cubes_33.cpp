@@ -61,10 +61,26 @@ class LoopTable {
         build(cs, sub);
         if (sub == 0) break;
       }
+      const LoopSet& plain = get(cs, 0);
+      needs_values_[std::size_t(cs)] = std::uint8_t(amb != 0 || plain.loop_count >= 2 || plain.needs_centre != 0);
+      plain_triangles_[std::size_t(cs)] = plain.tri_begin[plain.loop_count];
+      if (!needs_values_[std::size_t(cs)]) {
+        const int n = 3 * plain.tri_begin[plain.loop_count];
+        if (n > int(plain_edges_[0].size())) throw std::logic_error("mc33: a plain case with more triangles than expected");
+        std::copy_n(plain.tri_edges.begin(), n, plain_edges_[std::size_t(cs)].begin());
+      }
     }
   }
   unsigned ambiguous(int cs) const { return ambiguous_[std::size_t(cs)]; }
   const LoopSet& get(int cs, unsigned joined) const { return sets_[std::size_t(cs * 64) + joined]; }
+  // Per case, in 256-byte arrays that stay in cache (the loop sets take 1.5 MB,
+  // and every active cell asks): does it look at its samples (an ambiguous
+  // face, or several loops that a tube might join), and its triangle count
+  // when it does not.
+  bool needs_values(int cs) const { return needs_values_[std::size_t(cs)] != 0; }
+  std::uint32_t plain_triangle_count(int cs) const { return plain_triangles_[std::size_t(cs)]; }
+  // The triangles of a case that does not look at its samples.
+  const std::int8_t* plain_edges(int cs) const { return plain_edges_[std::size_t(cs)].data(); }
 
  private:
   void build(int cs, unsigned joined) {
@@ -97,7 +113,8 @@ class LoopTable {
   }
 
   std::vector<LoopSet> sets_;
-  std::array<std::uint8_t, 256> ambiguous_{};
+  std::array<std::uint8_t, 256> ambiguous_{}, needs_values_{}, plain_triangles_{};
+  std::array<std::array<std::int8_t, 15>, 256> plain_edges_{};
 };
 
 const LoopTable& loop_table() {
@@ -615,13 +632,15 @@ int tube_cuffs(const double* g, const std::int8_t* la, int na, const std::int8_t
 struct TopologyCells {
   const LoopTable& table = loop_table();
 
-  bool needs_values(int cs) const { return table.ambiguous(cs) != 0 || table.get(cs, 0).loop_count >= 2; }
-  std::uint32_t triangle_count(int cs) const {
-    const LoopSet& s = table.get(cs, 0);
-    return s.tri_begin[s.loop_count];
-  }
+  bool needs_values(int cs) const { return table.needs_values(cs); }
+  std::uint32_t triangle_count(int cs) const { return table.plain_triangle_count(cs); }
 
   int triangles(int cs, const double* samples, std::int8_t* out, detail::CellExtras& extras) const {
+    if (!needs_values(cs)) {
+      const int ntri = int(table.plain_triangle_count(cs));
+      std::copy_n(table.plain_edges(cs), 3 * ntri, out);
+      return ntri;
+    }
     // Samples exactly at iso count as inside; for the interpolant's topology
     // they are raised by a hair, as if infinitesimally (the case index, and so
     // the vertices on edges, are unchanged).
@@ -633,14 +652,18 @@ struct TopologyCells {
     }
     const unsigned amb = table.ambiguous(cs);
     const LoopSet& s = table.get(cs, needs_values(cs) ? joined_faces(g, amb) : 0u);
+    std::array<glm::dvec3, 2> crit{};
+    const int ncrit = s.loop_count >= 2 ? interior_critical_points(Trilinear(g), crit) : 0;
+    // Most cells: every loop a disk from the table (no tube is possible
+    // without an interior critical point).
+    if (ncrit == 0 && s.needs_centre == 0) {
+      const int ntri = s.tri_begin[s.loop_count];
+      std::copy_n(s.tri_edges.begin(), 3 * ntri, out);
+      return ntri;
+    }
     std::array<int, kMaxLoops> component{};
     for (int l = 0; l < kMaxLoops; ++l) component[std::size_t(l)] = -1 - l;
-    std::array<glm::dvec3, 2> crit{};
-    int ncrit = 0;
-    if (s.loop_count >= 2) {
-      ncrit = interior_critical_points(Trilinear(g), crit);
-      if (ncrit > 0) loop_components(g, s, crit, ncrit, component);
-    }
+    if (ncrit > 0) loop_components(g, s, crit, ncrit, component);
     int t = 0;
     std::array<bool, kMaxLoops> done{};
     for (int l = 0; l < s.loop_count; ++l) {
