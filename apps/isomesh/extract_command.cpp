@@ -1,5 +1,5 @@
 // isomesh extract INPUT [--iso V] [--method NAME] [--resolution N | --voxel-size H]
-//                 -o OUT.{ply,obj,stl,off} [--stats FILE.json] [--threads T] [--ascii]
+//                 -o OUT.{ply,obj,stl,off,vtp} [--stats FILE.json] [--threads T] [--ascii]
 //                 [--raw] [--nan-as outside|inside] [--inf-as sign|outside|inside]
 #include "extract_command.h"
 
@@ -162,7 +162,8 @@ void add_extract_command(CLI::App& app) {
       "--raw keeps the vertices where interpolation puts them (on such samples).\n") +
       non_finite_help +
       "\nOutput formats by extension: .ply and .stl binary (text with --ascii), .obj and .off\n"
-      "text. Exit codes: 0 ok, 2 bad input or option or unwritable output, 1 internal failure.");
+      "text, .vtp VTK XML polydata (binary, text with --ascii).\n"
+      "Exit codes: 0 ok, 2 bad input or option or unwritable output, 1 internal failure.");
   cmd->add_option("input", args->input, "Scene name, scene file (.json) or volume file")->required();
   cmd->add_option("--iso", args->iso, "Threshold (default: the scene's, or the middle of a volume's value range)");
   cmd->add_option("--method", args->method, "Meshing method: " + join_names(mesh_method_names()))
@@ -170,7 +171,7 @@ void add_extract_command(CLI::App& app) {
       ->capture_default_str();
   add_grid_options(*cmd, args->grid);
   add_volume_options(*cmd, args->volume);
-  cmd->add_option("-o,--output", args->output, "Output mesh file (.ply, .obj, .stl, .off)")->required();
+  cmd->add_option("-o,--output", args->output, "Output mesh file (.ply, .obj, .stl, .off, .vtp)")->required();
   cmd->add_option("--stats", args->stats, "Also write the printed figures as JSON to this file");
   add_non_finite_options(*cmd, args->non_finite);
   cmd->add_flag("--ascii", args->ascii, "Write text PLY/STL instead of binary");

@@ -16,6 +16,7 @@ add_library(isomesh_io
   vtk_legacy_reader.cpp
   nifti_reader.cpp
   image_writer.cpp
+  vtk_polydata.cpp
 )
 target_link_libraries(isomesh_io PUBLIC isomesh_core isomesh_field isomesh_volume isomesh_mesh isomesh_render
   PRIVATE ZLIB::ZLIB OpenMeshCore VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOImage

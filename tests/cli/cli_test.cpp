@@ -11,6 +11,10 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataReader.h>
 
 #include <sys/wait.h>
 
@@ -67,6 +71,22 @@ TEST_F(Cli, EveryFormatWritesAReadableMesh) {
       }
       fs::remove(out);
     }
+  }
+}
+
+TEST_F(Cli, VtpOutputReadsBackThroughVtk) {
+  for (const std::string flag : {"", " --ascii"}) {
+    const Result r = run("extract torus -r 32 -o " + path("t.vtp") + " --stats " + path("t.json") + flag);
+    ASSERT_EQ(r.exit_code, 0) << flag << ": " << r.err;
+    std::ifstream f(path("t.json"));
+    const nlohmann::json j = nlohmann::json::parse(f);
+    vtkNew<vtkXMLPolyDataReader> reader;
+    reader->SetFileName(path("t.vtp").c_str());
+    reader->Update();
+    EXPECT_EQ(std::size_t(reader->GetOutput()->GetNumberOfPolys()), j["triangles"].get<std::size_t>()) << flag;
+    EXPECT_EQ(std::size_t(reader->GetOutput()->GetNumberOfPoints()), j["vertices"].get<std::size_t>()) << flag;
+    EXPECT_NE(reader->GetOutput()->GetPointData()->GetNormals(), nullptr) << flag;
+    fs::remove(path("t.vtp"));
   }
 }
 

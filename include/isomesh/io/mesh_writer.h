@@ -1,6 +1,8 @@
 #pragma once
-// Mesh output through OpenMesh's IO, format chosen by the file extension:
-// .ply and .stl binary by default, .obj and .off text. Atomic (see AtomicOutput).
+// Mesh output, format chosen by the file extension: .ply and .stl binary by
+// default, .obj and .off text (all through OpenMesh's IO), and .vtp, VTK's
+// XML polydata (binary, compressed; through vtk_polydata.h and VTK's XML
+// writer). Atomic (see AtomicOutput).
 #include "isomesh/mesh/tri_mesh.h"
 
 #include <filesystem>
@@ -9,15 +11,15 @@
 
 namespace isomesh {
 
-enum class MeshFormat { ply, obj, stl, off };
+enum class MeshFormat { ply, obj, stl, off, vtp };
 
 // Lower-case extension lookup; nullopt if the extension names no format.
 std::optional<MeshFormat> mesh_format_for(const std::filesystem::path& path);
-std::string mesh_format_list();  // "ply, obj, stl, off" for messages
+std::string mesh_format_list();  // "ply, obj, stl, off, vtp" for messages
 
 struct MeshWriteOptions {
-  bool ascii = false;    // text PLY / STL instead of binary
-  bool normals = true;   // write vertex normals where the format has them (PLY, OBJ)
+  bool ascii = false;    // text PLY / STL / VTP instead of binary
+  bool normals = true;   // write vertex normals where the format has them (PLY, OBJ, VTP)
 };
 
 // Throws InputError for an unknown extension and OutputError if writing fails.
