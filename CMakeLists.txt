@@ -28,7 +28,10 @@ set(ISOMESH_SANITIZE "" CACHE STRING "-fsanitize= list for isomesh's targets (em
 option(ISOMESH_BUILD_FUZZERS "Build the libFuzzer targets (clang)" OFF)
 
 # Order matters: VTK before OpenVDB, or the TBB targets clash at configure time.
-find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel FiltersCore IOImage IOXML IOLegacy)
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel FiltersCore IOImage IOXML IOLegacy
+  # The viewer only (apps/viewer):
+  RenderingCore RenderingOpenGL2 RenderingFreeType RenderingVolume RenderingVolumeOpenGL2 InteractionStyle InteractionWidgets)
+find_package(Threads REQUIRED)
 list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
 find_package(OpenVDB REQUIRED)
 find_package(TBB REQUIRED)
@@ -74,6 +77,7 @@ add_subdirectory(src/mesh)
 add_subdirectory(src/mesher)
 add_subdirectory(src/render)
 add_subdirectory(src/io)
+add_subdirectory(apps/viewer)
 add_subdirectory(apps/isomesh)
 
 if(ISOMESH_BUILD_TESTS OR ISOMESH_BUILD_BENCH)

@@ -3,6 +3,7 @@
 //                 [--raw] [--nan-as outside|inside] [--inf-as sign|outside|inside]
 #include "extract_command.h"
 
+#include "default_iso.h"
 #include "non_finite_options.h"
 #include "grid_options.h"
 #include "volume_options.h"
@@ -63,17 +64,7 @@ void run_extract(const ExtractArgs& args) {
   const ValueRange range = in.volume.range();
   const NonFinitePlan non_finite = plan_non_finite(args.input, in.volume, args.non_finite);
 
-  double iso = 0.0;
-  std::string iso_note;
-  if (args.iso) {
-    iso = *args.iso;
-  } else if (in.default_iso) {
-    iso = *in.default_iso;
-    iso_note = " (the scene's default)";
-  } else {
-    iso = range.has_finite ? 0.5 * (double(range.min) + double(range.max)) : 0.0;
-    iso_note = " (middle of the value range; pass --iso to choose)";
-  }
+  const auto [iso, iso_note] = choose_iso(args.iso, in, range);
   if (!range.has_finite || iso < double(range.min) || iso > double(range.max))
     std::cerr << "isomesh extract: warning: threshold " << iso << " lies outside the value range ["
               << range.min << ", " << range.max << "]: the mesh is empty\n";

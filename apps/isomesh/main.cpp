@@ -2,6 +2,7 @@
 #include "extract_command.h"
 #include "info_command.h"
 #include "sweep_command.h"
+#include "view_command.h"
 
 #include "isomesh/core/error.h"
 
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
   isomesh::cli::add_extract_command(app);
   isomesh::cli::add_sweep_command(app);
   isomesh::cli::add_info_command(app);
+  isomesh::cli::add_view_command(app);
   std::string names;
   bool known = false;
   for (const CLI::App* sub : app.get_subcommands({})) {

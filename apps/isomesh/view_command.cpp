@@ -1,0 +1,117 @@
+// isomesh view INPUT [--iso V] [--method mc|mc33] [--resolution N | --voxel-size H]
+//              [--size WxH] [--no-volume] [--screenshot OUT.png]
+#include "view_command.h"
+
+#include "default_iso.h"
+#include "grid_options.h"
+#include "non_finite_options.h"
+#include "volume_options.h"
+
+#include "isomesh/core/error.h"
+#include "isomesh/core/parallel.h"
+#include "isomesh/io/atomic_output.h"
+#include "isomesh/io/input_source.h"
+#include "isomesh/mesher/method.h"
+#include "viewer.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+namespace isomesh::cli {
+namespace {
+
+struct ViewArgs {
+  std::string input;
+  std::optional<double> iso;
+  std::string method = "mc";
+  GridArgs grid;
+  VolumeArgs volume;
+  NonFiniteArgs non_finite;
+  std::string size = "1200x600";
+  bool no_volume = false;
+  std::string screenshot;
+};
+
+void parse_size(const std::string& text, int& w, int& h) {
+  char x = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') || w < 16 || h < 16 || w > 8192 ||
+      h > 8192)
+    throw InputError("--size: expected WxH with each between 16 and 8192, got '" + text + "'");
+}
+
+void run_view(const ViewArgs& args) {
+  int width = 0, height = 0;
+  parse_size(args.size, width, height);
+  if (!args.screenshot.empty()) {
+    if (std::filesystem::path(args.screenshot).extension() != ".png")
+      throw InputError(args.screenshot + ": the screenshot must be a .png file");
+    check_writable(args.screenshot);
+  }
+  if (args.iso && !std::isfinite(*args.iso)) throw InputError("--iso: the threshold must be a finite number");
+  const MeshMethod method = mesh_method_from_name(args.method);
+  // VTK needs an X server even off-screen; without one it would crash.
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display)
+    throw InputError("view: no X display (DISPLAY is not set); on a headless machine run it as xvfb-run -a isomesh view ...");
+  ThreadLimit limit(args.grid.threads);
+
+  LoadedInput in = load_input(args.input, args.grid.voxelize(), args.volume.read_options());
+  args.volume.reduce(in);
+  const ValueRange range = in.volume.range();
+  const NonFinitePlan non_finite = plan_non_finite(args.input, in.volume, args.non_finite);
+  const ChosenIso chosen = choose_iso(args.iso, in, range);
+  // Non-finite samples are replaced once, for the starting threshold.
+  non_finite.apply(in.volume, chosen.iso);
+
+  viewer::ViewerOptions opt;
+  opt.iso = chosen.iso;
+  opt.method = method;
+  opt.show_volume = !args.no_volume;
+  opt.width = width;
+  opt.height = height;
+  opt.offscreen = !args.screenshot.empty();
+  opt.title = "isomesh view " + args.input;
+  viewer::Viewer v(in.volume, opt);
+  if (!args.screenshot.empty()) {
+    v.save_screenshot(args.screenshot);
+    std::cout << "wrote " << args.screenshot << " (" << width << "x" << height << "): " << v.overlay_text() << '\n';
+    return;
+  }
+  std::cout << "isomesh view: " << args.input << " at " << chosen.iso << chosen.note << "; press h for the keys\n";
+  v.run();
+}
+
+}  // namespace
+
+void add_view_command(CLI::App& app) {
+  auto args = std::make_shared<ViewArgs>();
+  CLI::App* cmd = app.add_subcommand("view", "Open a VTK window on the mesh of a scene or a volume, beside the volume itself");
+  cmd->footer(std::string("INPUT is a built-in scene name, a scene file (.json) or a volume file, as for extract.\n") + volume_help +
+              "\nThe left viewport shows the mesh made by isomesh's own mesher, the right one the volume\n"
+              "(VTK's vtkSmartVolumeMapper, opacity rising above the threshold); both share one camera.\n"
+              "The slider sets the threshold: the mesh is re-extracted on a worker thread while the\n"
+              "window stays responsive, and the overlay shows vertices, triangles, seconds, components,\n"
+              "Euler characteristic and whether the mesh is closed.\n\n" +
+              viewer::Viewer::key_help() +
+              "\nWith --screenshot the view is rendered once off-screen, written as PNG, and the command\n"
+              "exits (for scripts; an X server is still needed: use xvfb-run -a on a headless machine).\n"
+              "Exit codes: 0 ok, 2 bad input or option or unwritable output, 1 internal failure.");
+  cmd->add_option("input", args->input, "Scene name, scene file (.json) or volume file")->required();
+  cmd->add_option("--iso", args->iso, "Starting threshold (default: the scene's, or the middle of a volume's value range)");
+  cmd->add_option("--method", args->method, "Starting method: " + join_names(mesh_method_names()))
+      ->check(CLI::IsMember(mesh_method_names()))
+      ->capture_default_str();
+  add_grid_options(*cmd, args->grid);
+  add_volume_options(*cmd, args->volume);
+  add_non_finite_options(*cmd, args->non_finite);
+  cmd->add_option("--size", args->size, "Window (or screenshot) size WxH")->capture_default_str();
+  cmd->add_flag("--no-volume", args->no_volume, "Start with the volume viewport hidden (key v shows it)");
+  cmd->add_option("--screenshot", args->screenshot, "Render once off-screen to this PNG and exit");
+  cmd->callback([args] { run_view(*args); });
+}
+
+}  // namespace isomesh::cli

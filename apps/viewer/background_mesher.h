@@ -1,0 +1,60 @@
+#pragma once
+// Re-extracts the mesh on a worker thread while the viewer's window stays
+// responsive: request() records the latest wanted (threshold, method) and
+// returns at once; the worker meshes the newest request only (requests made
+// while it works replace each other), and take() hands over a finished result.
+#include "isomesh/mesh/indexed_mesh.h"
+#include "isomesh/mesh/measures.h"
+#include "isomesh/mesher/method.h"
+#include "isomesh/volume/dense_volume.h"
+
+#include <condition_variable>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+
+namespace isomesh::viewer {
+
+struct MeshRequest {
+  double iso = 0.0;
+  MeshMethod method = MeshMethod::mc;
+  bool operator==(const MeshRequest&) const = default;
+};
+
+struct MeshResult {
+  MeshRequest request;
+  IndexedMesh mesh;
+  MeshMeasures measures;
+  double seconds = 0.0;  // extraction alone
+  std::string error;     // non-empty if extraction failed (e.g. out of memory)
+};
+
+class BackgroundMesher {
+ public:
+  explicit BackgroundMesher(const DenseVolume& volume);  // the volume must outlive this
+  ~BackgroundMesher();
+  BackgroundMesher(const BackgroundMesher&) = delete;
+  BackgroundMesher& operator=(const BackgroundMesher&) = delete;
+
+  void request(const MeshRequest& r);
+  // The newest finished result not yet taken, if any.
+  std::optional<MeshResult> take();
+  // Blocks until no request is pending or running (for tests and scripts).
+  void wait_idle();
+
+ private:
+  void work();
+  const DenseVolume& volume_;
+  std::mutex mutex_;
+  std::condition_variable wake_, idle_;
+  std::optional<MeshRequest> pending_;
+  std::optional<MeshResult> done_;
+  bool busy_ = false, stop_ = false;
+  std::thread thread_;
+};
+
+// Extracts and measures synchronously (the worker's job).
+MeshResult mesh_now(const DenseVolume& volume, const MeshRequest& r);
+
+}  // namespace isomesh::viewer

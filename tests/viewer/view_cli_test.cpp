@@ -1,0 +1,45 @@
+// `isomesh view` as a user runs it, on the virtual X server.
+#include "cli_runner.h"
+
+#include "isomesh/io/image_writer.h"
+
+#include <gtest/gtest.h>
+
+namespace {
+
+using isomesh::test::expect_bad_input;
+using ViewCli = isomesh::test::CliTest;
+
+TEST_F(ViewCli, ScreenshotRendersOnceAndExits) {
+  const auto r = run("view torus -r 32 --size 320x200 --screenshot " + path("t.png"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const isomesh::Rgba8Image img = isomesh::read_png(path("t.png"));
+  EXPECT_EQ(img.width, 320);
+  EXPECT_EQ(img.height, 200);
+  EXPECT_NE(r.out.find("triangles"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("Euler 0, closed"), std::string::npos) << r.out;
+  EXPECT_EQ(file_count(), 1u);
+}
+
+TEST_F(ViewCli, BadOptionsExitWith2AndWriteNothing) {
+  expect_bad_input(run("view torus --size 0x5 --screenshot " + path("a.png")), "--size");
+  expect_bad_input(run("view torus --size 300 --screenshot " + path("a.png")), "--size");
+  expect_bad_input(run("view torus --screenshot " + path("a.jpg")), "must be a .png");
+  expect_bad_input(run("view no-such-scene --screenshot " + path("a.png")), "unknown scene");
+  expect_bad_input(run("view torus --screenshot /no/such/folder/a.png"), "does not exist");
+  EXPECT_EQ(file_count(), 0u);
+}
+
+TEST_F(ViewCli, WithoutAnXServerItSaysSoInsteadOfCrashing) {
+  expect_bad_input(run("view torus --screenshot " + path("a.png"), "-u DISPLAY"), "no X display");
+  EXPECT_EQ(file_count(), 0u);
+}
+
+TEST_F(ViewCli, HelpListsTheKeys) {
+  const auto r = run("view --help");
+  EXPECT_EQ(r.exit_code, 0);
+  for (const char* part : {"--screenshot", "--size", "--no-volume", "switch mc / mc33", "save a screenshot", "xvfb-run"})
+    EXPECT_NE(r.out.find(part), std::string::npos) << part;
+}
+
+}  // namespace
