@@ -80,6 +80,16 @@ add_subdirectory(src/io)
 add_subdirectory(apps/viewer)
 add_subdirectory(apps/isomesh)
 
+# Layering: nothing below apps/ links VTK's rendering or interaction modules.
+foreach(lib isomesh_core isomesh_field isomesh_volume isomesh_mesh isomesh_mesher isomesh_render isomesh_io)
+  get_target_property(deps ${lib} LINK_LIBRARIES)
+  foreach(dep IN LISTS deps)
+    if(dep MATCHES "VTK::(Rendering|Interaction)")
+      message(FATAL_ERROR "${lib} links ${dep}: only apps/viewer may link VTK's rendering modules")
+    endif()
+  endforeach()
+endforeach()
+
 if(ISOMESH_BUILD_TESTS OR ISOMESH_BUILD_BENCH)
   add_subdirectory(peers)
 endif()

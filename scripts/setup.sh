@@ -5,7 +5,10 @@ packages=(
   cmake ninja-build g++ pkg-config
   libopenmesh-dev libvtk9-dev libopenvdb-dev libcgal-dev libglm-dev libtbb-dev
   libboost-iostreams-dev libcli11-dev nlohmann-json3-dev zlib1g-dev
-  libgtest-dev libbenchmark-dev xvfb
+  libgtest-dev libbenchmark-dev
+  # isomesh view and its tests: a virtual X server (xvfb-run needs xauth,
+  # only recommended by xvfb) and Mesa's software OpenGL for VTK.
+  xvfb xauth libgl1-mesa-dri
   gnuplot-nox
   # scripts/fuzz.sh: clang with libFuzzer and the sanitizer runtimes (only
   # recommended by clang, so not installed where recommends are off).
