@@ -77,6 +77,8 @@ add_subdirectory(src/mesh)
 add_subdirectory(src/mesher)
 add_subdirectory(src/render)
 add_subdirectory(src/io)
+# The peers (VTK's and OpenVDB's extractors) serve tests, benchmarks and `isomesh bench`.
+add_subdirectory(peers)
 add_subdirectory(apps/viewer)
 add_subdirectory(apps/isomesh)
 
@@ -89,10 +91,6 @@ foreach(lib isomesh_core isomesh_field isomesh_volume isomesh_mesh isomesh_meshe
     endif()
   endforeach()
 endforeach()
-
-if(ISOMESH_BUILD_TESTS OR ISOMESH_BUILD_BENCH)
-  add_subdirectory(peers)
-endif()
 
 if(ISOMESH_BUILD_TESTS)
   enable_testing()

@@ -1,4 +1,4 @@
-# Adapters to peer implementations, for tests and benchmarks only.
+# Adapters to peer implementations, for tests, benchmarks and `isomesh bench`.
 add_library(isomesh_peers STATIC vtk_peer.cpp)
 target_include_directories(isomesh_peers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(isomesh_peers PUBLIC isomesh_volume isomesh_mesh
@@ -6,3 +6,8 @@ target_link_libraries(isomesh_peers PUBLIC isomesh_volume isomesh_mesh
 # VTK 9.1's vtkSMPTools.h declares constructors as `X<T>(...)`, which C++20
 # rejects; this file is the only one that includes it.
 set_target_properties(isomesh_peers PROPERTIES CXX_STANDARD 17)
+
+# OpenVDB's volumeToMesh (C++20 is fine here).
+add_library(isomesh_peers_vdb STATIC openvdb_peer.cpp)
+target_include_directories(isomesh_peers_vdb PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(isomesh_peers_vdb PUBLIC isomesh_volume isomesh_mesh PRIVATE OpenVDB::openvdb isomesh_build_options)

@@ -86,6 +86,27 @@ int run(const fs::path& program, const fs::path& script, const fs::path& log) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+// pngcairo where gnuplot has it (anti-aliased), else png.
+void terminal(std::ostream& g, int width, int height, const fs::path& png) {
+  g << "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {\n"
+    << "  set terminal pngcairo size " << width << "," << height << " font 'Sans,10'\n"
+    << "} else {\n"
+    << "  set terminal png size " << width << "," << height << "\n"
+    << "}\n"
+    << "set output " << quoted(png.string()) << "\n";
+}
+
+// Runs the script and checks that the image was made; else throws with gnuplot's error.
+void run_checked(const fs::path& gnuplot, const fs::path& script, const fs::path& log, const fs::path& png) {
+  const int status = run(gnuplot, script, log);
+  std::error_code ec;
+  if (status != 0 || !fs::is_regular_file(png, ec) || fs::file_size(png, ec) == 0) {
+    const std::string why = first_error_line(log);
+    throw std::runtime_error("gnuplot (" + gnuplot.string() + ") failed" + (status > 0 ? " with exit code " + std::to_string(status) : "") +
+                             (why.empty() ? "" : ": " + why));
+  }
+}
+
 bool executable(const fs::path& p) {
   std::error_code ec;
   return fs::is_regular_file(p, ec) && ::access(p.c_str(), X_OK) == 0;
@@ -128,13 +149,8 @@ void render_line_chart(const fs::path& gnuplot, const fs::path& png, const Chart
   }
   {
     std::ofstream g(script);
-    g << "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {\n"
-      << "  set terminal pngcairo size " << spec.width << "," << spec.height << " font 'Sans,10'\n"
-      << "} else {\n"
-      << "  set terminal png size " << spec.width << "," << spec.height << "\n"
-      << "}\n"
-      << "set output " << quoted(png.string()) << "\n"
-      << "set datafile commentschars '#'\n"
+    terminal(g, spec.width, spec.height, png);
+    g << "set datafile commentschars '#'\n"
       << "set multiplot layout " << spec.panel_labels.size() << ",1 title " << quoted(spec.title) << "\n"
       << "set grid\n"
       << "set key outside right top\n"
@@ -172,13 +188,50 @@ void render_line_chart(const fs::path& gnuplot, const fs::path& png, const Chart
     g << "unset multiplot\nset output\n";
     if (!g) throw std::runtime_error("cannot write the chart script to " + script.string());
   }
-  const int status = run(gnuplot, script, log);
-  std::error_code ec;
-  if (status != 0 || !fs::is_regular_file(png, ec) || fs::file_size(png, ec) == 0) {
-    const std::string why = first_error_line(log);
-    throw std::runtime_error("gnuplot (" + gnuplot.string() + ") failed" + (status > 0 ? " with exit code " + std::to_string(status) : "") +
-                             (why.empty() ? "" : ": " + why));
+  run_checked(gnuplot, script, log, png);
+}
+
+void render_xy_chart(const fs::path& gnuplot, const fs::path& png, const XyChartSpec& spec) {
+  TempDir tmp;
+  const fs::path script = tmp.path() / "chart.gp", log = tmp.path() / "gnuplot.log";
+  std::ofstream g(script);
+  terminal(g, spec.width, spec.height, png);
+  g << "set datafile commentschars '#'\n"
+    << "set multiplot layout " << spec.rows << "," << spec.columns << " title " << quoted(spec.title) << "\n"
+    << "set grid\nset key top right font ',8'\n";
+  for (std::size_t p = 0; p < spec.panels.size(); ++p) {
+    const XyPanel& panel = spec.panels[p];
+    const fs::path data = tmp.path() / ("panel" + std::to_string(p) + ".txt");
+    std::ofstream d(data);
+    for (const XySeries& s : panel.series) {
+      d << "# " << s.name << '\n';
+      for (std::size_t i = 0; i < s.x.size(); ++i)
+        d << format_exact(s.x[i]) << ' ' << format_exact(s.y[i]) << " \"" << (i < s.labels.size() ? s.labels[i] : "") << "\"\n";
+      d << "\n\n";
+    }
+    if (!d) throw std::runtime_error("cannot write the chart's data to " + data.string());
+    g << "set title " << quoted(panel.title) << "\n"
+      << "set xlabel " << quoted(panel.x_label) << "\nset ylabel " << quoted(panel.y_label) << "\n"
+      << (panel.log_x ? "set logscale x\n" : "unset logscale x\n") << (panel.log_y ? "set logscale y\n" : "unset logscale y\n")
+      << "set format y '% h'\nset format x '% h'\n";
+    g << "plot ";
+    bool any_labels = false;
+    for (std::size_t s = 0; s < panel.series.size(); ++s) {
+      g << (s ? ", \\\n     " : "") << quoted(data.string()) << " index " << s << " using 1:2 with linespoints lw 2 pt " << 5 + 2 * s
+        << " ps 0.8 title " << quoted(panel.series[s].name);
+      any_labels |= !panel.series[s].labels.empty();
+    }
+    if (any_labels)
+      for (std::size_t s = 0; s < panel.series.size(); ++s)
+        if (!panel.series[s].labels.empty())
+          g << ", \\\n     " << quoted(data.string()) << " index " << s << " using 1:2:3 with labels offset 0.6,0.5 font ',7' notitle";
+    if (panel.series.empty()) g << "NaN notitle";
+    g << "\n";
   }
+  g << "unset multiplot\nset output\n";
+  if (!g) throw std::runtime_error("cannot write the chart script to " + script.string());
+  g.close();
+  run_checked(gnuplot, script, log, png);
 }
 
 }  // namespace isomesh::cli

@@ -27,6 +27,26 @@ struct ChartSpec {
 // Throws InputError (exit code 2) naming what is missing and how to install it.
 std::filesystem::path find_gnuplot(const std::string& option_name);
 
+// Scatter-line charts on a grid of panels (rows × columns), each panel with
+// its own series of (x, y) points, optional point labels and log axes.
+struct XySeries {
+  std::string name;
+  std::vector<double> x, y;
+  std::vector<std::string> labels;  // empty, or one per point (drawn beside it)
+};
+struct XyPanel {
+  std::string title, x_label, y_label;
+  bool log_x = false, log_y = false;
+  std::vector<XySeries> series;
+};
+struct XyChartSpec {
+  std::string title;
+  int rows = 1, columns = 1;
+  int width = 1200, height = 1200;
+  std::vector<XyPanel> panels;  // row by row
+};
+void render_xy_chart(const std::filesystem::path& gnuplot, const std::filesystem::path& png, const XyChartSpec& spec);
+
 // Renders the panels one above the other into `png`. Throws
 // std::runtime_error with gnuplot's first error line if it fails.
 void render_line_chart(const std::filesystem::path& gnuplot, const std::filesystem::path& png, const ChartSpec& spec,

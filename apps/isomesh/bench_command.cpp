@@ -1,0 +1,258 @@
+// isomesh bench [--scene NAME...] [--resolutions 32,64,...] [--methods mc,...]
+//               [--repeats N] [--threads T] [--csv OUT.csv] [--chart OUT.png]
+// Speed against accuracy on analytic scenes: every method on the same volume
+// at the same thread count, timed (median of N runs after a warm-up that also
+// measures peak memory) and measured against the scene's true surface.
+#include "bench_command.h"
+
+#include "bench_methods.h"
+#include "chart.h"
+#include "peak_memory.h"
+#include "report.h"
+
+#include "isomesh/core/error.h"
+#include "isomesh/core/parallel.h"
+#include "isomesh/field/scene.h"
+#include "isomesh/io/atomic_output.h"
+#include "isomesh/mesh/measures.h"
+#include "isomesh/mesh/surface_error.h"
+#include "isomesh/volume/voxelizer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <numbers>
+#include <optional>
+
+namespace isomesh::cli {
+namespace {
+
+struct BenchArgs {
+  std::vector<std::string> scenes = {"sphere", "torus", "gyroid", "marschner-lobb"};
+  std::vector<Index> resolutions = {32, 64, 128, 256};
+  std::vector<std::string> methods = bench_method_names();
+  int repeats = 5;
+  int threads = 1;
+  std::size_t error_triangles = 200000;
+  std::string csv, chart;
+};
+
+struct Row {
+  std::string scene, method;
+  Index resolution = 0;
+  double voxel = 0.0;
+  int threads = 1;
+  double median_seconds = 0.0, min_seconds = 0.0;
+  double peak_mb = 0.0;
+  std::size_t vertices = 0, triangles = 0;
+  SurfaceError error;
+  double area = 0.0, volume = 0.0;
+  std::optional<double> area_error, volume_error;  // relative, where the truth is known
+};
+
+// Closed forms for the scenes that have them (built-in definitions, scene.h).
+struct Truth {
+  double area, volume;
+};
+std::optional<Truth> truth_of(const std::string& scene) {
+  const double pi = std::numbers::pi;
+  if (scene == "sphere") return Truth{4.0 * pi * 0.36, 4.0 / 3.0 * pi * 0.216};
+  if (scene == "torus") return Truth{4.0 * pi * pi * 0.5 * 0.2, 2.0 * pi * pi * 0.5 * 0.04};
+  return std::nullopt;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+const std::vector<std::string> kColumns = {"scene", "resolution", "voxel", "method", "threads", "median_ms", "min_ms", "peak_mb",
+                                           "vertices", "triangles", "mean_distance", "max_distance", "mean_normal_degrees",
+                                           "triangles_sampled", "area", "volume", "area_error", "volume_error"};
+
+std::vector<std::string> csv_cells(const Row& r) {
+  auto opt = [](const std::optional<double>& v) { return v ? format_exact(*v) : std::string(); };
+  return {r.scene, std::to_string(r.resolution), format_exact(r.voxel), r.method, std::to_string(r.threads),
+          format_exact(1e3 * r.median_seconds), format_exact(1e3 * r.min_seconds), format_exact(r.peak_mb),
+          std::to_string(r.vertices), std::to_string(r.triangles), format_exact(r.error.mean_distance),
+          format_exact(r.error.max_distance), format_exact(r.error.mean_normal_degrees), std::to_string(r.error.triangles_sampled),
+          format_exact(r.area), format_exact(r.volume), opt(r.area_error), opt(r.volume_error)};
+}
+
+void write_csv(const std::filesystem::path& path, const std::vector<Row>& rows) {
+  std::ofstream f(path);
+  for (std::size_t c = 0; c < kColumns.size(); ++c) f << (c ? "," : "") << kColumns[c];
+  f << '\n';
+  for (const Row& r : rows) {
+    const auto cells = csv_cells(r);
+    for (std::size_t c = 0; c < cells.size(); ++c) f << (c ? "," : "") << cells[c];
+    f << '\n';
+  }
+  if (!f.flush()) throw OutputError(path.string() + ": could not write the CSV");
+}
+
+void print_header(std::ostream& out) {
+  out << std::left << std::setw(15) << "scene" << std::right << std::setw(5) << "res" << "  " << std::left << std::setw(19) << "method"
+      << std::right << std::setw(10) << "ms" << std::setw(9) << "MB" << std::setw(11) << "triangles" << std::setw(13) << "mean dist/h"
+      << std::setw(12) << "max dist/h" << std::setw(10) << "normal°" << std::setw(10) << "area err" << std::setw(10) << "vol err" << '\n';
+}
+
+void print_row(std::ostream& out, const Row& r) {
+  auto pct = [](const std::optional<double>& v) { return v ? format_number(100.0 * *v, 3) + "%" : std::string("-"); };
+  out << std::left << std::setw(15) << r.scene << std::right << std::setw(5) << r.resolution << "  " << std::left << std::setw(19)
+      << r.method << std::right << std::setw(10) << format_number(1e3 * r.median_seconds, 4) << std::setw(9)
+      << format_number(r.peak_mb, 4) << std::setw(11) << r.triangles << std::setw(13)
+      << format_number(r.error.mean_distance / r.voxel, 3) << std::setw(12) << format_number(r.error.max_distance / r.voxel, 3)
+      << std::setw(10) << format_number(r.error.mean_normal_degrees, 3) << std::setw(10) << pct(r.area_error) << std::setw(10)
+      << pct(r.volume_error) << '\n'
+      << std::flush;
+}
+
+XyChartSpec chart_of(const BenchArgs& args, const std::vector<Row>& rows) {
+  XyChartSpec spec;
+  spec.title = "isomesh bench: speed against accuracy (" + std::to_string(args.threads) + " thread" + (args.threads == 1 ? "" : "s") + ")";
+  spec.rows = 3;
+  spec.columns = int(args.scenes.size());
+  spec.width = std::max(600, 520 * spec.columns);
+  spec.height = 1300;
+  spec.panels.resize(std::size_t(3 * spec.columns));
+  for (std::size_t s = 0; s < args.scenes.size(); ++s) {
+    XyPanel& speed = spec.panels[s];
+    XyPanel& convergence = spec.panels[args.scenes.size() + s];
+    XyPanel& size = spec.panels[2 * args.scenes.size() + s];
+    speed = {args.scenes[s] + ": error against time", "time (ms)", "mean distance to the surface", true, true, {}};
+    convergence = {args.scenes[s] + ": error against resolution", "resolution (voxels across)", "mean distance to the surface", true, true, {}};
+    size = {args.scenes[s] + ": triangles against time", "time (ms)", "triangles", true, true, {}};
+    for (const std::string& m : args.methods) {
+      XySeries a{m, {}, {}, {}}, b{m, {}, {}, {}}, c{m, {}, {}, {}};
+      for (const Row& r : rows) {
+        if (r.scene != args.scenes[s] || r.method != m) continue;
+        a.x.push_back(1e3 * r.median_seconds);
+        a.y.push_back(std::max(r.error.mean_distance, 1e-12));
+        a.labels.push_back(std::to_string(r.resolution));
+        b.x.push_back(double(r.resolution));
+        b.y.push_back(std::max(r.error.mean_distance, 1e-12));
+        c.x.push_back(1e3 * r.median_seconds);
+        c.y.push_back(double(std::max<std::size_t>(r.triangles, 1)));
+      }
+      speed.series.push_back(a);
+      convergence.series.push_back(b);
+      size.series.push_back(c);
+    }
+  }
+  return spec;
+}
+
+void run_bench(const BenchArgs& args) {
+  for (const std::string& s : args.scenes)
+    if (!is_builtin_scene(s)) throw InputError("--scene: unknown scene '" + s + "' (built-in scenes: " + join_names(builtin_scene_names()) + ")");
+  for (Index r : args.resolutions)
+    if (r < 4 || r > 2048) throw InputError("--resolutions: " + std::to_string(r) + " is outside 4..2048");
+  for (const std::string& m : args.methods)
+    if (std::find(bench_method_names().begin(), bench_method_names().end(), m) == bench_method_names().end())
+      throw InputError("--methods: unknown method '" + m + "' (known: " + join_names(bench_method_names()) + ")");
+  if (args.repeats < 1) throw InputError("--repeats: at least 1");
+  if (!args.csv.empty()) check_writable(args.csv);
+  std::filesystem::path gnuplot;
+  if (!args.chart.empty()) {
+    if (std::filesystem::path(args.chart).extension() != ".png")
+      throw InputError(args.chart + ": --chart writes PNG; give the file a .png extension");
+    check_writable(args.chart);
+    gnuplot = find_gnuplot("--chart");
+  }
+  ThreadLimit limit(args.threads);
+
+  std::vector<Row> rows;
+  print_header(std::cout);
+  for (const std::string& name : args.scenes) {
+    const Scene scene = builtin_scene(name);
+    const auto truth = truth_of(name);
+    for (Index res : args.resolutions) {
+      const DenseVolume volume = voxelize(*scene.field, scene.bounds, {res, 0.0});
+      const Vec3 h = volume.geometry().spacing;
+      for (const std::string& method : args.methods) {
+        std::cerr << "bench: " << name << " " << res << " " << method << "...\r" << std::flush;
+        Row r;
+        r.scene = name;
+        r.method = method;
+        r.resolution = res;
+        r.voxel = std::max({h.x, h.y, h.z});
+        r.threads = args.threads;
+        std::unique_ptr<BenchRunner> runner = prepare_bench_method(method, volume, args.threads);
+        // Warm-up run, which also gives the peak memory (the sampler's cost stays out of the timings).
+        r.peak_mb = double(peak_extra_memory([&] { runner->run(scene.iso); })) / (1024.0 * 1024.0);
+        std::vector<double> times;
+        for (int n = 0; n < args.repeats; ++n) {
+          const auto t0 = std::chrono::steady_clock::now();
+          r.triangles = runner->run(scene.iso);
+          times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        }
+        r.median_seconds = median(times);
+        r.min_seconds = *std::min_element(times.begin(), times.end());
+        const IndexedMesh mesh = runner->mesh();
+        runner.reset();
+        r.vertices = mesh.positions.size();
+        r.error = measure_surface_error(mesh, *scene.field, scene.iso, args.error_triangles);
+        const MeshMeasures m = measure_mesh(mesh);
+        r.area = m.area;
+        r.volume = m.volume;
+        if (truth) {
+          r.area_error = (m.area - truth->area) / truth->area;
+          r.volume_error = (m.volume - truth->volume) / truth->volume;
+        }
+        std::cerr << std::string(60, ' ') << '\r';
+        print_row(std::cout, r);
+        rows.push_back(r);
+      }
+    }
+  }
+
+  std::optional<AtomicOutput> csv_out, chart_out;
+  if (!args.csv.empty()) {
+    csv_out.emplace(args.csv);
+    write_csv(csv_out->temp_path(), rows);
+  }
+  if (!args.chart.empty()) {
+    chart_out.emplace(args.chart);
+    render_xy_chart(gnuplot, chart_out->temp_path(), chart_of(args, rows));
+  }
+  if (csv_out) csv_out->commit();
+  if (chart_out) chart_out->commit();
+}
+
+}  // namespace
+
+void add_bench_command(CLI::App& app) {
+  auto args = std::make_shared<BenchArgs>();
+  CLI::App* cmd = app.add_subcommand("bench", "Speed against accuracy: every method on analytic scenes, timed and measured");
+  cmd->footer(
+      "For each scene and resolution the scene is voxelized once; every method then meshes that\n"
+      "same volume at the same thread count (TBB's limit, and vtkSMPTools for VTK's filters):\n"
+      "a warm-up run that also records the peak memory above the start (resident set sampled\n"
+      "every millisecond), then --repeats timed runs (median and minimum). isomesh and VTK compute\n"
+      "vertex normals; OpenVDB's volumeToMesh (on a FloatGrid copy of the volume, not timed) does not.\n"
+      "Error against the true surface: distances at 4 points inside every triangle (exact for\n"
+      "sphere and torus, a closest-point search otherwise; every k-th triangle beyond\n"
+      "--error-triangles), mean angle between triangle and surface normals, and for sphere and torus\n"
+      "the relative error of area and enclosed volume. Distances print in voxels (h) and are\n"
+      "saved in world units.\n"
+      "Methods: " + join_names(bench_method_names()) + ".\n"
+      "Exit codes: 0 ok, 2 bad option or unwritable output, 1 internal failure.");
+  cmd->add_option("--scene", args->scenes, "Built-in scenes (repeatable)")->capture_default_str();
+  cmd->add_option("--resolutions", args->resolutions, "Voxels across each scene's longest side")->delimiter(',')->capture_default_str();
+  cmd->add_option("--methods", args->methods, "Methods to compare")->delimiter(',')->capture_default_str();
+  cmd->add_option("--repeats", args->repeats, "Timed runs per measurement (after one warm-up)")->capture_default_str();
+  cmd->add_option("--threads", args->threads, "Threads for every method (0: all cores)")->capture_default_str();
+  cmd->add_option("--error-triangles", args->error_triangles, "Measure the error on at most this many triangles")->capture_default_str();
+  cmd->add_option("--csv", args->csv, "Write every row as CSV");
+  cmd->add_option("--chart", args->chart, "Draw the charts (gnuplot) into this PNG");
+  cmd->callback([args] { run_bench(*args); });
+}
+
+}  // namespace isomesh::cli

@@ -1,0 +1,66 @@
+#include "bench_methods.h"
+
+#include "report.h"
+
+#include "isomesh/core/error.h"
+#include "isomesh/mesher/method.h"
+#include "openvdb_peer.h"
+#include "vtk_peer.h"
+
+namespace isomesh::cli {
+namespace {
+
+class IsomeshRunner final : public BenchRunner {
+ public:
+  IsomeshRunner(const DenseVolume& v, MeshMethod m) : volume_(v), method_(m) {}
+  std::size_t run(double iso) override {
+    mesh_ = extract_isosurface(volume_, iso, method_);
+    return mesh_.triangles.size();
+  }
+  IndexedMesh mesh() const override { return mesh_; }
+
+ private:
+  const DenseVolume& volume_;
+  MeshMethod method_;
+  IndexedMesh mesh_;
+};
+
+class VtkRunner final : public BenchRunner {
+ public:
+  VtkRunner(const DenseVolume& v, peers::VtkFilter f) : vtk_(v, f) {}
+  std::size_t run(double iso) override { return vtk_.run(iso, true); }
+  IndexedMesh mesh() const override { return vtk_.mesh(); }
+
+ private:
+  peers::VtkIsosurface vtk_;
+};
+
+class VdbRunner final : public BenchRunner {
+ public:
+  explicit VdbRunner(const DenseVolume& v) : vdb_(v) {}
+  std::size_t run(double iso) override { return vdb_.run(iso); }
+  IndexedMesh mesh() const override { return vdb_.mesh(); }
+
+ private:
+  peers::VdbIsosurface vdb_;
+};
+
+}  // namespace
+
+const std::vector<std::string>& bench_method_names() {
+  static const std::vector<std::string> names = {"mc", "mc33", "vtk-flying-edges", "vtk-marching-cubes", "openvdb"};
+  return names;
+}
+
+std::unique_ptr<BenchRunner> prepare_bench_method(const std::string& name, const DenseVolume& volume, int threads) {
+  if (name == "mc") return std::make_unique<IsomeshRunner>(volume, MeshMethod::mc);
+  if (name == "mc33") return std::make_unique<IsomeshRunner>(volume, MeshMethod::mc33);
+  if (name == "vtk-flying-edges" || name == "vtk-marching-cubes") {
+    peers::set_vtk_threads(threads);
+    return std::make_unique<VtkRunner>(volume, name == "vtk-flying-edges" ? peers::VtkFilter::flying_edges : peers::VtkFilter::marching_cubes);
+  }
+  if (name == "openvdb") return std::make_unique<VdbRunner>(volume);
+  throw InputError("--methods: unknown method '" + name + "' (known: " + join_names(bench_method_names()) + ")");
+}
+
+}  // namespace isomesh::cli

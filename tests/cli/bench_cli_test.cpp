@@ -1,0 +1,82 @@
+// `isomesh bench`: the rows it measures, its CSV and chart, its errors.
+#include "cli_runner.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <vector>
+
+namespace {
+
+using isomesh::test::expect_bad_input;
+using BenchCli = isomesh::test::CliTest;
+
+std::vector<std::map<std::string, std::string>> read_csv(const std::string& path) {
+  std::ifstream f(path);
+  std::string line;
+  std::vector<std::string> header;
+  std::vector<std::map<std::string, std::string>> rows;
+  auto split = [](const std::string& s) {
+    std::vector<std::string> cells;
+    std::stringstream ss(s);
+    std::string c;
+    while (std::getline(ss, c, ',')) cells.push_back(c);
+    if (!s.empty() && s.back() == ',') cells.emplace_back();
+    return cells;
+  };
+  if (std::getline(f, line)) header = split(line);
+  while (std::getline(f, line)) {
+    const auto cells = split(line);
+    std::map<std::string, std::string> row;
+    for (std::size_t c = 0; c < header.size() && c < cells.size(); ++c) row[header[c]] = cells[c];
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+TEST_F(BenchCli, MeasuresEveryMethodOnTheSameVolume) {
+  const auto r = run("bench --scene sphere --scene torus --resolutions 16,32 --methods mc,mc33,vtk-flying-edges,openvdb --repeats 2 --csv " +
+                     path("b.csv") + " --chart " + path("b.png"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = read_csv(path("b.csv"));
+  ASSERT_EQ(rows.size(), 2u * 2u * 4u);
+  std::map<std::string, std::map<std::string, std::map<std::string, std::string>>> by;  // scene+res, method
+  for (const auto& row : rows) by[row.at("scene") + row.at("resolution")][row.at("method")] = row;
+  for (const std::string key : {"sphere16", "sphere32", "torus16", "torus32"}) {
+    auto& m = by[key];
+    ASSERT_EQ(m.size(), 4u) << key;
+    // Classic marching cubes: the same triangles as VTK's flying edges.
+    EXPECT_EQ(m["mc"]["triangles"], m["vtk-flying-edges"]["triangles"]) << key;
+    for (const std::string method : {"mc", "mc33", "openvdb"}) {
+      const double voxel = std::stod(m[method]["voxel"]);
+      const double mean = std::stod(m[method]["mean_distance"]), max = std::stod(m[method]["max_distance"]);
+      EXPECT_GT(std::stoul(m[method]["triangles"]), 1000u) << key << method;
+      EXPECT_GT(mean, 0.0) << key << method;
+      EXPECT_LT(mean, 0.2 * voxel) << key << method;  // all within a fraction of a voxel on average
+      EXPECT_LT(max, voxel) << key << method;
+      EXPECT_LT(std::stod(m[method]["mean_normal_degrees"]), 10.0) << key << method;  // wound outwards
+      EXPECT_LT(std::abs(std::stod(m[method]["area_error"])), 0.05) << key << method;
+      EXPECT_GE(std::stod(m[method]["peak_mb"]), 0.0);
+      EXPECT_GT(std::stod(m[method]["median_ms"]), 0.0);
+    }
+  }
+  // Second-order convergence of the distance for mc: 4x in the limit.
+  for (const std::string scene : {"sphere", "torus"})
+    EXPECT_GT(std::stod(by[scene + "16"]["mc"]["mean_distance"]) / std::stod(by[scene + "32"]["mc"]["mean_distance"]), 2.5) << scene;
+  EXPECT_GT(std::filesystem::file_size(path("b.png")), 10000u);
+  EXPECT_NE(r.out.find("mean dist/h"), std::string::npos);
+}
+
+TEST_F(BenchCli, BadOptionsExitWith2AndWriteNothing) {
+  expect_bad_input(run("bench --scene nope --csv " + path("x.csv")), "unknown scene");
+  expect_bad_input(run("bench --methods mc,nope --csv " + path("x.csv")), "unknown method");
+  expect_bad_input(run("bench --resolutions 2 --csv " + path("x.csv")), "--resolutions");
+  expect_bad_input(run("bench --repeats 0 --csv " + path("x.csv")), "--repeats");
+  expect_bad_input(run("bench --chart " + path("x.svg")), ".png");
+  expect_bad_input(run("bench --csv /no/such/folder/x.csv"), "does not exist");
+  EXPECT_EQ(file_count(), 0u);
+}
+
+}  // namespace
