@@ -1,5 +1,6 @@
 #include "peak_memory.h"
 
+#include <malloc.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -19,7 +20,17 @@ std::size_t resident_bytes() {
   return n == 2 ? std::size_t(resident) * std::size_t(::sysconf(_SC_PAGESIZE)) : 0;
 }
 
+void release_freed_memory() {
+  // A fixed mmap threshold stops glibc from raising it after large frees
+  // (which would keep later large buffers in the heap, out of the resident
+  // set's sight once reused); the trim returns what the heap holds free.
+  static const bool fixed = mallopt(M_MMAP_THRESHOLD, 1 << 20) == 1;
+  (void)fixed;
+  malloc_trim(0);
+}
+
 std::size_t peak_extra_memory(const std::function<void()>& work) {
+  release_freed_memory();
   const std::size_t start = resident_bytes();
   std::atomic<bool> done{false};
   std::atomic<std::size_t> peak{start};
