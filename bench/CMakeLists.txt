@@ -1,4 +1,6 @@
 # Speed against the peer in the same process (not a test: no times are asserted).
 add_executable(bench_mc mc_vs_flying_edges.cpp)
-target_link_libraries(bench_mc PRIVATE isomesh_mesher isomesh_volume isomesh_field isomesh_core isomesh_peers
+target_link_libraries(bench_mc PRIVATE isomesh_mesher isomesh_io isomesh_volume isomesh_field isomesh_core isomesh_peers
   benchmark::benchmark TBB::tbb isomesh_build_options)
+# The MRI head of the data cache (scripts/fetch_data.sh).
+target_compile_definitions(bench_mc PRIVATE ISOMESH_DATA_DIR="${ISOMESH_DATA_DIR}")

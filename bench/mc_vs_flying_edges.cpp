@@ -1,19 +1,31 @@
-// isomesh mc and mc33 against VTK's vtkFlyingEdges3D on the same 256^3 volumes,
-// at 1 and 2 threads, in one process. Prints Google Benchmark's table, then the
-// ratio of VTK's time to mc's (> 1: isomesh is faster) and of mc33's to mc's.
+// isomesh mc and mc33 against VTK's vtkFlyingEdges3D on the same volumes, at
+// 1 and 2 threads, in one process: 256^3 gyroid and turbulence, the Colin27
+// MRI head (data cache) resampled to 256^3, and the gyroid at 512^3. Also the
+// floor: one parallel pass that reads every sample (the least any extractor
+// must do). Prints Google Benchmark's table, then per volume and thread count
+// the times, FE/mc and mc33/mc, mc's time over the floor, and whether mc's
+// triangle count equals VTK's.
 //
 //   build/bench/bench_mc --benchmark_min_time=1 --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//   (add --benchmark_filter=-volume:3 to leave out the 512^3 volume: 0.5 GiB and a minute to build)
 #include "isomesh/core/parallel.h"
 #include "isomesh/field/noise_field.h"
 #include "isomesh/field/scene.h"
+#include "isomesh/io/volume_reader.h"
 #include "isomesh/mesher/marching_cubes.h"
 #include "isomesh/mesher/marching_cubes_33.h"
+#include "isomesh/volume/histogram.h"
+#include "isomesh/volume/volume_field.h"
 #include "isomesh/volume/voxelizer.h"
 #include "vtk_peer.h"
 
 #include <benchmark/benchmark.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <string>
 
@@ -21,33 +33,65 @@ namespace {
 
 using namespace isomesh;
 
-constexpr Index kCells = 255;  // 256 samples on each side
+constexpr int kVolumes = 4;
 
 struct BenchVolume {
   std::string name;
   DenseVolume volume;
-  double iso;
+  double iso = 0.0;
 };
 
+GridGeometry cube_grid(const Box3& b, Index samples) {
+  GridGeometry g;
+  g.dims = {samples, samples, samples};
+  g.spacing = b.size() / double(samples - 1);
+  g.origin = b.lo;
+  return g;
+}
+
+// The MRI head resampled (trilinear) onto n^3 samples over its extent, meshed
+// at its Otsu threshold; empty if the data cache lacks it.
+BenchVolume mri_head(Index n) {
+  const std::filesystem::path file = std::filesystem::path(ISOMESH_DATA_DIR) / "ch2.nii.gz";
+  if (!std::filesystem::exists(file)) return {"mri (missing)", {}, 0.0};
+  const DenseVolume head = read_volume(file);
+  const VolumeField f(head);
+  const GridGeometry g = cube_grid(f.bounds(), n);
+  DenseVolume v(g);
+  tbb::parallel_for(tbb::blocked_range<Index>(0, n), [&](const tbb::blocked_range<Index>& r) {
+    for (Index k = r.begin(); k < r.end(); ++k)
+      for (Index j = 0; j < n; ++j)
+        for (Index i = 0; i < n; ++i) v.at(i, j, k) = float(f.value(g.world(double(i), double(j), double(k))));
+  });
+  return {"mri head", std::move(v), otsu_threshold(value_histogram(head, 1024))};
+}
+
 const BenchVolume& bench_volume(int which) {
-  static const BenchVolume gyroid = [] {
+  auto gyroid = [](Index n) {
     const Scene s = builtin_scene("gyroid");
-    GridGeometry g;
-    g.dims = {kCells + 1, kCells + 1, kCells + 1};
-    const Box3 b = s.field->bounds();
-    g.spacing = b.size() / double(kCells);
-    g.origin = b.lo;
-    return BenchVolume{"gyroid", voxelize(*s.field, g), s.iso};
-  }();
-  static const BenchVolume turbulence = [] {
-    const NoiseField f(NoiseKind::turbulence, 7, 4.0, 5);
-    GridGeometry g;
-    g.dims = {kCells + 1, kCells + 1, kCells + 1};
-    g.spacing = Vec3(2.0 / double(kCells));
-    g.origin = Vec3(-1.0);
-    return BenchVolume{"turbulence", voxelize(f, g), 0.25};
-  }();
-  return which == 0 ? gyroid : turbulence;
+    return BenchVolume{n == 256 ? "gyroid" : "gyroid 512", voxelize(*s.field, cube_grid(s.field->bounds(), n)), s.iso};
+  };
+  switch (which) {
+    case 0: {
+      static const BenchVolume v = gyroid(256);
+      return v;
+    }
+    case 1: {
+      static const BenchVolume v = [] {
+        const NoiseField f(NoiseKind::turbulence, 7, 4.0, 5);
+        return BenchVolume{"turbulence", voxelize(f, cube_grid(Box3::cube(1.0), 256)), 0.25};
+      }();
+      return v;
+    }
+    case 2: {
+      static const BenchVolume v = mri_head(256);
+      return v;
+    }
+    default: {
+      static const BenchVolume v = gyroid(512);
+      return v;
+    }
+  }
 }
 
 void set_counters(benchmark::State& state, const DenseVolume& v, std::size_t triangles) {
@@ -60,6 +104,7 @@ void set_counters(benchmark::State& state, const DenseVolume& v, std::size_t tri
 template <IndexedMesh (*Mesher)(const DenseVolume&, double, const MarchingCubesOptions&)>
 void run_isomesh(benchmark::State& state) {
   const BenchVolume& bv = bench_volume(int(state.range(0)));
+  if (bv.volume.size() == 0) return state.SkipWithError("scripts/fetch_data.sh has not fetched this volume");
   ThreadLimit limit(int(state.range(1)));
   std::size_t triangles = 0;
   for (auto _ : state) {
@@ -74,8 +119,30 @@ void run_isomesh(benchmark::State& state) {
 void BM_isomesh_mc(benchmark::State& state) { run_isomesh<marching_cubes>(state); }
 void BM_isomesh_mc33(benchmark::State& state) { run_isomesh<marching_cubes_33>(state); }
 
+// The floor: every sample read once, in parallel (a sum, so nothing is skipped).
+void BM_stream_volume(benchmark::State& state) {
+  const BenchVolume& bv = bench_volume(int(state.range(0)));
+  if (bv.volume.size() == 0) return state.SkipWithError("scripts/fetch_data.sh has not fetched this volume");
+  ThreadLimit limit(int(state.range(1)));
+  const float* p = bv.volume.data();
+  for (auto _ : state) {
+    const double sum = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, bv.volume.size(), 1 << 16), 0.0,
+        [&](const tbb::blocked_range<std::size_t>& r, double acc) {
+          float part = 0.0f;
+          for (std::size_t i = r.begin(); i < r.end(); ++i) part += p[i];
+          return acc + double(part);
+        },
+        [](double a, double b) { return a + b; });
+    benchmark::DoNotOptimize(sum);
+  }
+  state.SetLabel(bv.name);
+  state.SetBytesProcessed(std::int64_t(state.iterations()) * std::int64_t(bv.volume.size() * sizeof(float)));
+}
+
 void BM_vtk_flying_edges(benchmark::State& state) {
   const BenchVolume& bv = bench_volume(int(state.range(0)));
+  if (bv.volume.size() == 0) return state.SkipWithError("scripts/fetch_data.sh has not fetched this volume");
   peers::set_vtk_threads(int(state.range(1)));
   peers::VtkIsosurface fe(bv.volume, peers::VtkFilter::flying_edges);
   std::size_t triangles = 0;
@@ -86,9 +153,10 @@ void BM_vtk_flying_edges(benchmark::State& state) {
 
 const auto kArgs = [](benchmark::internal::Benchmark* b) {
   b->ArgNames({"volume", "threads"})->Unit(benchmark::kMillisecond)->UseRealTime();
-  for (int v = 0; v < 2; ++v)
+  for (int v = 0; v < kVolumes; ++v)
     for (int t : {1, 2}) b->Args({v, t});
 };
+BENCHMARK(BM_stream_volume)->Apply(kArgs);
 BENCHMARK(BM_isomesh_mc)->Apply(kArgs);
 BENCHMARK(BM_isomesh_mc33)->Apply(kArgs);
 BENCHMARK(BM_vtk_flying_edges)->Apply(kArgs);
@@ -100,13 +168,15 @@ class RatioReporter : public benchmark::ConsoleReporter {
     ConsoleReporter::ReportRuns(runs);
     // The median when repetitions are asked for, else the single run.
     for (const Run& r : runs) {
+      if (r.error_occurred) continue;
       if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "median")
         times[r.run_name.str()] = r.GetAdjustedRealTime();
       else if (r.run_type == Run::RT_Iteration && !times.count(r.run_name.str()))
         times[r.run_name.str()] = r.GetAdjustedRealTime();
+      if (const auto t = r.counters.find("tris"); t != r.counters.end()) triangles[r.run_name.str()] = double(t->second);
     }
   }
-  std::map<std::string, double> times;
+  std::map<std::string, double> times, triangles;
 };
 
 }  // namespace
@@ -115,16 +185,20 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   RatioReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
-  std::printf("\n%-12s %-8s %12s %12s %12s %8s %9s\n", "volume", "threads", "mc ms", "mc33 ms", "vtkFE ms", "FE/mc", "mc33/mc");
-  for (int v = 0; v < 2; ++v)
+  std::printf("\n%-12s %-8s %10s %10s %10s %10s %7s %8s %9s %s\n", "volume", "threads", "floor ms", "mc ms", "mc33 ms", "vtkFE ms",
+              "FE/mc", "mc33/mc", "mc/floor", "triangles mc = FE");
+  for (int v = 0; v < kVolumes; ++v)
     for (int t : {1, 2}) {
       const std::string args = "/volume:" + std::to_string(v) + "/threads:" + std::to_string(t) + "/real_time";
-      auto ours = reporter.times.find("BM_isomesh_mc" + args);
-      auto ours33 = reporter.times.find("BM_isomesh_mc33" + args);
-      auto vtk = reporter.times.find("BM_vtk_flying_edges" + args);
-      if (ours == reporter.times.end() || vtk == reporter.times.end() || ours33 == reporter.times.end()) continue;
-      std::printf("%-12s %-8d %12.1f %12.1f %12.1f %8.2f %9.2f\n", bench_volume(v).name.c_str(), t, ours->second, ours33->second,
-                  vtk->second, vtk->second / ours->second, ours33->second / ours->second);
+      auto get = [&](const std::string& name) {
+        const auto it = reporter.times.find(name + args);
+        return it == reporter.times.end() ? -1.0 : it->second;
+      };
+      const double floor = get("BM_stream_volume"), mc = get("BM_isomesh_mc"), mc33 = get("BM_isomesh_mc33"), fe = get("BM_vtk_flying_edges");
+      if (mc < 0.0 || mc33 < 0.0 || fe < 0.0) continue;
+      const double tri_mc = reporter.triangles["BM_isomesh_mc" + args], tri_fe = reporter.triangles["BM_vtk_flying_edges" + args];
+      std::printf("%-12s %-8d %10.1f %10.1f %10.1f %10.1f %7.2f %8.2f %9.2f %s (%.0f)\n", bench_volume(v).name.c_str(), t, floor, mc, mc33,
+                  fe, fe / mc, mc33 / mc, floor > 0.0 ? mc / floor : 0.0, tri_mc == tri_fe ? "yes" : "NO", tri_mc);
     }
   benchmark::Shutdown();
   return 0;
