@@ -1,13 +1,13 @@
 // isomesh mc and mc33 against VTK's vtkFlyingEdges3D on the same volumes, at
-// 1 and 2 threads, in one process: 256^3 gyroid and turbulence, the Colin27
-// MRI head (data cache) resampled to 256^3, and the gyroid at 512^3. Also the
+// 1 and 2 threads, in one process: gyroid, turbulence and the Colin27 MRI head
+// (data cache) resampled, each at 256^3 (volumes 0-2) and 512^3 (3-5). Also the
 // floor: one parallel pass that reads every sample (the least any extractor
 // must do). Prints Google Benchmark's table, then per volume and thread count
 // the times, FE/mc and mc33/mc, mc's time over the floor, and whether mc's
 // triangle count equals VTK's.
 //
 //   build/bench/bench_mc --benchmark_min_time=1 --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
-//   (add --benchmark_filter=-volume:3 to leave out the 512^3 volume: 0.5 GiB and a minute to build)
+//   (--benchmark_filter='volume:[012]/' leaves out the 512^3 volumes: 0.5 GiB each, minutes to build)
 #include "isomesh/core/parallel.h"
 #include "isomesh/field/noise_field.h"
 #include "isomesh/field/scene.h"
@@ -33,7 +33,7 @@ namespace {
 
 using namespace isomesh;
 
-constexpr int kVolumes = 4;
+constexpr int kVolumes = 6;
 
 struct BenchVolume {
   std::string name;
@@ -66,32 +66,23 @@ BenchVolume mri_head(Index n) {
   return {"mri head", std::move(v), otsu_threshold(value_histogram(head, 1024))};
 }
 
+BenchVolume gyroid(Index n) {
+  const Scene s = builtin_scene("gyroid");
+  return {"gyroid", voxelize(*s.field, cube_grid(s.field->bounds(), n)), s.iso};
+}
+BenchVolume turbulence(Index n) {
+  const NoiseField f(NoiseKind::turbulence, 7, 4.0, 5);
+  return {"turbulence", voxelize(f, cube_grid(Box3::cube(1.0), n)), 0.25};
+}
+
+// Built on first use only, so a filter that leaves a volume out never builds it.
 const BenchVolume& bench_volume(int which) {
-  auto gyroid = [](Index n) {
-    const Scene s = builtin_scene("gyroid");
-    return BenchVolume{n == 256 ? "gyroid" : "gyroid 512", voxelize(*s.field, cube_grid(s.field->bounds(), n)), s.iso};
-  };
-  switch (which) {
-    case 0: {
-      static const BenchVolume v = gyroid(256);
-      return v;
-    }
-    case 1: {
-      static const BenchVolume v = [] {
-        const NoiseField f(NoiseKind::turbulence, 7, 4.0, 5);
-        return BenchVolume{"turbulence", voxelize(f, cube_grid(Box3::cube(1.0), 256)), 0.25};
-      }();
-      return v;
-    }
-    case 2: {
-      static const BenchVolume v = mri_head(256);
-      return v;
-    }
-    default: {
-      static const BenchVolume v = gyroid(512);
-      return v;
-    }
-  }
+  static std::map<int, BenchVolume> built;
+  if (auto it = built.find(which); it != built.end()) return it->second;
+  const Index n = which < 3 ? 256 : 512;
+  BenchVolume v = which % 3 == 0 ? gyroid(n) : which % 3 == 1 ? turbulence(n) : mri_head(n);
+  v.name.append(1, ' ').append(std::to_string(n));
+  return built.emplace(which, std::move(v)).first->second;
 }
 
 void set_counters(benchmark::State& state, const DenseVolume& v, std::size_t triangles) {
