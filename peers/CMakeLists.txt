@@ -11,3 +11,8 @@ set_target_properties(isomesh_peers PROPERTIES CXX_STANDARD 17)
 add_library(isomesh_peers_vdb STATIC openvdb_peer.cpp)
 target_include_directories(isomesh_peers_vdb PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(isomesh_peers_vdb PUBLIC isomesh_volume isomesh_mesh PRIVATE OpenVDB::openvdb isomesh_build_options)
+
+# CGAL's Surface_mesher on the implicit function (the slow reference).
+add_library(isomesh_peers_cgal STATIC cgal_peer.cpp)
+target_include_directories(isomesh_peers_cgal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(isomesh_peers_cgal PUBLIC isomesh_field isomesh_mesh PRIVATE CGAL::CGAL isomesh_build_options)

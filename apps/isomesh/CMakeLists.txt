@@ -2,5 +2,5 @@ add_executable(isomesh main.cpp extract_command.cpp sweep_command.cpp info_comma
   volume_options.cpp default_iso.cpp view_command.cpp
   bench_command.cpp bench_methods.cpp peak_memory.cpp)
 set_target_properties(isomesh PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-target_link_libraries(isomesh PRIVATE isomesh_viewer isomesh_peers isomesh_peers_vdb isomesh_io isomesh_mesher isomesh_mesh isomesh_volume isomesh_field isomesh_core
+target_link_libraries(isomesh PRIVATE isomesh_viewer isomesh_peers isomesh_peers_vdb isomesh_peers_cgal isomesh_io isomesh_mesher isomesh_mesh isomesh_volume isomesh_field isomesh_core
   CLI11::CLI11 nlohmann_json::nlohmann_json isomesh_build_options)

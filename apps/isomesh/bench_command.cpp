@@ -39,6 +39,7 @@ struct BenchArgs {
   int repeats = 5;
   int threads = 1;
   std::size_t error_triangles = 200000;
+  Index cgal_max_resolution = 64;
   std::string csv, chart;
 };
 
@@ -177,6 +178,7 @@ void run_bench(const BenchArgs& args) {
       const DenseVolume volume = voxelize(*scene.field, scene.bounds, {res, 0.0});
       const Vec3 h = volume.geometry().spacing;
       for (const std::string& method : args.methods) {
+        if (meshes_the_field(method) && res > args.cgal_max_resolution) continue;
         std::cerr << "bench: " << name << " " << res << " " << method << "...\r" << std::flush;
         Row r;
         r.scene = name;
@@ -184,7 +186,7 @@ void run_bench(const BenchArgs& args) {
         r.resolution = res;
         r.voxel = std::max({h.x, h.y, h.z});
         r.threads = args.threads;
-        std::unique_ptr<BenchRunner> runner = prepare_bench_method(method, volume, args.threads);
+        std::unique_ptr<BenchRunner> runner = prepare_bench_method(method, {scene, volume, r.voxel, args.threads});
         // Warm-up run, which also gives the peak memory (the sampler's cost stays out of the timings).
         r.peak_mb = double(peak_extra_memory([&] { runner->run(scene.iso); })) / (1024.0 * 1024.0);
         std::vector<double> times;
@@ -237,6 +239,9 @@ void add_bench_command(CLI::App& app) {
       "a warm-up run that also records the peak memory above the start (resident set sampled\n"
       "every millisecond), then --repeats timed runs (median and minimum). isomesh and VTK compute\n"
       "vertex normals; OpenVDB's volumeToMesh (on a FloatGrid copy of the volume, not timed) does not.\n"
+      "CGAL's Surface_mesher meshes the scene's field itself (facet circumradius up to a voxel,\n"
+      "distance up to a tenth of one, angles of 30° and more; single-threaded and slow: only up\n"
+      "to --cgal-max-resolution).\n"
       "Error against the true surface: distances at 4 points inside every triangle (exact for\n"
       "sphere and torus, a closest-point search otherwise; every k-th triangle beyond\n"
       "--error-triangles), mean angle between triangle and surface normals, and for sphere and torus\n"
@@ -250,6 +255,8 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option("--repeats", args->repeats, "Timed runs per measurement (after one warm-up)")->capture_default_str();
   cmd->add_option("--threads", args->threads, "Threads for every method (0: all cores)")->capture_default_str();
   cmd->add_option("--error-triangles", args->error_triangles, "Measure the error on at most this many triangles")->capture_default_str();
+  cmd->add_option("--cgal-max-resolution", args->cgal_max_resolution, "Run CGAL's Surface_mesher only up to this resolution")
+      ->capture_default_str();
   cmd->add_option("--csv", args->csv, "Write every row as CSV");
   cmd->add_option("--chart", args->chart, "Draw the charts (gnuplot) into this PNG");
   cmd->callback([args] { run_bench(*args); });

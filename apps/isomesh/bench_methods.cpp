@@ -4,6 +4,7 @@
 
 #include "isomesh/core/error.h"
 #include "isomesh/mesher/method.h"
+#include "cgal_peer.h"
 #include "openvdb_peer.h"
 #include "vtk_peer.h"
 
@@ -45,21 +46,39 @@ class VdbRunner final : public BenchRunner {
   peers::VdbIsosurface vdb_;
 };
 
+class CgalRunner final : public BenchRunner {
+ public:
+  explicit CgalRunner(const BenchInput& in) : scene_(in.scene), size_(in.voxel) {}
+  std::size_t run(double iso) override {
+    mesh_ = peers::cgal_surface_mesh(*scene_.field, iso, scene_.bounds, size_);
+    return mesh_.triangles.size();
+  }
+  IndexedMesh mesh() const override { return mesh_; }
+
+ private:
+  const Scene& scene_;
+  double size_;
+  IndexedMesh mesh_;
+};
+
 }  // namespace
 
 const std::vector<std::string>& bench_method_names() {
-  static const std::vector<std::string> names = {"mc", "mc33", "vtk-flying-edges", "vtk-marching-cubes", "openvdb"};
+  static const std::vector<std::string> names = {"mc", "mc33", "vtk-flying-edges", "vtk-marching-cubes", "openvdb", "cgal-surface-mesher"};
   return names;
 }
 
-std::unique_ptr<BenchRunner> prepare_bench_method(const std::string& name, const DenseVolume& volume, int threads) {
-  if (name == "mc") return std::make_unique<IsomeshRunner>(volume, MeshMethod::mc);
-  if (name == "mc33") return std::make_unique<IsomeshRunner>(volume, MeshMethod::mc33);
+bool meshes_the_field(const std::string& name) { return name == "cgal-surface-mesher"; }
+
+std::unique_ptr<BenchRunner> prepare_bench_method(const std::string& name, const BenchInput& in) {
+  if (name == "mc") return std::make_unique<IsomeshRunner>(in.volume, MeshMethod::mc);
+  if (name == "mc33") return std::make_unique<IsomeshRunner>(in.volume, MeshMethod::mc33);
   if (name == "vtk-flying-edges" || name == "vtk-marching-cubes") {
-    peers::set_vtk_threads(threads);
-    return std::make_unique<VtkRunner>(volume, name == "vtk-flying-edges" ? peers::VtkFilter::flying_edges : peers::VtkFilter::marching_cubes);
+    peers::set_vtk_threads(in.threads);
+    return std::make_unique<VtkRunner>(in.volume, name == "vtk-flying-edges" ? peers::VtkFilter::flying_edges : peers::VtkFilter::marching_cubes);
   }
-  if (name == "openvdb") return std::make_unique<VdbRunner>(volume);
+  if (name == "openvdb") return std::make_unique<VdbRunner>(in.volume);
+  if (name == "cgal-surface-mesher") return std::make_unique<CgalRunner>(in);
   throw InputError("--methods: unknown method '" + name + "' (known: " + join_names(bench_method_names()) + ")");
 }
 

@@ -37,19 +37,19 @@ std::vector<std::map<std::string, std::string>> read_csv(const std::string& path
 }
 
 TEST_F(BenchCli, MeasuresEveryMethodOnTheSameVolume) {
-  const auto r = run("bench --scene sphere --scene torus --resolutions 16,32 --methods mc,mc33,vtk-flying-edges,openvdb --repeats 2 --csv " +
+  const auto r = run("bench --scene sphere --scene torus --resolutions 16,32 --methods mc,mc33,vtk-flying-edges,openvdb,cgal-surface-mesher --repeats 2 --csv " +
                      path("b.csv") + " --chart " + path("b.png"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto rows = read_csv(path("b.csv"));
-  ASSERT_EQ(rows.size(), 2u * 2u * 4u);
+  ASSERT_EQ(rows.size(), 2u * 2u * 5u);
   std::map<std::string, std::map<std::string, std::map<std::string, std::string>>> by;  // scene+res, method
   for (const auto& row : rows) by[row.at("scene") + row.at("resolution")][row.at("method")] = row;
   for (const std::string key : {"sphere16", "sphere32", "torus16", "torus32"}) {
     auto& m = by[key];
-    ASSERT_EQ(m.size(), 4u) << key;
+    ASSERT_EQ(m.size(), 5u) << key;
     // Classic marching cubes: the same triangles as VTK's flying edges.
     EXPECT_EQ(m["mc"]["triangles"], m["vtk-flying-edges"]["triangles"]) << key;
-    for (const std::string method : {"mc", "mc33", "openvdb"}) {
+    for (const std::string method : {"mc", "mc33", "openvdb", "cgal-surface-mesher"}) {
       const double voxel = std::stod(m[method]["voxel"]);
       const double mean = std::stod(m[method]["mean_distance"]), max = std::stod(m[method]["max_distance"]);
       EXPECT_GT(std::stoul(m[method]["triangles"]), 1000u) << key << method;
@@ -75,6 +75,11 @@ TEST_F(BenchCli, BadOptionsExitWith2AndWriteNothing) {
   expect_bad_input(run("bench --resolutions 2 --csv " + path("x.csv")), "--resolutions");
   expect_bad_input(run("bench --repeats 0 --csv " + path("x.csv")), "--repeats");
   expect_bad_input(run("bench --chart " + path("x.svg")), ".png");
+  // CGAL only up to --cgal-max-resolution: no row above it.
+  ASSERT_EQ(run("bench --scene sphere --resolutions 16,24 --methods cgal-surface-mesher --cgal-max-resolution 16 --repeats 1 --csv " +
+                path("c.csv")).exit_code, 0);
+  EXPECT_EQ(read_csv(path("c.csv")).size(), 1u);
+  std::filesystem::remove(path("c.csv"));
   expect_bad_input(run("bench --csv /no/such/folder/x.csv"), "does not exist");
   EXPECT_EQ(file_count(), 0u);
 }
