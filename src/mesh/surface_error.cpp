@@ -15,13 +15,14 @@
 namespace isomesh {
 namespace {
 
+// Area-weighted sums: each sample stands for a quarter of its triangle.
 struct Sums {
-  std::size_t samples = 0, angles = 0;
-  double max_distance = 0.0, distance = 0.0, degrees = 0.0;
+  std::size_t samples = 0;
+  double max_distance = 0.0, area = 0.0, distance = 0.0, degrees = 0.0;
   void add(const Sums& o) {
     samples += o.samples;
-    angles += o.angles;
     max_distance = std::max(max_distance, o.max_distance);
+    area += o.area;
     distance += o.distance;
     degrees += o.degrees;
   }
@@ -42,6 +43,7 @@ SurfaceError measure_surface_error(const IndexedMesh& mesh, const Field& field, 
           const Vec3 a = mesh.positions[tri[0]], b = mesh.positions[tri[1]], c = mesh.positions[tri[2]];
           const Vec3 cross = glm::cross(b - a, c - a);
           const double area2 = glm::length(cross);
+          const double weight = 0.125 * area2;  // a quarter of the area
           const Vec3 points[4] = {(a + b + c) / 3.0, (4.0 * a + b + c) / 6.0, (a + 4.0 * b + c) / 6.0, (a + b + 4.0 * c) / 6.0};
           for (const Vec3& p : points) {
             double d;
@@ -53,15 +55,14 @@ SurfaceError measure_surface_error(const IndexedMesh& mesh, const Field& field, 
               d = glm::length(p - normal_at);
             }
             ++s.samples;
-            s.distance += d;
             s.max_distance = std::max(s.max_distance, d);
+            if (!(weight > 0.0)) continue;  // zero-area triangles cover nothing
+            s.area += weight;
+            s.distance += weight * d;
             const Vec3 g = field.gradient(normal_at);
             const double gl = glm::length(g);
-            if (area2 > 0.0 && gl > 0.0) {
-              const double cosang = std::clamp(glm::dot(cross / area2, -g / gl), -1.0, 1.0);
-              s.degrees += std::acos(cosang) * 180.0 / std::numbers::pi;
-              ++s.angles;
-            }
+            const double cosang = gl > 0.0 ? std::clamp(glm::dot(cross / area2, -g / gl), -1.0, 1.0) : 1.0;
+            s.degrees += weight * std::acos(cosang) * 180.0 / std::numbers::pi;
           }
         }
         return s;
@@ -74,8 +75,8 @@ SurfaceError measure_surface_error(const IndexedMesh& mesh, const Field& field, 
   e.triangles_sampled = sampled;
   e.samples = total.samples;
   e.max_distance = total.max_distance;
-  e.mean_distance = total.samples ? total.distance / double(total.samples) : 0.0;
-  e.mean_normal_degrees = total.angles ? total.degrees / double(total.angles) : 0.0;
+  e.mean_distance = total.area > 0.0 ? total.distance / total.area : 0.0;
+  e.mean_normal_degrees = total.area > 0.0 ? total.degrees / total.area : 0.0;
   return e;
 }
 

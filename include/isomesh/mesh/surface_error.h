@@ -11,12 +11,15 @@
 
 namespace isomesh {
 
+// Means are over the surface: each sample weighs a quarter of its triangle's
+// area, so slivers (meshers make many where samples equal the threshold)
+// count for what they cover, and zero-area triangles not at all.
 struct SurfaceError {
   std::size_t triangles_sampled = 0;
   std::size_t samples = 0;
-  double max_distance = 0.0;
-  double mean_distance = 0.0;
-  double mean_normal_degrees = 0.0;  // over samples where both normals exist
+  double max_distance = 0.0;         // over all samples
+  double mean_distance = 0.0;        // area-weighted
+  double mean_normal_degrees = 0.0;  // area-weighted; 0 where the field has no gradient
 };
 
 // With max_triangles > 0 and a larger mesh, every k-th triangle only
