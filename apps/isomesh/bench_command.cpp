@@ -50,6 +50,9 @@ struct Row {
   int threads = 1;
   double median_seconds = 0.0, min_seconds = 0.0;
   double peak_mb = 0.0;
+  // Peak memory beyond the output mesh (as an IndexedMesh with normals holds
+  // it), as a share of input volume plus output: the budget is 10%.
+  double memory_overhead = 0.0;
   std::size_t vertices = 0, triangles = 0;
   SurfaceError error;
   double area = 0.0, volume = 0.0;
@@ -73,14 +76,14 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-const std::vector<std::string> kColumns = {"scene", "resolution", "voxel", "method", "threads", "median_ms", "min_ms", "peak_mb",
+const std::vector<std::string> kColumns = {"scene", "resolution", "voxel", "method", "threads", "median_ms", "min_ms", "peak_mb", "memory_overhead",
                                            "vertices", "triangles", "mean_distance", "max_distance", "mean_normal_degrees",
                                            "triangles_sampled", "area", "volume", "area_error", "volume_error"};
 
 std::vector<std::string> csv_cells(const Row& r) {
   auto opt = [](const std::optional<double>& v) { return v ? format_exact(*v) : std::string(); };
   return {r.scene, std::to_string(r.resolution), format_exact(r.voxel), r.method, std::to_string(r.threads),
-          format_exact(1e3 * r.median_seconds), format_exact(1e3 * r.min_seconds), format_exact(r.peak_mb),
+          format_exact(1e3 * r.median_seconds), format_exact(1e3 * r.min_seconds), format_exact(r.peak_mb), format_exact(r.memory_overhead),
           std::to_string(r.vertices), std::to_string(r.triangles), format_exact(r.error.mean_distance),
           format_exact(r.error.max_distance), format_exact(r.error.mean_normal_degrees), std::to_string(r.error.triangles_sampled),
           format_exact(r.area), format_exact(r.volume), opt(r.area_error), opt(r.volume_error)};
@@ -100,7 +103,7 @@ void write_csv(const std::filesystem::path& path, const std::vector<Row>& rows) 
 
 void print_header(std::ostream& out) {
   out << std::left << std::setw(15) << "scene" << std::right << std::setw(5) << "res" << "  " << std::left << std::setw(19) << "method"
-      << std::right << std::setw(10) << "ms" << std::setw(9) << "MB" << std::setw(11) << "triangles" << std::setw(13) << "mean dist/h"
+      << std::right << std::setw(10) << "ms" << std::setw(9) << "MB" << std::setw(8) << "mem+" << std::setw(11) << "triangles" << std::setw(13) << "mean dist/h"
       << std::setw(12) << "max dist/h" << std::setw(10) << "normal°" << std::setw(10) << "area err" << std::setw(10) << "vol err" << '\n';
 }
 
@@ -108,7 +111,7 @@ void print_row(std::ostream& out, const Row& r) {
   auto pct = [](const std::optional<double>& v) { return v ? format_number(100.0 * *v, 3) + "%" : std::string("-"); };
   out << std::left << std::setw(15) << r.scene << std::right << std::setw(5) << r.resolution << "  " << std::left << std::setw(19)
       << r.method << std::right << std::setw(10) << format_number(1e3 * r.median_seconds, 4) << std::setw(9)
-      << format_number(r.peak_mb, 4) << std::setw(11) << r.triangles << std::setw(13)
+      << format_number(r.peak_mb, 4) << std::setw(8) << (format_number(100.0 * r.memory_overhead, 2) + "%") << std::setw(11) << r.triangles << std::setw(13)
       << format_number(r.error.mean_distance / r.voxel, 3) << std::setw(12) << format_number(r.error.max_distance / r.voxel, 3)
       << std::setw(10) << format_number(r.error.mean_normal_degrees, 3) << std::setw(10) << pct(r.area_error) << std::setw(10)
       << pct(r.volume_error) << '\n'
@@ -200,6 +203,9 @@ void run_bench(const BenchArgs& args) {
         const IndexedMesh mesh = runner->mesh();
         runner.reset();
         r.vertices = mesh.positions.size();
+        const double input_bytes = double(volume.size() * sizeof(float));
+        const double output_bytes = double(r.vertices * (sizeof(Vec3) + sizeof(Vec3f)) + r.triangles * sizeof(Triangle));
+        r.memory_overhead = (r.peak_mb * 1024.0 * 1024.0 - output_bytes) / (input_bytes + output_bytes);
         r.error = measure_surface_error(mesh, *scene.field, scene.iso, args.error_triangles);
         const MeshMeasures m = measure_mesh(mesh);
         r.area = m.area;
@@ -237,7 +243,8 @@ void add_bench_command(CLI::App& app) {
       "For each scene and resolution the scene is voxelized once; every method then meshes that\n"
       "same volume at the same thread count (TBB's limit, and vtkSMPTools for VTK's filters):\n"
       "a warm-up run that also records the peak memory above the start (resident set sampled\n"
-      "every millisecond), then --repeats timed runs (median and minimum). isomesh and VTK compute\n"
+      "every millisecond; 'mem+' is the peak beyond the output mesh as a share of input plus\n"
+      "output), then --repeats timed runs (median and minimum). isomesh and VTK compute\n"
       "vertex normals; OpenVDB's volumeToMesh (on a FloatGrid copy of the volume, not timed) does not.\n"
       "CGAL's Surface_mesher meshes the scene's field itself (facet circumradius up to a voxel,\n"
       "distance up to a tenth of one, angles of 30° and more; single-threaded and slow: only up\n"
@@ -245,8 +252,9 @@ void add_bench_command(CLI::App& app) {
       "Error against the true surface: distances at 4 points inside every triangle (exact for\n"
       "sphere and torus, a closest-point search otherwise; every k-th triangle beyond\n"
       "--error-triangles), mean angle between triangle and surface normals, and for sphere and torus\n"
-      "the relative error of area and enclosed volume. Distances print in voxels (h) and are\n"
-      "saved in world units.\n"
+      "the relative error of area and enclosed volume. Means are area-weighted. Distances print\n"
+      "in voxels (h) and are saved in world units. Resolutions up to 2048 are accepted (512 needs\n"
+      "about 0.5 GiB per volume and minutes per scene).\n"
       "Methods: " + join_names(bench_method_names()) + ".\n"
       "Exit codes: 0 ok, 2 bad option or unwritable output, 1 internal failure.");
   cmd->add_option("--scene", args->scenes, "Built-in scenes (repeatable)")->capture_default_str();

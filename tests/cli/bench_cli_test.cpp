@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -59,6 +60,8 @@ TEST_F(BenchCli, MeasuresEveryMethodOnTheSameVolume) {
       EXPECT_LT(std::stod(m[method]["mean_normal_degrees"]), 10.0) << key << method;  // wound outwards
       EXPECT_LT(std::abs(std::stod(m[method]["area_error"])), 0.05) << key << method;
       EXPECT_GE(std::stod(m[method]["peak_mb"]), 0.0);
+      // At these sizes page granularity dominates the overhead; only its presence is checked.
+      EXPECT_TRUE(std::isfinite(std::stod(m[method]["memory_overhead"]))) << key << method;
       EXPECT_GT(std::stod(m[method]["median_ms"]), 0.0);
     }
   }
