@@ -2,6 +2,7 @@ add_library(isomesh_mesh
   tri_mesh.cpp
   measures.cpp
   surface_error.cpp
+  surface_refinement.cpp
 )
 # surface_error measures a mesh against a field (the layer below).
 target_link_libraries(isomesh_mesh PUBLIC isomesh_core isomesh_field OpenMeshCore PRIVATE TBB::tbb isomesh_build_options)

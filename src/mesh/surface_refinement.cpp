@@ -1,0 +1,73 @@
+#include "isomesh/mesh/surface_refinement.h"
+
+#include "isomesh/field/surface_distance.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <glm/geometric.hpp>
+
+#include <atomic>
+#include <vector>
+
+namespace isomesh {
+namespace {
+
+Vec3 triangle_normal(const MeshBuffer<Vec3>& p, const Triangle& t) { return glm::cross(p[t[1]] - p[t[0]], p[t[2]] - p[t[0]]); }
+
+}  // namespace
+
+RefineReport refine_to_surface(IndexedMesh& mesh, const Field& field, double iso, const RefineOptions& options) {
+  const std::size_t nv = mesh.positions.size();
+  std::vector<Vec3> original(mesh.positions.begin(), mesh.positions.end());
+  std::vector<std::uint8_t> state(nv, 0);  // 0 moved, 1 too far, 2 would flip
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nv, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t v = r.begin(); v < r.end(); ++v) {
+      const Vec3 q = project_to_surface(field, iso, original[v], options.newton_steps);
+      if (options.max_move > 0.0 && !(glm::length(q - original[v]) <= options.max_move)) {
+        state[v] = 1;
+        continue;
+      }
+      mesh.positions[v] = q;
+    }
+  });
+  // Triangles turned over (or collapsed): put their moved corners back, and
+  // look again, since a corner put back may turn a neighbour over.
+  for (int round = 0; round < 8; ++round) {
+    std::atomic<bool> changed{false};
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.triangles.size(), 4096), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t t = r.begin(); t < r.end(); ++t) {
+        const Triangle& tri = mesh.triangles[t];
+        const Vec3 before = glm::cross(original[tri[1]] - original[tri[0]], original[tri[2]] - original[tri[0]]);
+        if (glm::dot(triangle_normal(mesh.positions, tri), before) > 0.0 || !(glm::dot(before, before) > 0.0)) continue;
+        for (VertexId v : tri)
+          if (state[v] == 0) {
+            state[v] = 2;  // benign race: every writer writes 2
+            changed = true;
+          }
+      }
+    });
+    if (!changed) break;
+    for (std::size_t v = 0; v < nv; ++v)
+      if (state[v] == 2) mesh.positions[v] = original[v];
+  }
+  RefineReport report;
+  for (std::size_t v = 0; v < nv; ++v) {
+    if (state[v] == 0) ++report.moved;
+    else if (state[v] == 1) ++report.kept_too_far;
+    else ++report.kept_would_flip;
+  }
+  if (mesh.normals.size() == nv) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nv, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t v = r.begin(); v < r.end(); ++v) {
+        if (state[v] != 0) continue;
+        const Vec3 g = field.gradient(mesh.positions[v]);
+        const double len = glm::length(g);
+        if (len > 0.0) mesh.normals[v] = Vec3f(-g / len);
+      }
+    });
+  }
+  return report;
+}
+
+}  // namespace isomesh
