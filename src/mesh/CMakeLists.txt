@@ -3,6 +3,7 @@ add_library(isomesh_mesh
   measures.cpp
   surface_error.cpp
   surface_refinement.cpp
+  simplification.cpp
 )
 # surface_error measures a mesh against a field (the layer below).
-target_link_libraries(isomesh_mesh PUBLIC isomesh_core isomesh_field OpenMeshCore PRIVATE TBB::tbb isomesh_build_options)
+target_link_libraries(isomesh_mesh PUBLIC isomesh_core isomesh_field OpenMeshCore PRIVATE OpenMeshTools TBB::tbb isomesh_build_options)
