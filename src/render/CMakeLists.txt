@@ -1,4 +1,9 @@
 add_library(isomesh_render
   camera.cpp
+  surface_shading.cpp
+  surface_images.cpp
+  iso_marcher.cpp
+  mesh_raycaster.cpp
+  surface_comparison.cpp
 )
-target_link_libraries(isomesh_render PUBLIC isomesh_core isomesh_volume isomesh_mesh PRIVATE TBB::tbb isomesh_build_options)
+target_link_libraries(isomesh_render PUBLIC isomesh_core isomesh_field isomesh_volume isomesh_mesh PRIVATE TBB::tbb CGAL::CGAL isomesh_build_options)
