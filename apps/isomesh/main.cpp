@@ -1,4 +1,5 @@
 // isomesh: isosurface meshes from density fields. One program with subcommands.
+#include "compare_command.h"
 #include "extract_command.h"
 #include "info_command.h"
 #include "sweep_command.h"
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
   isomesh::cli::add_extract_command(app);
   isomesh::cli::add_sweep_command(app);
   isomesh::cli::add_info_command(app);
+  isomesh::cli::add_compare_command(app);
   std::string names;
   bool known = false;
   for (const CLI::App* sub : app.get_subcommands({})) {
