@@ -11,6 +11,7 @@
 #include "image_size_option.h"
 #include "non_finite_options.h"
 #include "report.h"
+#include "threshold_choice.h"
 #include "volume_options.h"
 
 #include "isomesh/core/error.h"
@@ -85,17 +86,8 @@ void run_compare(const CompareArgs& args) {
   const ValueRange range = in.volume.range();
   const NonFinitePlan non_finite = plan_non_finite(args.input, in.volume, args.non_finite);
 
-  double iso = 0.0;
-  std::string iso_note;
-  if (args.iso) {
-    iso = *args.iso;
-  } else if (in.default_iso) {
-    iso = *in.default_iso;
-    iso_note = " (the scene's default)";
-  } else {
-    iso = range.has_finite ? 0.5 * (double(range.min) + double(range.max)) : 0.0;
-    iso_note = " (middle of the value range; pass --iso to choose)";
-  }
+  const ChosenThreshold chosen = choose_threshold(args.iso, in, range);
+  const double iso = chosen.iso;
   non_finite.apply(in.volume, iso);
 
   auto t = std::chrono::steady_clock::now();
@@ -129,13 +121,11 @@ void run_compare(const CompareArgs& args) {
   write_png(args.output, side_by_side({&cast.color, &marched.color, &heat}));
 
   Report r;
-  r.add("input", args.input, args.input + " (" + to_string(in.kind) + (in.description.empty() ? "" : ": " + in.description) + ")");
-  add_grid(r, g);
-  if (in.volume_info) add_volume_file(r, *in.volume_info);
+  add_input(r, in);
   r.add("value_range", {range.min, range.max}, "[" + format_number(range.min) + ", " + format_number(range.max) + "]");
   non_finite.report(r);
   r.add("method", args.method);
-  r.add("iso", iso, format_number(iso, 9) + iso_note);
+  r.add("iso", iso, format_number(iso, 9) + chosen.note);
   r.add("triangles", mesh.triangle_count());
   r.add("image", {{"width", size.width}, {"height", size.height}},
         std::to_string(size.width) + " x " + std::to_string(size.height) + " per panel (mesh, ray-marched, depth difference)");

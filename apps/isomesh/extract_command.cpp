@@ -7,6 +7,7 @@
 #include "grid_options.h"
 #include "volume_options.h"
 #include "report.h"
+#include "threshold_choice.h"
 
 #include "isomesh/core/error.h"
 #include "isomesh/core/parallel.h"
@@ -59,21 +60,11 @@ void run_extract(const ExtractArgs& args) {
   LoadedInput in = load_input(args.input, args.grid.voxelize(), args.volume.read_options());
 
   args.volume.reduce(in);
-  const GridGeometry& g = in.volume.geometry();
   const ValueRange range = in.volume.range();
   const NonFinitePlan non_finite = plan_non_finite(args.input, in.volume, args.non_finite);
 
-  double iso = 0.0;
-  std::string iso_note;
-  if (args.iso) {
-    iso = *args.iso;
-  } else if (in.default_iso) {
-    iso = *in.default_iso;
-    iso_note = " (the scene's default)";
-  } else {
-    iso = range.has_finite ? 0.5 * (double(range.min) + double(range.max)) : 0.0;
-    iso_note = " (middle of the value range; pass --iso to choose)";
-  }
+  const ChosenThreshold chosen = choose_threshold(args.iso, in, range);
+  const double iso = chosen.iso;
   if (!range.has_finite || iso < double(range.min) || iso > double(range.max))
     std::cerr << "isomesh extract: warning: threshold " << iso << " lies outside the value range ["
               << range.min << ", " << range.max << "]: the mesh is empty\n";
@@ -102,13 +93,11 @@ void run_extract(const ExtractArgs& args) {
   const double write_seconds = seconds_since(t);
 
   Report r;
-  r.add("input", args.input, args.input + " (" + to_string(in.kind) + (in.description.empty() ? "" : ": " + in.description) + ")");
-  add_grid(r, g);
-  if (in.volume_info) add_volume_file(r, *in.volume_info);
+  add_input(r, in);
   r.add("value_range", {range.min, range.max}, "[" + format_number(range.min) + ", " + format_number(range.max) + "]");
   non_finite.report(r);
   r.add("method", args.method);
-  r.add("iso", iso, format_number(iso, 9) + iso_note);
+  r.add("iso", iso, format_number(iso, 9) + chosen.note);
   r.add("vertex_rule", {{"raw", args.grid.raw}, {"min_edge_fraction", mopt.min_edge_fraction}},
         args.grid.raw ? "raw (--raw): a sample equal to iso is inside and vertices may sit on it "
                    "(coincident vertices, zero-area triangles)"

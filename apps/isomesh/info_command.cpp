@@ -54,9 +54,7 @@ void run_info(const InfoArgs& args) {
   const ValueRange range = in.volume.range();
 
   Report r;
-  r.add("input", args.input, args.input + " (" + to_string(in.kind) + (in.description.empty() ? "" : ": " + in.description) + ")");
-  add_grid(r, g);
-  if (in.volume_info) add_volume_file(r, *in.volume_info);
+  add_input(r, in);
   r.add("samples", g.sample_count());
   r.add("value_range", {range.min, range.max}, range.has_finite ? "[" + format_number(range.min) + ", " + format_number(range.max) + "]" : "no finite sample");
   r.add("nan_samples", range.nan_count);

@@ -54,6 +54,12 @@ std::string join_names(const std::vector<std::string>& names, const std::string&
   return s;
 }
 
+void add_input(Report& r, const LoadedInput& in) {
+  r.add("input", in.input, in.input + " (" + to_string(in.kind) + (in.description.empty() ? "" : ": " + in.description) + ")");
+  add_grid(r, in.volume.geometry());
+  if (in.volume_info) add_volume_file(r, *in.volume_info);
+}
+
 void add_grid(Report& r, const GridGeometry& g) {
   nlohmann::json grid = {{"dims", {g.nx(), g.ny(), g.nz()}}, {"spacing", {g.spacing.x, g.spacing.y, g.spacing.z}},
                          {"origin", {g.origin.x, g.origin.y, g.origin.z}}};

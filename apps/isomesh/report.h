@@ -2,6 +2,7 @@
 // The figures a command prints: an ordered list of named values shown as an
 // aligned summary on stdout and, with --stats, saved as JSON.
 #include "isomesh/core/grid_geometry.h"
+#include "isomesh/io/input_source.h"
 #include "isomesh/io/volume_reader.h"
 
 #include <nlohmann/json.hpp>
@@ -34,6 +35,8 @@ std::string format_number(double v, int precision = 6);
 std::string format_exact(double v);
 std::string join_names(const std::vector<std::string>& names, const std::string& separator = ", ");
 
+// "input" (as given, its kind and description), "grid", and "volume_file" for volume files.
+void add_input(Report& report, const LoadedInput& input);
 // "grid": dims, spacing, origin, and the axes when the grid is rotated or mirrored.
 void add_grid(Report& report, const GridGeometry& grid);
 // "volume_file": what a volume file's header said (format, type, rescale, files, notes).
