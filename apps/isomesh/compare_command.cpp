@@ -116,7 +116,7 @@ void run_compare(const CompareArgs& args) {
   const SurfaceImages marched = march_isosurface(field, camera, march);
   const double march_seconds = seconds_since(t);
 
-  const SurfaceComparison c = compare_surfaces(cast, marched, voxel);
+  const SurfaceComparison c = compare_surfaces(cast, marched, voxel, kHeatScaleVoxels);
   const ColorImage heat = depth_difference_map(cast, marched, voxel, kHeatScaleVoxels, kBackground);
   write_png(args.output, side_by_side({&cast.color, &marched.color, &heat}));
 
@@ -138,6 +138,9 @@ void run_compare(const CompareArgs& args) {
   r.add("marched_only_pixels", c.b_only);
   r.add("depth_rmse_voxels", c.depth_rmse, format_number(c.depth_rmse, 4) + " voxel");
   r.add("depth_max_voxels", c.depth_max, format_number(c.depth_max, 4) + " voxel");
+  r.add("depth_beyond_scale_pixels", c.beyond,
+        std::to_string(c.beyond) + " (pixels both cover whose depths differ by more than " + format_number(kHeatScaleVoxels) +
+            " voxel: full red or blue)");
   r.add("normal_angle_mean_degrees", c.normal_angle_mean_degrees, format_number(c.normal_angle_mean_degrees, 4) + " deg");
   r.add("normal_angle_max_degrees", c.normal_angle_max_degrees, format_number(c.normal_angle_max_degrees, 4) + " deg");
   r.add("heat_scale_voxels", kHeatScaleVoxels,
@@ -166,8 +169,8 @@ void add_compare_command(CLI::App& app) {
       "(ray-marched farther), blue at -0.5 voxel and beyond (nearer); yellow where only the\n"
       "mesh covers the pixel, green where only the ray-marched surface does. Figures\n"
       "(printed, and with --stats as JSON) in voxels of the smallest spacing, over the\n"
-      "pixels both cover: depth RMSE and maximum, mean and largest angle between the\n"
-      "normals; and the pixels each covers alone.\n"
+      "pixels both cover: depth RMSE and maximum, how many differ by more than 0.5 voxel,\n"
+      "mean and largest angle between the normals; and the pixels each covers alone.\n"
       "INPUT is a built-in scene name, a scene file (.json) or a volume file, read as\n"
       "extract reads it.\n") + volume_help + non_finite_help +
       "\nExit codes: 0 ok, 2 bad input or option, no surface at the threshold, or unwritable\n"

@@ -18,7 +18,7 @@ void check_same_size(const SurfaceImages& a, const SurfaceImages& b, double unit
 
 }  // namespace
 
-SurfaceComparison compare_surfaces(const SurfaceImages& a, const SurfaceImages& b, double unit) {
+SurfaceComparison compare_surfaces(const SurfaceImages& a, const SurfaceImages& b, double unit, double beyond) {
   check_same_size(a, b, unit);
   SurfaceComparison c;
   double sum_sq = 0.0, sum_angle = 0.0;
@@ -32,6 +32,7 @@ SurfaceComparison compare_surfaces(const SurfaceImages& a, const SurfaceImages& 
       const double d = (double(b.depth.at(x, y)) - double(a.depth.at(x, y))) / unit;
       sum_sq += d * d;
       c.depth_max = std::max(c.depth_max, std::abs(d));
+      c.beyond += std::abs(d) > beyond;
       // atan2 of sine and cosine: acos loses all precision near 0 (float normals of
       // length 1 - 1e-8 would read as 0.02 degrees apart).
       const Vec3 na(a.normal.at(x, y)), nb(b.normal.at(x, y));

@@ -47,6 +47,7 @@ TEST_F(Compare, SphereGivesThreePanelsAndSubVoxelAgreement) {
   EXPECT_LT(j["normal_angle_mean_degrees"].get<double>(), 2.0);
   const long both = j["pixels"]["both"].get<long>();
   EXPECT_GT(both, 1000);
+  EXPECT_EQ(j["depth_beyond_scale_pixels"], 0);
   EXPECT_LT(j["mesh_only_pixels"].get<long>() + j["marched_only_pixels"].get<long>(), both / 50);
   // The printed summary holds the same figures.
   EXPECT_NE(r.out.find("depth_rmse_voxels"), std::string::npos);
@@ -85,7 +86,7 @@ TEST_F(Compare, HelpExplainsEveryOption) {
   const auto r = run("compare --help");
   EXPECT_EQ(r.exit_code, 0);
   for (const char* word : {"--iso", "--method", "--size", "--step", "--stats", "--resolution", "--threads", "--nan-as", "--raw-dims",
-                           "RMSE", "heat", "0.5 voxel", "green", "yellow"})
+                           "RMSE", "heat", "0.5 voxel", "green", "yellow", "more than 0.5"})
     EXPECT_NE(r.out.find(word), std::string::npos) << word;
 }
 

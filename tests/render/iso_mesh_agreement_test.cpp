@@ -40,9 +40,9 @@ Agreement mesh_against_march(const DenseVolume& volume, double iso, MeshMethod m
   const SurfaceImages marched = march_isosurface(field, cam, opt);
   Agreement a{compare_surfaces(cast, marched, voxel), cast.hit_count()};
   std::printf("[compare] %s %s %dx%d: depth RMSE %.4f voxel, max %.3f, normal angle mean %.3f deg, mesh only %zu, "
-              "marched only %zu, both %zu\n",
+              "marched only %zu, both %zu, beyond 0.5 voxel %zu\n",
               label, to_string(method).c_str(), size, size, a.c.depth_rmse, a.c.depth_max, a.c.normal_angle_mean_degrees,
-              a.c.a_only, a.c.b_only, a.c.both);
+              a.c.a_only, a.c.b_only, a.c.both, a.c.beyond);
   return a;
 }
 
@@ -72,6 +72,8 @@ TEST(IsoAgainstMesh, SkullCt) {
     const Agreement a = mesh_against_march(v, 2.9, method, 256, "skull_2.9.inr");
     ASSERT_GT(a.c.both, 8000u);
     EXPECT_LT(a.c.depth_rmse, 0.5);
+    // The RMSE comes from a few pixels (17 of 8391 measured) where the two differ by more than half a voxel.
+    EXPECT_LT(double(a.c.beyond), 0.01 * double(a.c.both));
     EXPECT_LT(double(a.c.a_only + a.c.b_only), 0.01 * double(a.covered));
   }
 }

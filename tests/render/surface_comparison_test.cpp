@@ -39,6 +39,8 @@ TEST(SurfaceComparison, FiguresOfHandMadeImages) {
   EXPECT_NEAR(c.depth_max, 2.0, 1e-12);
   EXPECT_NEAR(c.normal_angle_mean_degrees, 45.0, 1e-9);
   EXPECT_NEAR(c.normal_angle_max_degrees, 90.0, 1e-9);
+  EXPECT_EQ(c.beyond, 2u);  // both differ by more than 0.5 unit
+  EXPECT_EQ(compare_surfaces(a, b, 0.25, 1.5).beyond, 1u);
 
   const glm::vec4 grey(0.2f, 0.2f, 0.2f, 0.0f);
   const ColorImage map = depth_difference_map(a, b, 0.25, 4.0, grey);

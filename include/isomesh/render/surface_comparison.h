@@ -19,10 +19,11 @@ struct SurfaceComparison {
   double depth_max = 0.0;
   double normal_angle_mean_degrees = 0.0;  // mean angle between the unit normals
   double normal_angle_max_degrees = 0.0;
+  std::size_t beyond = 0;  // pixels hit in both whose depths differ by more than `beyond` units
 };
 
 // Throws std::invalid_argument if the images differ in size or unit <= 0.
-SurfaceComparison compare_surfaces(const SurfaceImages& a, const SurfaceImages& b, double unit);
+SurfaceComparison compare_surfaces(const SurfaceImages& a, const SurfaceImages& b, double unit, double beyond = 0.5);
 
 // A heat map of the signed depth difference (b - a) / unit: white at 0, to
 // full red at +scale and beyond (b farther than a), to full blue at -scale
