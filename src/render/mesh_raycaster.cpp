@@ -17,7 +17,7 @@ using Kernel = CGAL::Simple_cartesian<double>;
 using CgalTriangle = Kernel::Triangle_3;
 using TriangleIterator = std::vector<CgalTriangle>::const_iterator;
 using Primitive = CGAL::AABB_triangle_primitive<Kernel, TriangleIterator>;
-using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
+using AabbTree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
 
 Kernel::Point_3 point(const Vec3& p) { return {p.x, p.y, p.z}; }
 
@@ -44,7 +44,7 @@ bool intersect(const Ray& ray, const Vec3& a, const Vec3& b, const Vec3& c, doub
 struct MeshRaycaster::Tree {
   std::vector<CgalTriangle> triangles;
   std::vector<std::size_t> mesh_index;  // triangles[i] is mesh triangle mesh_index[i]
-  isomesh::Tree tree;
+  AabbTree tree;
 };
 
 MeshRaycaster::MeshRaycaster(const IndexedMesh& mesh, MeshNormals normals)
