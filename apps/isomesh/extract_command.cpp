@@ -3,11 +3,11 @@
 //                 [--raw] [--nan-as outside|inside] [--inf-as sign|outside|inside]
 #include "extract_command.h"
 
-#include "default_iso.h"
 #include "non_finite_options.h"
 #include "grid_options.h"
 #include "volume_options.h"
 #include "report.h"
+#include "threshold_choice.h"
 
 #include "isomesh/core/error.h"
 #include "isomesh/core/parallel.h"
@@ -60,11 +60,11 @@ void run_extract(const ExtractArgs& args) {
   LoadedInput in = load_input(args.input, args.grid.voxelize(), args.volume.read_options());
 
   args.volume.reduce(in);
-  const GridGeometry& g = in.volume.geometry();
   const ValueRange range = in.volume.range();
   const NonFinitePlan non_finite = plan_non_finite(args.input, in.volume, args.non_finite);
 
-  const auto [iso, iso_note] = choose_iso(args.iso, in, range);
+  const ChosenThreshold chosen = choose_threshold(args.iso, in, range);
+  const double iso = chosen.iso;
   if (!range.has_finite || iso < double(range.min) || iso > double(range.max))
     std::cerr << "isomesh extract: warning: threshold " << iso << " lies outside the value range ["
               << range.min << ", " << range.max << "]: the mesh is empty\n";
@@ -93,13 +93,11 @@ void run_extract(const ExtractArgs& args) {
   const double write_seconds = seconds_since(t);
 
   Report r;
-  r.add("input", args.input, args.input + " (" + to_string(in.kind) + (in.description.empty() ? "" : ": " + in.description) + ")");
-  add_grid(r, g);
-  if (in.volume_info) add_volume_file(r, *in.volume_info);
+  add_input(r, in);
   r.add("value_range", {range.min, range.max}, "[" + format_number(range.min) + ", " + format_number(range.max) + "]");
   non_finite.report(r);
   r.add("method", args.method);
-  r.add("iso", iso, format_number(iso, 9) + iso_note);
+  r.add("iso", iso, format_number(iso, 9) + chosen.note);
   r.add("vertex_rule", {{"raw", args.grid.raw}, {"min_edge_fraction", mopt.min_edge_fraction}},
         args.grid.raw ? "raw (--raw): a sample equal to iso is inside and vertices may sit on it "
                    "(coincident vertices, zero-area triangles)"

@@ -1,5 +1,6 @@
 // isomesh: isosurface meshes from density fields. One program with subcommands.
 #include "bench_command.h"
+#include "compare_command.h"
 #include "extract_command.h"
 #include "info_command.h"
 #include "sweep_command.h"
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
   isomesh::cli::add_info_command(app);
   isomesh::cli::add_view_command(app);
   isomesh::cli::add_bench_command(app);
+  isomesh::cli::add_compare_command(app);
   std::string names;
   bool known = false;
   for (const CLI::App* sub : app.get_subcommands({})) {

@@ -2,9 +2,10 @@
 //              [--size WxH] [--no-volume] [--screenshot OUT.png]
 #include "view_command.h"
 
-#include "default_iso.h"
 #include "grid_options.h"
+#include "image_size_option.h"
 #include "non_finite_options.h"
+#include "threshold_choice.h"
 #include "volume_options.h"
 
 #include "isomesh/core/error.h"
@@ -36,16 +37,11 @@ struct ViewArgs {
   std::string screenshot;
 };
 
-void parse_size(const std::string& text, int& w, int& h) {
-  char x = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') || w < 16 || h < 16 || w > 8192 ||
-      h > 8192)
-    throw InputError("--size: expected WxH with each between 16 and 8192, got '" + text + "'");
-}
-
 void run_view(const ViewArgs& args) {
-  int width = 0, height = 0;
-  parse_size(args.size, width, height);
+  const ImageSize size = parse_image_size(args.size);
+  // Smaller windows cannot show the slider and the overlay.
+  if (size.width < 16 || size.height < 16) throw InputError("--size: the window must be at least 16x16, got '" + args.size + "'");
+  const int width = size.width, height = size.height;
   if (!args.screenshot.empty()) {
     if (std::filesystem::path(args.screenshot).extension() != ".png")
       throw InputError(args.screenshot + ": the screenshot must be a .png file");
@@ -63,7 +59,7 @@ void run_view(const ViewArgs& args) {
   args.volume.reduce(in);
   const ValueRange range = in.volume.range();
   const NonFinitePlan non_finite = plan_non_finite(args.input, in.volume, args.non_finite);
-  const ChosenIso chosen = choose_iso(args.iso, in, range);
+  const ChosenThreshold chosen = choose_threshold(args.iso, in, range);
   // Non-finite samples are replaced once, for the starting threshold.
   non_finite.apply(in.volume, chosen.iso);
 
