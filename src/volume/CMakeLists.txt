@@ -6,5 +6,6 @@ add_library(isomesh_volume
   resample.cpp
   threshold_suggestions.cpp
   volume_field.cpp
+  block_range.cpp
 )
 target_link_libraries(isomesh_volume PUBLIC isomesh_core isomesh_field PRIVATE TBB::tbb isomesh_build_options)
