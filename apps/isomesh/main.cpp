@@ -1,6 +1,7 @@
 // isomesh: isosurface meshes from density fields. One program with subcommands.
 #include "extract_command.h"
 #include "info_command.h"
+#include "render_command.h"
 #include "sweep_command.h"
 
 #include "isomesh/core/error.h"
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
   isomesh::cli::add_extract_command(app);
   isomesh::cli::add_sweep_command(app);
   isomesh::cli::add_info_command(app);
+  isomesh::cli::add_render_command(app);
   std::string names;
   bool known = false;
   for (const CLI::App* sub : app.get_subcommands({})) {

@@ -1,0 +1,360 @@
+// isomesh render INPUT -o OUT.png [--mode volume|fog] [--size WxH] [--step S] [--phase NAME[:g]]
+//                [--transfer PRESET] [--fog H] [--light dir:X,Y,Z|point:X,Y,Z ...] [--camera-from X,Y,Z]
+//                [--background R,G,B] [--pfm OUT.pfm] [--no-skip] [--threads N]
+#include "render_command.h"
+
+#include "grid_options.h"
+#include "report.h"
+#include "volume_options.h"
+
+#include "isomesh/core/error.h"
+#include "isomesh/core/parallel.h"
+#include "isomesh/io/atomic_output.h"
+#include "isomesh/io/image_writer.h"
+#include "isomesh/io/input_source.h"
+#include "isomesh/render/fog.h"
+#include "isomesh/render/occupancy_grid.h"
+#include "isomesh/render/volume_marcher.h"
+#include "isomesh/volume/block_range.h"
+#include "isomesh/volume/histogram.h"
+#include "isomesh/volume/threshold_suggestions.h"
+#include "isomesh/volume/volume_field.h"
+
+#include <algorithm>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <optional>
+
+namespace isomesh::cli {
+namespace {
+
+struct RenderArgs {
+  std::string input;
+  std::string mode = "volume";
+  std::string size = "512x512";
+  double step = 0.5;
+  std::string phase = "isotropic";
+  std::string transfer;  // empty: chosen by the input
+  std::optional<double> optical_depth;
+  std::optional<double> fog;
+  std::string fog_color = "0.75,0.78,0.82";
+  std::vector<std::string> lights;
+  std::string camera_from = "1,0.8,1.6";
+  std::string background = "0,0,0";
+  double ambient = 0.1;
+  std::string output;
+  std::string pfm;
+  bool no_skip = false;
+  bool quiet = false;
+  GridArgs grid;
+  VolumeArgs volume;
+};
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::optional<double> parse_number(std::string_view s) {
+  double v = 0.0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (s.empty() || ec != std::errc() || end != s.data() + s.size() || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+std::optional<Vec3> parse_vec3(std::string_view s) {
+  Vec3 v(0.0);
+  for (int a = 0; a < 3; ++a) {
+    const std::size_t comma = s.find(',');
+    if ((a < 2) != (comma != std::string_view::npos)) return std::nullopt;
+    const auto x = parse_number(s.substr(0, comma));
+    if (!x) return std::nullopt;
+    v[a] = *x;
+    s.remove_prefix(a < 2 ? comma + 1 : s.size());
+  }
+  return v;
+}
+
+Vec3 vec3_option(const std::string& option, const std::string& text, const char* what) {
+  const auto v = parse_vec3(text);
+  if (!v) throw InputError(option + " " + text + ": expected " + what + " as three numbers X,Y,Z");
+  return *v;
+}
+
+Vec3 color_option(const std::string& option, const std::string& text) {
+  const Vec3 c = vec3_option(option, text, "a linear colour R,G,B");
+  if (c.r < 0.0 || c.g < 0.0 || c.b < 0.0) throw InputError(option + " " + text + ": colour components must be >= 0");
+  return c;
+}
+
+std::pair<int, int> parse_size(const std::string& text) {
+  const std::size_t x = text.find('x');
+  int w = 0, h = 0;
+  bool ok = x != std::string::npos;
+  if (ok) {
+    const auto [e1, c1] = std::from_chars(text.data(), text.data() + x, w);
+    const auto [e2, c2] = std::from_chars(text.data() + x + 1, text.data() + text.size(), h);
+    ok = c1 == std::errc() && e1 == text.data() + x && x > 0 && c2 == std::errc() && e2 == text.data() + text.size();
+  }
+  if (!ok || w < 1 || h < 1 || w > 16384 || h > 16384)
+    throw InputError("--size " + text + ": expected WIDTHxHEIGHT, each 1 to 16384 pixels (e.g. 512x512)");
+  return {w, h};
+}
+
+Light parse_light(const std::string& text) {
+  Light l;
+  const std::size_t colon = text.find(':');
+  const std::string kind = text.substr(0, colon);
+  if (colon == std::string::npos || (kind != "dir" && kind != "point"))
+    throw InputError("--light " + text + ": expected dir:X,Y,Z (direction the light travels) or point:X,Y,Z (position)");
+  const auto p = parse_vec3(std::string_view(text).substr(colon + 1));
+  if (!p) throw InputError("--light " + text + ": expected three numbers X,Y,Z after '" + kind + ":'");
+  if (kind == "dir") {
+    if (glm::length(*p) == 0.0) throw InputError("--light " + text + ": the direction must not be zero");
+    l.kind = Light::Kind::directional;
+    l.direction = *p;
+  } else {
+    l.kind = Light::Kind::point;
+    l.position = *p;
+  }
+  return l;
+}
+
+std::string lower_extension(const std::string& path) {
+  std::string e = std::filesystem::path(path).extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return e;
+}
+
+// What a mode renders from: the field, where it lives, how to look at it.
+struct RenderScene {
+  const Field* field = nullptr;
+  Box3 bounds;
+  Camera camera;
+  TransferFunction transfer;
+  VolumeRenderOptions options;
+};
+
+// One function per --mode; adding a mode is adding an entry.
+using ModeRenderer = std::function<ColorImage(const RenderScene&, const RenderArgs&)>;
+
+ColorImage render_volume_mode(const RenderScene& s, const RenderArgs&) {
+  return render_volume(*s.field, s.transfer, s.camera, s.options).color;
+}
+
+ColorImage render_fog_mode(const RenderScene& s, const RenderArgs& args) {
+  VolumeRenderOptions o = s.options;
+  const Vec3 background = o.background;
+  o.background = Vec3(0.0);
+  const VolumeImage objects = render_volume(*s.field, s.transfer, s.camera, o);
+  // The background stands at the far side of the bounds' sphere.
+  const double far = glm::length(s.camera.eye - s.bounds.center()) + 0.5 * glm::length(s.bounds.size());
+  return fog_image(objects, args.fog.value_or(0.3), color_option("--fog-color", args.fog_color), background, far);
+}
+
+const std::map<std::string, ModeRenderer>& modes() {
+  static const std::map<std::string, ModeRenderer> m = {{"volume", render_volume_mode}, {"fog", render_fog_mode}};
+  return m;
+}
+
+std::string mode_names() {
+  std::string s;
+  for (const auto& [name, fn] : modes()) s += (s.empty() ? "" : ", ") + name;
+  return s;
+}
+
+// The transfer function for an input when --transfer is not given.
+TransferFunction default_transfer(const LoadedInput* loaded, const Scene* scene, const Field& field, const Box3& bounds) {
+  if (scene) {
+    if (scene->name == "fire") return fire_transfer();
+    if (scene->name == "cloud") return cloud_transfer();
+    // Dense from the threshold to a tenth of the way to the largest value.
+    const ValueRange r = voxelize(field, bounds, {32, 0.0}).range();
+    const double top = r.has_finite ? double(r.max) : scene->iso + 1.0;
+    return ramp_transfer(scene->iso, scene->iso + std::max(1e-6, 0.1 * (top - scene->iso)));
+  }
+  const ValueHistogram h = value_histogram(loaded->volume, 1024);
+  const bool said_hu = loaded->volume_info && loaded->volume_info->hounsfield;
+  if (looks_like_hounsfield(h, said_hu)) return bone_transfer();
+  const ValueRange r = loaded->volume.range();
+  if (!r.has_finite || r.min == r.max) throw InputError(loaded->input + ": the volume is constant or has no finite sample: nothing to render");
+  const double otsu = suggest_thresholds(h, false).front().value;
+  return ramp_transfer(otsu, otsu + 0.1 * (double(r.max) - otsu));
+}
+
+void run_render(const RenderArgs& args) {
+  // Everything that can be checked is checked before the long work starts.
+  const auto mode = modes().find(args.mode);
+  if (mode == modes().end()) throw InputError("--mode " + args.mode + ": unknown mode (valid: " + mode_names() + ")");
+  if (lower_extension(args.output) != ".png") throw InputError(args.output + ": the output must be a .png file");
+  if (!args.pfm.empty() && lower_extension(args.pfm) != ".pfm") throw InputError(args.pfm + ": --pfm must name a .pfm file");
+  const auto [width, height] = parse_size(args.size);
+  if (!(args.step > 0.0) || !std::isfinite(args.step)) throw InputError("--step " + format_number(args.step) + ": must be a positive number of voxels");
+  const PhaseFunction phase = parse_phase(args.phase);
+  std::optional<TransferFunction> chosen;
+  if (!args.transfer.empty()) chosen = parse_transfer(args.transfer);
+  if (args.optical_depth && !(*args.optical_depth >= 0.0 && std::isfinite(*args.optical_depth)))
+    throw InputError("--optical-depth " + format_number(*args.optical_depth) + ": must be a number >= 0");
+  if (args.fog && args.mode != "fog") throw InputError("--fog applies to --mode fog only");
+  if (args.fog && !(*args.fog >= 0.0 && *args.fog < 1.0)) throw InputError("--fog " + format_number(*args.fog) + ": the density must lie in [0, 1)");
+  (void)color_option("--fog-color", args.fog_color);
+  std::vector<Light> lights;
+  for (const std::string& l : args.lights) lights.push_back(parse_light(l));
+  if (lights.empty()) lights = default_lights();
+  const Vec3 from = vec3_option("--camera-from", args.camera_from, "a view direction");
+  if (glm::length(from) == 0.0) throw InputError("--camera-from " + args.camera_from + ": the direction must not be zero");
+  const Vec3 background = color_option("--background", args.background);
+  if (!(args.ambient >= 0.0 && std::isfinite(args.ambient))) throw InputError("--ambient: must be a number >= 0");
+  check_writable(args.output);
+  if (!args.pfm.empty()) check_writable(args.pfm);
+  ThreadLimit limit(args.grid.threads);
+
+  // Procedural inputs are marched directly; volume files (and scenes cropped or
+  // downsampled as a volume) through their trilinear interpolant.
+  const auto load_start = std::chrono::steady_clock::now();
+  const ReadOptions read = args.volume.read_options();
+  const InputKind kind = classify_input(args.input, read);
+  const bool as_volume = kind == InputKind::volume_file || !args.volume.roi.empty() || args.volume.downsample > 1;
+  std::optional<Scene> scene;
+  std::optional<LoadedInput> loaded;
+  std::unique_ptr<VolumeField> volume_field;
+  const Field* field = nullptr;
+  Box3 bounds;
+  double voxel = 0.0;
+  std::string description;
+  if (as_volume) {
+    loaded = load_input(args.input, args.grid.voxelize(), read);
+    args.volume.reduce(*loaded);
+    if (loaded->volume.geometry().empty()) throw InputError(args.input + ": the volume is empty");
+    volume_field = std::make_unique<VolumeField>(loaded->volume);
+    field = volume_field.get();
+    bounds = field->bounds();
+    const Vec3 sp = loaded->volume.geometry().spacing;
+    voxel = std::min({sp.x, sp.y, sp.z});
+    description = loaded->description;
+  } else {
+    if (!read.grid_name.empty()) throw InputError("--grid " + read.grid_name + ": " + args.input + " is not an OpenVDB file (.vdb)");
+    scene = kind == InputKind::builtin_scene ? builtin_scene(args.input) : load_scene_file(args.input);
+    field = scene->field.get();
+    bounds = scene->bounds.empty() ? field->bounds() : scene->bounds;
+    if (!is_finite_box(bounds)) throw InputError(args.input + ": the scene's bounds are not finite: give it \"bounds\"");
+    const Vec3 s = bounds.size();
+    voxel = args.grid.voxel_size > 0.0 ? args.grid.voxel_size : std::max({s.x, s.y, s.z}) / double(args.grid.resolution);
+    description = scene->description;
+  }
+  const TransferFunction transfer =
+      chosen ? *chosen : default_transfer(loaded ? &*loaded : nullptr, scene ? &*scene : nullptr, *field, bounds);
+
+  RenderScene rs;
+  rs.field = field;
+  rs.bounds = bounds;
+  rs.transfer = transfer;
+  rs.camera = frame_bounds(bounds, width, height, from);
+  VolumeRenderOptions& o = rs.options;
+  o.step = args.step * voxel;
+  o.shadow_step = 2.0 * o.step;
+  o.bounds = bounds;
+  o.extinction = args.optical_depth.value_or(transfer.optical_depth()) / glm::length(bounds.size());
+  o.phase = phase;
+  o.lights = lights;
+  o.ambient = Vec3(args.ambient);
+  o.background = background;
+  OccupancyGrid occupancy;
+  if (!args.no_skip) {
+    occupancy = loaded ? OccupancyGrid(BlockRange(loaded->volume, 8), transfer) : OccupancyGrid::from_field(*field, bounds, transfer);
+    o.skip = &occupancy;
+  }
+  const double load_seconds = seconds_since(load_start);
+
+  const auto start = std::chrono::steady_clock::now();
+  auto last = start;
+  bool printed = false;
+  o.progress = [&](double fraction) {
+    const auto now = std::chrono::steady_clock::now();
+    if (args.quiet || fraction >= 1.0 || now - start < std::chrono::seconds(1) || now - last < std::chrono::seconds(1)) return;
+    last = now;
+    printed = true;
+    std::cerr << "isomesh render: " << int(100.0 * fraction) << "% of " << width << "x" << height << " pixels, "
+              << format_number(seconds_since(start), 3) << " s\n";
+  };
+  ColorImage image = mode->second(rs, args);
+  const double render_seconds = seconds_since(start);
+  if (printed) std::cerr << "isomesh render: done in " << format_number(render_seconds, 3) << " s\n";
+
+  for (std::size_t i = 0; i < image.size(); ++i) image.data()[i].a = 1.0f;  // the background is part of the picture
+  write_png(args.output, image);
+  if (!args.pfm.empty()) write_pfm(args.pfm, image);
+
+  Report r;
+  r.add("input", args.input, args.input + " (" + to_string(kind) + (description.empty() ? "" : ": " + description) + ")");
+  r.add("mode", args.mode);
+  r.add("size", {width, height}, std::to_string(width) + " x " + std::to_string(height));
+  r.add("step", {{"voxels", args.step}, {"world", o.step}}, format_number(args.step) + " voxel = " + format_number(o.step) + " world units");
+  r.add("transfer", transfer.name());
+  r.add("extinction", o.extinction, format_number(o.extinction) + " per world unit at density 1");
+  r.add("phase", phase.name());
+  r.add("skipping", {{"on", !args.no_skip}, {"occupied_fraction", args.no_skip ? 1.0 : occupancy.occupied_fraction()}},
+        args.no_skip ? std::string("off") : "on, " + format_number(100.0 * occupancy.occupied_fraction(), 3) + "% of blocks marched");
+  r.add("seconds", {{"load", load_seconds}, {"render", render_seconds}},
+        "load " + format_number(load_seconds, 3) + ", render " + format_number(render_seconds, 3));
+  r.add("output", args.output + (args.pfm.empty() ? "" : ", " + args.pfm));
+  if (!args.quiet) r.print(std::cout);
+}
+
+}  // namespace
+
+void add_render_command(CLI::App& app) {
+  auto args = std::make_shared<RenderArgs>();
+  CLI::App* cmd = app.add_subcommand("render", "Ray-march a scene or a volume into an image");
+  cmd->footer(std::string(
+      "INPUT is a built-in scene name, a scene file (.json) or a volume file. Scenes are marched\n"
+      "directly (no voxels); volumes through their trilinear interpolant.\n"
+      "Modes: volume (emission, absorption and single scattering of the lights, each shadowed\n"
+      "by a march towards it) and fog (the same seen through uniform fog, in closed form:\n"
+      "C = f C_object + (1 - f) C_fog, f = 2^(z log2(1 - H)) at distance z).\n"
+      "A voxel is the smallest spacing of a volume, or the longest side of a scene's bounds over\n"
+      "--resolution (or --voxel-size); --resolution does not voxelize a scene for rendering.\n"
+      "Transfer functions map a value to a density and a colour: bone and skin (CT numbers in\n"
+      "HU), fire (glowing, red to yellow), cloud (white, scattering), ramp:LO:HI (density 0 at\n"
+      "LO to 1 at HI). Default: fire and cloud for those scenes, ramp from the threshold for\n"
+      "other scenes, bone for CT volumes, ramp from Otsu's threshold for other volumes.\n"
+      "Empty-space skipping steps over blocks whose values give no density (exact for volumes;\n"
+      "for scenes from a 64^3 sampling with a safety margin); --no-skip marches everything.\n"
+      "The image does not depend on --threads. Progress goes to stderr once a render lasts a\n"
+      "second. Exit codes: 0 ok, 2 bad input or option or unwritable output, 1 internal failure.\n") +
+      volume_help);
+  cmd->add_option("input", args->input, "Scene name, scene file (.json) or volume file")->required();
+  cmd->add_option("-o,--output", args->output, "Output image (.png, 8-bit sRGB)")->required();
+  cmd->add_option("--mode", args->mode, "What to render: volume or fog")->capture_default_str();
+  cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT in pixels")->capture_default_str();
+  cmd->add_option("--step", args->step, "Step along camera rays in voxels (shadow rays: twice that)")->capture_default_str();
+  cmd->add_option("--phase", args->phase,
+                  "Phase function: isotropic, rayleigh, mie-hazy, mie-murky, hg:G (Henyey-Greenstein), "
+                  "cornette-shanks:G, G in (-1, 1)")
+      ->capture_default_str();
+  cmd->add_option("--transfer", args->transfer, "Transfer function: bone, skin, fire, cloud or ramp:LO:HI (default: by input)");
+  cmd->add_option("--optical-depth", args->optical_depth,
+                  "Optical depth of density 1 across the bounds' diagonal (default: the transfer function's)");
+  cmd->add_option("--fog", args->fog, "--mode fog: fog density H in [0, 1), the fraction of light lost per world unit (default 0.3)");
+  cmd->add_option("--fog-color", args->fog_color, "--mode fog: linear colour of the fog R,G,B")->capture_default_str();
+  cmd->add_option("--light", args->lights,
+                  "A light (repeatable): dir:X,Y,Z (directional, the way it travels) or point:X,Y,Z (position, "
+                  "world coordinates); default one directional light from above, dir:-0.4,-1,-0.6");
+  cmd->add_option("--camera-from", args->camera_from, "Direction from the bounds' centre to the camera; the view frames the bounds")
+      ->capture_default_str();
+  cmd->add_option("--background", args->background, "Linear background colour R,G,B")->capture_default_str();
+  cmd->add_option("--ambient", args->ambient, "Unshadowed grey light scattered by the medium (stands in for multiple scattering)")
+      ->capture_default_str();
+  cmd->add_option("--pfm", args->pfm, "Also write the linear float image (RGB PFM)");
+  cmd->add_flag("--no-skip", args->no_skip, "March empty space too (no empty-space skipping; the same image, slower)");
+  cmd->add_flag("--quiet,-q", args->quiet, "Print no summary and no progress");
+  add_grid_options(*cmd, args->grid);
+  add_volume_options(*cmd, args->volume);
+  cmd->callback([args] { run_render(*args); });
+}
+
+}  // namespace isomesh::cli
