@@ -2,3 +2,7 @@
 add_executable(bench_mc mc_vs_flying_edges.cpp)
 target_link_libraries(bench_mc PRIVATE isomesh_mesher isomesh_volume isomesh_field isomesh_core isomesh_peers
   benchmark::benchmark TBB::tbb isomesh_build_options)
+# Empty-space skipping on against off in the ray marcher.
+add_executable(bench_render render_bench.cpp)
+target_link_libraries(bench_render PRIVATE isomesh_render isomesh_volume isomesh_field isomesh_core
+  benchmark::benchmark TBB::tbb isomesh_build_options)
