@@ -38,6 +38,7 @@ struct RenderArgs {
   std::string mode = "volume";
   std::string size = "512x512";
   double step = 0.5;
+  double shadow_step = 1.0;
   std::string phase = "isotropic";
   std::string transfer;  // empty: chosen by the input
   std::optional<double> optical_depth;
@@ -194,6 +195,8 @@ void run_render(const RenderArgs& args) {
   if (!args.pfm.empty() && lower_extension(args.pfm) != ".pfm") throw InputError(args.pfm + ": --pfm must name a .pfm file");
   const auto [width, height] = parse_size(args.size);
   if (!(args.step > 0.0) || !std::isfinite(args.step)) throw InputError("--step " + format_number(args.step) + ": must be a positive number of voxels");
+  if (!(args.shadow_step > 0.0) || !std::isfinite(args.shadow_step))
+    throw InputError("--shadow-step " + format_number(args.shadow_step) + ": must be a positive number of voxels");
   const PhaseFunction phase = parse_phase(args.phase);
   std::optional<TransferFunction> chosen;
   if (!args.transfer.empty()) chosen = parse_transfer(args.transfer);
@@ -256,7 +259,7 @@ void run_render(const RenderArgs& args) {
   rs.camera = frame_bounds(bounds, width, height, from);
   VolumeRenderOptions& o = rs.options;
   o.step = args.step * voxel;
-  o.shadow_step = 2.0 * o.step;
+  o.shadow_step = args.shadow_step * voxel;
   o.bounds = bounds;
   o.extinction = args.optical_depth.value_or(transfer.optical_depth()) / glm::length(bounds.size());
   o.phase = phase;
@@ -293,7 +296,9 @@ void run_render(const RenderArgs& args) {
   r.add("input", args.input, args.input + " (" + to_string(kind) + (description.empty() ? "" : ": " + description) + ")");
   r.add("mode", args.mode);
   r.add("size", {width, height}, std::to_string(width) + " x " + std::to_string(height));
-  r.add("step", {{"voxels", args.step}, {"world", o.step}}, format_number(args.step) + " voxel = " + format_number(o.step) + " world units");
+  r.add("step", {{"voxels", args.step}, {"world", o.step}, {"shadow_voxels", args.shadow_step}},
+        format_number(args.step) + " voxel = " + format_number(o.step) + " world units (shadow rays " + format_number(args.shadow_step) +
+            " voxel)");
   r.add("transfer", transfer.name());
   r.add("extinction", o.extinction, format_number(o.extinction) + " per world unit at density 1");
   r.add("phase", phase.name());
@@ -331,7 +336,8 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("-o,--output", args->output, "Output image (.png, 8-bit sRGB)")->required();
   cmd->add_option("--mode", args->mode, "What to render: volume or fog")->capture_default_str();
   cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT in pixels")->capture_default_str();
-  cmd->add_option("--step", args->step, "Step along camera rays in voxels (shadow rays: twice that)")->capture_default_str();
+  cmd->add_option("--step", args->step, "Step along camera rays in voxels")->capture_default_str();
+  cmd->add_option("--shadow-step", args->shadow_step, "Step along shadow rays (towards the lights) in voxels")->capture_default_str();
   cmd->add_option("--phase", args->phase,
                   "Phase function: isotropic, rayleigh, mie-hazy, mie-murky, hg:G (Henyey-Greenstein), "
                   "cornette-shanks:G, G in (-1, 1)")

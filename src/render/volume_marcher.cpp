@@ -4,6 +4,7 @@
 
 #include <tbb/blocked_range2d.h>
 #include <tbb/parallel_for.h>
+#include <tbb/partitioner.h>
 
 #include <cmath>
 #include <mutex>
@@ -123,7 +124,8 @@ VolumeImage render_volume(const Field& field, const TransferFunction& transfer, 
                       std::lock_guard<std::mutex> lock(progress_mutex);
                       done += long(r.rows().size()) * long(r.cols().size());
                       if (options.progress) options.progress(double(done) / total);
-                    });
+                    },
+                    tbb::simple_partitioner());  // tiles of at most tile x tile pixels: even progress
   return out;
 }
 

@@ -16,6 +16,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <random>
 
@@ -158,6 +159,7 @@ TEST(VolumeMarcher, HalvingTheStepReducesTheError) {
     ea += std::abs(a[i] - ref[i]);
     eb += std::abs(b[i] - ref[i]);
   }
+  std::printf("[render] step %g: error %.3e, step %g: %.3e, ratio %.2f\n", coarse, ea, coarse / 2.0, eb, ea / eb);
   EXPECT_GT(ea, 1e-6);  // the coarse step is measurably off
   EXPECT_GE(ea / eb, 1.8) << "error " << ea << " at step " << coarse << ", " << eb << " at half";
 }
@@ -252,7 +254,9 @@ TEST(OccupancyGrid, IntervalsCoverEveryPointWithDensity) {
     double covered = 0.0;
     for (std::size_t i = 0; i < iv.size(); ++i) {
       ASSERT_LE(iv[i].t0, iv[i].t1);
-      if (i) ASSERT_GT(iv[i].t0, iv[i - 1].t1);
+      if (i) {
+        ASSERT_GT(iv[i].t0, iv[i - 1].t1);
+      }
       covered += iv[i].t1 - iv[i].t0;
     }
     skipped += (t1 - t0) - covered;

@@ -39,7 +39,7 @@ struct VolumeRenderOptions {
   Vec3 ambient{0.0};           // unshadowed light scattered isotropically (albedo · ambient), a stand-in for multiple scattering
   Vec3 background{0.0};        // seen through what the medium lets pass
   double opacity_epsilon = 1e-3;  // stop once opacity > 1 − epsilon (0: never)
-  double shadow_epsilon = 1e-4;   // stop a shadow ray once its transmittance < epsilon (0: never)
+  double shadow_epsilon = 1e-3;   // stop a shadow ray once its transmittance < epsilon (0: never)
   const OccupancyGrid* skip = nullptr;  // empty-space skipping (nullptr: off)
   int tile = 16;                        // pixels per side of a parallel task
   // Called with the fraction of the image done (0..1], from worker threads one at a time.
