@@ -32,7 +32,8 @@ void VolumeMarcher::for_each_sample(const Ray& ray, double t0, double t1, double
       if (!visit(t0 + (double(i) + 0.5) * dt, dt)) return;
     return;
   }
-  thread_local std::vector<RayInterval> intervals;
+  // Local, not shared: a camera ray's visit marches shadow rays through here too.
+  std::vector<RayInterval> intervals;
   options_.skip->occupied_intervals(ray, t0, t1, intervals);
   long next = 0;  // samples before it are done
   for (const RayInterval& iv : intervals) {

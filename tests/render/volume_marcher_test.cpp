@@ -192,6 +192,43 @@ TEST(VolumeMarcher, SkippingEmptySpaceKeepsTheImageOfASparseScene) {
   }
 }
 
+// Two scattering bumps one behind the other: camera rays cross two occupied
+// runs, and each sample's shadow rays are skipped too, without disturbing them.
+class TwoBumps final : public Field {
+ public:
+  double value(const Vec3& p) const override { return std::max(a_.value(p), b_.value(p)); }
+  Box3 bounds() const override { return Box3::cube(1.0); }
+
+ private:
+  BumpField a_{Vec3(0.55), 0.3, Box3::cube(1.0)}, b_{Vec3(-0.55), 0.3, Box3::cube(1.0)};
+};
+
+TEST(VolumeMarcher, SkippingKeepsTheImageWhenRaysCrossSeveralOccupiedRuns) {
+  const TwoBumps field;
+  // Density from value 0.1 up: above the skip grid's margin (5% of the value range), so the space between is empty.
+  const TransferFunction tf("white", {{0.1, 0.0, Vec3(1.0)}, {0.3, 1.0, Vec3(1.0)}}, 1.0, 0.0, 1.0);
+  const OccupancyGrid grid = OccupancyGrid::from_field(field, field.bounds(), tf);
+  EXPECT_LT(grid.occupied_fraction(), 0.2);
+  VolumeRenderOptions o;
+  o.step = default_step(field.bounds());
+  o.extinction = 4.0;
+  // Lit from behind the far bump: shadow rays from the near one cross two occupied runs as well.
+  o.lights = {Light{Light::Kind::directional, Vec3(1.0, 1.0, 1.05)}};
+  o.phase = PhaseFunction(PhaseFunction::Kind::henyey_greenstein, 0.5);
+  const Camera cam = frame_bounds(field.bounds(), 40, 40, Vec3(1.0, 1.0, 1.05));
+  const VolumeImage off = render_volume(field, tf, cam, o);
+  o.skip = &grid;
+  const VolumeImage on = render_volume(field, tf, cam, o);
+  EXPECT_LE(max_channel_difference(off.color, on.color), 1.0f / 255.0f);
+  // The centre ray sees the far bump through the near one.
+  std::vector<RayInterval> iv;
+  const Ray centre = cam.pixel_ray(20, 20);
+  double t0 = 0.0, t1 = 0.0;
+  ASSERT_TRUE(clip_ray(centre, field.bounds(), t0, t1));
+  grid.occupied_intervals(centre, t0, t1, iv);
+  EXPECT_EQ(iv.size(), 2u);
+}
+
 // A scan-like volume on a rotated, mirrored, anisotropic grid: two blobs.
 DenseVolume blob_volume() {
   GridGeometry g;
