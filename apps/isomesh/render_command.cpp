@@ -250,7 +250,9 @@ void run_render(const RenderArgs& args) {
     description = scene->description;
   }
   const TransferFunction transfer =
-      chosen ? *chosen : default_transfer(loaded ? &*loaded : nullptr, scene ? &*scene : nullptr, *field, bounds);
+      chosen ? *chosen
+             : default_transfer(loaded ? &*loaded : nullptr,
+                                scene ? &*scene : (loaded && loaded->scene ? &*loaded->scene : nullptr), *field, bounds);
 
   RenderScene rs;
   rs.field = field;
@@ -322,7 +324,8 @@ void add_render_command(CLI::App& app) {
       "by a march towards it) and fog (the same seen through uniform fog, in closed form:\n"
       "C = f C_object + (1 - f) C_fog, f = 2^(z log2(1 - H)) at distance z).\n"
       "A voxel is the smallest spacing of a volume, or the longest side of a scene's bounds over\n"
-      "--resolution (or --voxel-size); --resolution does not voxelize a scene for rendering.\n"
+      "--resolution (or --voxel-size); --resolution does not voxelize a scene for rendering,\n"
+      "but --roi or --downsample on a scene voxelize it first and render that volume.\n"
       "Transfer functions map a value to a density and a colour: bone and skin (CT numbers in\n"
       "HU), fire (glowing, red to yellow), cloud (white, scattering), ramp:LO:HI (density 0 at\n"
       "LO to 1 at HI). Default: fire and cloud for those scenes, ramp from the threshold for\n"
@@ -359,6 +362,7 @@ void add_render_command(CLI::App& app) {
   cmd->add_flag("--no-skip", args->no_skip, "March empty space too (no empty-space skipping; the same image, slower)");
   cmd->add_flag("--quiet,-q", args->quiet, "Print no summary and no progress");
   add_grid_options(*cmd, args->grid);
+  cmd->remove_option(cmd->get_option("--raw"));  // a mesher option: nothing to do with rendering
   add_volume_options(*cmd, args->volume);
   cmd->callback([args] { run_render(*args); });
 }
