@@ -4,3 +4,7 @@ target_link_libraries(bench_mc PRIVATE isomesh_mesher isomesh_io isomesh_volume 
   benchmark::benchmark TBB::tbb isomesh_build_options)
 # The MRI head of the data cache (scripts/fetch_data.sh).
 target_compile_definitions(bench_mc PRIVATE ISOMESH_DATA_DIR="${ISOMESH_DATA_DIR}")
+# Empty-space skipping on against off in the ray marcher.
+add_executable(bench_render render_bench.cpp)
+target_link_libraries(bench_render PRIVATE isomesh_render isomesh_volume isomesh_field isomesh_core
+  benchmark::benchmark TBB::tbb isomesh_build_options)

@@ -3,6 +3,7 @@
 #include "compare_command.h"
 #include "extract_command.h"
 #include "info_command.h"
+#include "render_command.h"
 #include "sweep_command.h"
 #include "view_command.h"
 
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
   isomesh::cli::add_extract_command(app);
   isomesh::cli::add_sweep_command(app);
   isomesh::cli::add_info_command(app);
+  isomesh::cli::add_render_command(app);
   isomesh::cli::add_view_command(app);
   isomesh::cli::add_bench_command(app);
   isomesh::cli::add_compare_command(app);

@@ -5,5 +5,10 @@ add_library(isomesh_render
   iso_marcher.cpp
   mesh_raycaster.cpp
   surface_comparison.cpp
+  phase.cpp
+  transfer.cpp
+  occupancy_grid.cpp
+  volume_marcher.cpp
+  fog.cpp
 )
 target_link_libraries(isomesh_render PUBLIC isomesh_core isomesh_field isomesh_volume isomesh_mesh PRIVATE TBB::tbb CGAL::CGAL isomesh_build_options)
