@@ -1,10 +1,12 @@
-// isomesh render INPUT -o OUT.png [--mode volume|fog] [--size WxH] [--step S] [--phase NAME[:g]]
+// isomesh render INPUT -o OUT.png [--mode volume|fog|iso] [--iso V] [--size WxH] [--step S] [--phase NAME[:g]]
 //                [--transfer PRESET] [--fog H] [--light dir:X,Y,Z|point:X,Y,Z ...] [--camera-from X,Y,Z]
-//                [--background R,G,B] [--pfm OUT.pfm] [--no-skip] [--threads N]
+//                [--background R,G,B] [--pfm OUT.pfm] [--depth OUT.pfm] [--normals OUT.pfm] [--no-skip] [--threads N]
 #include "render_command.h"
 
 #include "grid_options.h"
+#include "image_size_option.h"
 #include "report.h"
+#include "threshold_choice.h"
 #include "volume_options.h"
 
 #include "isomesh/core/error.h"
@@ -13,6 +15,7 @@
 #include "isomesh/io/image_writer.h"
 #include "isomesh/io/input_source.h"
 #include "isomesh/render/fog.h"
+#include "isomesh/render/iso_marcher.h"
 #include "isomesh/render/occupancy_grid.h"
 #include "isomesh/render/volume_marcher.h"
 #include "isomesh/volume/block_range.h"
@@ -36,6 +39,8 @@ namespace {
 struct RenderArgs {
   std::string input;
   std::string mode = "volume";
+  std::optional<double> iso;  // --mode iso
+  std::string depth, normals;  // --mode iso: extra PFM outputs
   std::string size = "512x512";
   double step = 0.5;
   double shadow_step = 1.0;
@@ -92,20 +97,6 @@ Vec3 color_option(const std::string& option, const std::string& text) {
   return c;
 }
 
-std::pair<int, int> parse_size(const std::string& text) {
-  const std::size_t x = text.find('x');
-  int w = 0, h = 0;
-  bool ok = x != std::string::npos;
-  if (ok) {
-    const auto [e1, c1] = std::from_chars(text.data(), text.data() + x, w);
-    const auto [e2, c2] = std::from_chars(text.data() + x + 1, text.data() + text.size(), h);
-    ok = c1 == std::errc() && e1 == text.data() + x && x > 0 && c2 == std::errc() && e2 == text.data() + text.size();
-  }
-  if (!ok || w < 1 || h < 1 || w > 16384 || h > 16384)
-    throw InputError("--size " + text + ": expected WIDTHxHEIGHT, each 1 to 16384 pixels (e.g. 512x512)");
-  return {w, h};
-}
-
 Light parse_light(const std::string& text) {
   Light l;
   const std::size_t colon = text.find(':');
@@ -138,6 +129,9 @@ struct RenderScene {
   Camera camera;
   TransferFunction transfer;
   VolumeRenderOptions options;
+  double iso = 0.0;     // --mode iso
+  double voxel = 0.0;   // world length of a voxel
+  SurfaceImages* surface = nullptr;  // --mode iso fills it (depth and normals for --depth, --normals)
 };
 
 // One function per --mode; adding a mode is adding an entry.
@@ -157,8 +151,23 @@ ColorImage render_fog_mode(const RenderScene& s, const RenderArgs& args) {
   return fog_image(objects, args.fog.value_or(0.3), color_option("--fog-color", args.fog_color), background, far);
 }
 
+// The first crossing of the threshold along each ray, refined below a
+// voxel, shaded by the field's normal (the same shading as isomesh compare).
+ColorImage render_iso_mode(const RenderScene& s, const RenderArgs& args) {
+  IsoMarchOptions o;
+  o.iso = s.iso;
+  o.voxel_size = s.voxel;
+  o.step_voxels = args.step;
+  o.render.lights = s.options.lights;
+  o.render.background = glm::vec4(glm::vec3(s.options.background), 1.0f);
+  o.render.progress = s.options.progress;
+  *s.surface = march_isosurface(*s.field, s.camera, o);
+  return s.surface->color;
+}
+
 const std::map<std::string, ModeRenderer>& modes() {
-  static const std::map<std::string, ModeRenderer> m = {{"volume", render_volume_mode}, {"fog", render_fog_mode}};
+  static const std::map<std::string, ModeRenderer> m = {
+      {"volume", render_volume_mode}, {"fog", render_fog_mode}, {"iso", render_iso_mode}};
   return m;
 }
 
@@ -193,7 +202,8 @@ void run_render(const RenderArgs& args) {
   if (mode == modes().end()) throw InputError("--mode " + args.mode + ": unknown mode (valid: " + mode_names() + ")");
   if (lower_extension(args.output) != ".png") throw InputError(args.output + ": the output must be a .png file");
   if (!args.pfm.empty() && lower_extension(args.pfm) != ".pfm") throw InputError(args.pfm + ": --pfm must name a .pfm file");
-  const auto [width, height] = parse_size(args.size);
+  const ImageSize size = parse_image_size(args.size);
+  const int width = size.width, height = size.height;
   if (!(args.step > 0.0) || !std::isfinite(args.step)) throw InputError("--step " + format_number(args.step) + ": must be a positive number of voxels");
   if (!(args.shadow_step > 0.0) || !std::isfinite(args.shadow_step))
     throw InputError("--shadow-step " + format_number(args.shadow_step) + ": must be a positive number of voxels");
@@ -203,6 +213,11 @@ void run_render(const RenderArgs& args) {
   if (args.optical_depth && !(*args.optical_depth >= 0.0 && std::isfinite(*args.optical_depth)))
     throw InputError("--optical-depth " + format_number(*args.optical_depth) + ": must be a number >= 0");
   if (args.fog && args.mode != "fog") throw InputError("--fog applies to --mode fog only");
+  if (args.mode != "iso" && (args.iso || !args.depth.empty() || !args.normals.empty()))
+    throw InputError(std::string(args.iso ? "--iso" : !args.depth.empty() ? "--depth" : "--normals") + " applies to --mode iso only");
+  if (args.iso && !std::isfinite(*args.iso)) throw InputError("--iso: the threshold must be a finite number");
+  for (const std::string* p : {&args.depth, &args.normals})
+    if (!p->empty() && lower_extension(*p) != ".pfm") throw InputError(*p + ": --depth and --normals write .pfm files");
   if (args.fog && !(*args.fog >= 0.0 && *args.fog < 1.0)) throw InputError("--fog " + format_number(*args.fog) + ": the density must lie in [0, 1)");
   (void)color_option("--fog-color", args.fog_color);
   std::vector<Light> lights;
@@ -214,6 +229,8 @@ void run_render(const RenderArgs& args) {
   if (!(args.ambient >= 0.0 && std::isfinite(args.ambient))) throw InputError("--ambient: must be a number >= 0");
   check_writable(args.output);
   if (!args.pfm.empty()) check_writable(args.pfm);
+  if (!args.depth.empty()) check_writable(args.depth);
+  if (!args.normals.empty()) check_writable(args.normals);
   ThreadLimit limit(args.grid.threads);
 
   // Procedural inputs are marched directly; volume files (and scenes cropped or
@@ -249,12 +266,23 @@ void run_render(const RenderArgs& args) {
     voxel = args.grid.voxel_size > 0.0 ? args.grid.voxel_size : std::max({s.x, s.y, s.z}) / double(args.grid.resolution);
     description = scene->description;
   }
+  // --mode iso: the threshold given, else the scene's, else the middle of the volume's range.
+  double iso = 0.0;
+  if (args.mode == "iso") {
+    if (loaded) iso = choose_threshold(args.iso, *loaded, loaded->volume.range()).iso;
+    else iso = args.iso.value_or(scene->iso);
+  }
   const TransferFunction transfer =
-      chosen ? *chosen
+      args.mode == "iso" ? TransferFunction{}  // iso mode shades a surface: no transfer function
+      : chosen ? *chosen
              : default_transfer(loaded ? &*loaded : nullptr,
                                 scene ? &*scene : (loaded && loaded->scene ? &*loaded->scene : nullptr), *field, bounds);
 
+  SurfaceImages surface;
   RenderScene rs;
+  rs.iso = iso;
+  rs.voxel = voxel;
+  rs.surface = &surface;
   rs.field = field;
   rs.bounds = bounds;
   rs.transfer = transfer;
@@ -269,7 +297,7 @@ void run_render(const RenderArgs& args) {
   o.ambient = Vec3(args.ambient);
   o.background = background;
   OccupancyGrid occupancy;
-  if (!args.no_skip) {
+  if (!args.no_skip && args.mode != "iso") {
     occupancy = loaded ? OccupancyGrid(BlockRange(loaded->volume, 8), transfer) : OccupancyGrid::from_field(*field, bounds, transfer);
     o.skip = &occupancy;
   }
@@ -293,22 +321,37 @@ void run_render(const RenderArgs& args) {
   for (std::size_t i = 0; i < image.size(); ++i) image.data()[i].a = 1.0f;  // the background is part of the picture
   write_png(args.output, image);
   if (!args.pfm.empty()) write_pfm(args.pfm, image);
+  if (!args.depth.empty()) write_pfm(args.depth, surface.depth);
+  if (!args.normals.empty()) {
+    ColorImage n(surface.normal.width(), surface.normal.height());
+    for (std::size_t i = 0; i < n.size(); ++i) n.data()[i] = glm::vec4(surface.normal.data()[i], 1.0f);
+    write_pfm(args.normals, n);
+  }
 
   Report r;
   r.add("input", args.input, args.input + " (" + to_string(kind) + (description.empty() ? "" : ": " + description) + ")");
   r.add("mode", args.mode);
+  if (args.mode == "iso") {
+    r.add("iso", iso, format_number(iso, 9));
+    r.add("hit_pixels", surface.hit_count());
+  }
   r.add("size", {width, height}, std::to_string(width) + " x " + std::to_string(height));
   r.add("step", {{"voxels", args.step}, {"world", o.step}, {"shadow_voxels", args.shadow_step}},
         format_number(args.step) + " voxel = " + format_number(o.step) + " world units (shadow rays " + format_number(args.shadow_step) +
             " voxel)");
-  r.add("transfer", transfer.name());
-  r.add("extinction", o.extinction, format_number(o.extinction) + " per world unit at density 1");
-  r.add("phase", phase.name());
-  r.add("skipping", {{"on", !args.no_skip}, {"occupied_fraction", args.no_skip ? 1.0 : occupancy.occupied_fraction()}},
+  if (args.mode != "iso") {
+    r.add("transfer", transfer.name());
+    r.add("extinction", o.extinction, format_number(o.extinction) + " per world unit at density 1");
+    r.add("phase", phase.name());
+  }
+  if (args.mode != "iso") r.add("skipping", {{"on", !args.no_skip}, {"occupied_fraction", args.no_skip ? 1.0 : occupancy.occupied_fraction()}},
         args.no_skip ? std::string("off") : "on, " + format_number(100.0 * occupancy.occupied_fraction(), 3) + "% of blocks marched");
   r.add("seconds", {{"load", load_seconds}, {"render", render_seconds}},
         "load " + format_number(load_seconds, 3) + ", render " + format_number(render_seconds, 3));
-  r.add("output", args.output + (args.pfm.empty() ? "" : ", " + args.pfm));
+  std::string outputs = args.output;
+  for (const std::string* p : {&args.pfm, &args.depth, &args.normals})
+    if (!p->empty()) outputs += ", " + *p;
+  r.add("output", outputs);
   if (!args.quiet) r.print(std::cout);
 }
 
@@ -322,7 +365,10 @@ void add_render_command(CLI::App& app) {
       "directly (no voxels); volumes through their trilinear interpolant.\n"
       "Modes: volume (emission, absorption and single scattering of the lights, each shadowed\n"
       "by a march towards it) and fog (the same seen through uniform fog, in closed form:\n"
-      "C = f C_object + (1 - f) C_fog, f = 2^(z log2(1 - H)) at distance z).\n"
+      "C = f C_object + (1 - f) C_fog, f = 2^(z log2(1 - H)) at distance z), and iso (the first\n"
+      "crossing of --iso along each ray, refined by regula falsi below 1e-4 voxel and shaded by\n"
+      "the field's normal; --depth and --normals write the distance along each ray (+inf where\n"
+      "missed) and the unit normal as PFM; --iso defaults as in extract).\n"
       "A voxel is the smallest spacing of a volume, or the longest side of a scene's bounds over\n"
       "--resolution (or --voxel-size); --resolution does not voxelize a scene for rendering,\n"
       "but --roi or --downsample on a scene voxelize it first and render that volume.\n"
@@ -337,7 +383,10 @@ void add_render_command(CLI::App& app) {
       volume_help);
   cmd->add_option("input", args->input, "Scene name, scene file (.json) or volume file")->required();
   cmd->add_option("-o,--output", args->output, "Output image (.png, 8-bit sRGB)")->required();
-  cmd->add_option("--mode", args->mode, "What to render: volume or fog")->capture_default_str();
+  cmd->add_option("--mode", args->mode, "What to render: volume, fog or iso")->capture_default_str();
+  cmd->add_option("--iso", args->iso, "--mode iso: the threshold (default: the scene's, or the middle of a volume's range)");
+  cmd->add_option("--depth", args->depth, "--mode iso: also write the depth along each ray (world units) as PFM");
+  cmd->add_option("--normals", args->normals, "--mode iso: also write the unit normals (RGB = XYZ) as PFM");
   cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT in pixels")->capture_default_str();
   cmd->add_option("--step", args->step, "Step along camera rays in voxels")->capture_default_str();
   cmd->add_option("--shadow-step", args->shadow_step, "Step along shadow rays (towards the lights) in voxels")->capture_default_str();

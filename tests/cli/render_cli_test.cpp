@@ -9,6 +9,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <vector>
 #include <set>
 #include <string>
 
@@ -90,9 +92,50 @@ TEST_F(RenderCli, SameImageWhateverTheThreadCountOrSkipping) {
   EXPECT_LE(worst, 1);
 }
 
+// A PFM written by isomesh (header "Pf"/"PF", width height, -1.0; rows bottom-up).
+std::vector<float> read_pfm(const std::string& path, int& width, int& height, int& channels) {
+  std::ifstream f(path, std::ios::binary);
+  std::string magic;
+  double scale = 0.0;
+  f >> magic >> width >> height >> scale;
+  f.get();
+  channels = magic == "PF" ? 3 : 1;
+  std::vector<float> v(std::size_t(width) * std::size_t(height) * std::size_t(channels));
+  f.read(reinterpret_cast<char*>(v.data()), std::streamsize(v.size() * sizeof(float)));
+  return v;
+}
+
+TEST_F(RenderCli, IsoModeFindsTheSphereAtItsDistance) {
+  const Result r = run("render sphere --mode iso --size 65x65 -o " + path("s.png") + " --depth " + path("d.pfm") + " --normals " +
+                       path("n.pfm") + " --camera-from 0,0,1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("iso         0"), std::string::npos) << r.out;  // the scene's threshold
+  int w = 0, h = 0, c = 0;
+  const std::vector<float> depth = read_pfm(path("d.pfm"), w, h, c);
+  ASSERT_EQ(w, 65);
+  ASSERT_EQ(h, 65);
+  ASSERT_EQ(c, 1);
+  // Framing puts the eye on +z at the distance that fits the bounds' sphere
+  // (radius 0.6 sqrt 3) in the view, 1.05 of it: the centre ray meets the sphere 0.6 before the centre.
+  const double eye = 1.05 * 0.6 * std::sqrt(3.0) / std::sin(0.5 * 35.0 * M_PI / 180.0);
+  EXPECT_NEAR(depth[std::size_t(32 * 65 + 32)], eye - 0.6, 1e-4);
+  EXPECT_TRUE(std::isinf(depth[0]));  // the corner misses
+  const std::vector<float> normals = read_pfm(path("n.pfm"), w, h, c);
+  ASSERT_EQ(c, 3);
+  EXPECT_NEAR(normals[3 * std::size_t(32 * 65 + 32) + 2], 1.0, 1e-6);  // facing the camera
+  const isomesh::Rgba8Image im = isomesh::read_png(path("s.png"));
+  EXPECT_EQ(im.width, 65);
+  EXPECT_GT(distinct_colours(im), 20u);
+  EXPECT_EQ(file_count(), 3u);
+}
+
 TEST_F(RenderCli, BadOptionsExitTwoWithOneLineAndWriteNothing) {
+  expect_bad_input(run("render sphere --iso 0.1 -o " + path("x.png")), "--mode iso only");
+  expect_bad_input(run("render sphere --mode volume --depth " + path("d.pfm") + " -o " + path("x.png")), "--mode iso only");
+  expect_bad_input(run("render sphere --mode iso --depth " + path("d.png") + " -o " + path("x.png")), ".pfm");
+  expect_bad_input(run("render sphere --mode iso --iso nan -o " + path("x.png")), "--iso");
   const std::string out = " -o " + path("x.png");
-  expect_bad_input(run("render fire --size 0x5" + out), "--size 0x5");
+  expect_bad_input(run("render fire --size 0x5" + out), "--size");
   expect_bad_input(run("render fire --phase fuzzy" + out), "unknown phase function 'fuzzy'");
   expect_bad_input(run("render fire --step 0" + out), "--step 0");
   expect_bad_input(run("render fire --transfer smoke" + out), "unknown transfer function");
