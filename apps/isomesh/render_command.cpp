@@ -51,6 +51,8 @@ struct RenderArgs {
   std::string fog_color = "0.75,0.78,0.82";
   std::vector<std::string> lights;
   std::string camera_from = "1,0.8,1.6";
+  std::string eye, target, up;  // an explicit look-at camera (empty: frame the bounds)
+  double fov = 35.0;             // vertical field of view, degrees
   std::string background = "0,0,0";
   double ambient = 0.1;
   std::string output;
@@ -225,6 +227,11 @@ void run_render(const RenderArgs& args) {
   if (lights.empty()) lights = default_lights();
   const Vec3 from = vec3_option("--camera-from", args.camera_from, "a view direction");
   if (glm::length(from) == 0.0) throw InputError("--camera-from " + args.camera_from + ": the direction must not be zero");
+  if (!(args.fov > 0.0 && args.fov < 180.0)) throw InputError("--fov " + format_number(args.fov) + ": must lie in (0, 180) degrees");
+  if (args.eye.empty() && (!args.target.empty() || !args.up.empty())) throw InputError("--target and --up need --eye");
+  const Vec3 eye = args.eye.empty() ? Vec3(0.0) : vec3_option("--eye", args.eye, "a point");
+  const Vec3 target = args.target.empty() ? Vec3(0.0) : vec3_option("--target", args.target, "a point");
+  const Vec3 up = args.up.empty() ? Vec3(0.0, 1.0, 0.0) : vec3_option("--up", args.up, "a direction");
   const Vec3 background = color_option("--background", args.background);
   if (!(args.ambient >= 0.0 && std::isfinite(args.ambient))) throw InputError("--ambient: must be a number >= 0");
   check_writable(args.output);
@@ -286,7 +293,18 @@ void run_render(const RenderArgs& args) {
   rs.field = field;
   rs.bounds = bounds;
   rs.transfer = transfer;
-  rs.camera = frame_bounds(bounds, width, height, from);
+  rs.camera = frame_bounds(bounds, width, height, from, args.fov);
+  if (!args.eye.empty()) {
+    // Look-at: from --eye towards --target (default the bounds' centre).
+    rs.camera.eye = eye;
+    rs.camera.target = args.target.empty() ? bounds.center() : target;
+    rs.camera.up = up;
+    try {
+      rs.camera.validate();
+    } catch (const InputError& e) {
+      throw InputError(std::string("--eye/--target/--up: ") + e.what());
+    }
+  }
   VolumeRenderOptions& o = rs.options;
   o.step = args.step * voxel;
   o.shadow_step = args.shadow_step * voxel;
@@ -402,6 +420,10 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--light", args->lights,
                   "A light (repeatable): dir:X,Y,Z (directional, the way it travels) or point:X,Y,Z (position, "
                   "world coordinates); default one directional light from above, dir:-0.4,-1,-0.6");
+  cmd->add_option("--eye", args->eye, "Look-at camera: its position X,Y,Z (default: framed from --camera-from)");
+  cmd->add_option("--target", args->target, "Look-at camera: the point it looks at (default: the bounds' centre)");
+  cmd->add_option("--up", args->up, "Look-at camera: the up direction (default 0,1,0)");
+  cmd->add_option("--fov", args->fov, "Vertical field of view in degrees")->capture_default_str();
   cmd->add_option("--camera-from", args->camera_from, "Direction from the bounds' centre to the camera; the view frames the bounds")
       ->capture_default_str();
   cmd->add_option("--background", args->background, "Linear background colour R,G,B")->capture_default_str();

@@ -129,6 +129,22 @@ TEST_F(RenderCli, IsoModeFindsTheSphereAtItsDistance) {
   EXPECT_EQ(file_count(), 3u);
 }
 
+TEST_F(RenderCli, LookAtCameraAndFieldOfView) {
+  // From (0, 0, 3) at the origin: the sphere's centre pixel is 3 - 0.6 away;
+  // a 20 degree view makes the sphere (half-angle asin(0.6/3) = 11.5 degrees) fill the width.
+  const Result r = run("render sphere --mode iso --size 41x41 --eye 0,0,3 --target 0,0,0 --fov 20 -o " + path("s.png") + " --depth " +
+                       path("d.pfm"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  int w = 0, h = 0, c = 0;
+  const std::vector<float> depth = read_pfm(path("d.pfm"), w, h, c);
+  EXPECT_NEAR(depth[std::size_t(20 * 41 + 20)], 2.4, 1e-4);
+  EXPECT_FALSE(std::isinf(depth[std::size_t(20 * 41)]));  // the middle row's ends still hit (10 < 11.5 degrees)
+  EXPECT_TRUE(std::isinf(depth[0]));                       // the corner (14 degrees off) misses
+  expect_bad_input(run("render sphere --fov 0 -o " + path("x.png")), "--fov");
+  expect_bad_input(run("render sphere --target 1,2,3 -o " + path("x.png")), "need --eye");
+  expect_bad_input(run("render sphere --eye 0,0,0 --target 0,0,0 -o " + path("x.png")), "--eye");
+}
+
 TEST_F(RenderCli, BadOptionsExitTwoWithOneLineAndWriteNothing) {
   expect_bad_input(run("render sphere --iso 0.1 -o " + path("x.png")), "--mode iso only");
   expect_bad_input(run("render sphere --mode volume --depth " + path("d.pfm") + " -o " + path("x.png")), "--mode iso only");
