@@ -6,7 +6,9 @@
 // the times, FE/mc and mc33/mc, mc's time over the floor, and whether mc's
 // triangle count equals VTK's.
 //
-//   build/bench/bench_mc --benchmark_min_time=1 --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//   build/bench/bench_mc --benchmark_min_time=0.5 --benchmark_repetitions=9
+//     --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true
+// (medians; random interleaving spreads the machine's slow spells over every method)
 //   (--benchmark_filter='volume:[012]/' leaves out the 512^3 volumes: 0.5 GiB each, minutes to build)
 #include "isomesh/core/parallel.h"
 #include "isomesh/field/noise_field.h"
@@ -164,7 +166,8 @@ class RatioReporter : public benchmark::ConsoleReporter {
         times[r.run_name.str()] = r.GetAdjustedRealTime();
       else if (r.run_type == Run::RT_Iteration && !times.count(r.run_name.str()))
         times[r.run_name.str()] = r.GetAdjustedRealTime();
-      if (const auto t = r.counters.find("tris"); t != r.counters.end()) triangles[r.run_name.str()] = double(t->second);
+      if (const auto t = r.counters.find("tris"); t != r.counters.end() && (r.run_type == Run::RT_Iteration || r.aggregate_name == "median"))
+        triangles[r.run_name.str()] = double(t->second);
     }
   }
   std::map<std::string, double> times, triangles;
