@@ -8,3 +8,7 @@ target_compile_definitions(bench_mc PRIVATE ISOMESH_DATA_DIR="${ISOMESH_DATA_DIR
 add_executable(bench_render render_bench.cpp)
 target_link_libraries(bench_render PRIVATE isomesh_render isomesh_volume isomesh_field isomesh_core
   benchmark::benchmark TBB::tbb isomesh_build_options)
+
+# mc33 against mc, alternating in one process (best of N).
+add_executable(bench_mc33_ratio mc33_ratio.cpp)
+target_link_libraries(bench_mc33_ratio PRIVATE isomesh_mesher isomesh_volume isomesh_field isomesh_core TBB::tbb isomesh_build_options)
