@@ -3,6 +3,7 @@
 #include "report.h"
 
 #include "isomesh/core/error.h"
+#include "isomesh/mesh/surface_refinement.h"
 #include "isomesh/mesher/method.h"
 #include "cgal_peer.h"
 #include "openvdb_peer.h"
@@ -23,6 +24,22 @@ class IsomeshRunner final : public BenchRunner {
  private:
   const DenseVolume& volume_;
   MeshMethod method_;
+  IndexedMesh mesh_;
+};
+
+// mc, then every vertex moved onto the field's exact surface (--refine).
+class RefinedRunner final : public BenchRunner {
+ public:
+  explicit RefinedRunner(const BenchInput& in) : in_(in) {}
+  std::size_t run(double iso) override {
+    mesh_ = extract_isosurface(in_.volume, iso, MeshMethod::mc);
+    refine_to_surface(mesh_, *in_.scene.field, iso, {4, in_.voxel});
+    return mesh_.triangles.size();
+  }
+  IndexedMesh mesh() const override { return mesh_; }
+
+ private:
+  BenchInput in_;
   IndexedMesh mesh_;
 };
 
@@ -64,7 +81,8 @@ class CgalRunner final : public BenchRunner {
 }  // namespace
 
 const std::vector<std::string>& bench_method_names() {
-  static const std::vector<std::string> names = {"mc", "mc33", "vtk-flying-edges", "vtk-marching-cubes", "openvdb", "cgal-surface-mesher"};
+  static const std::vector<std::string> names = {"mc",      "mc33",    "mc-refine", "vtk-flying-edges", "vtk-marching-cubes",
+                                                 "openvdb", "cgal-surface-mesher"};
   return names;
 }
 
@@ -73,6 +91,7 @@ bool meshes_the_field(const std::string& name) { return name == "cgal-surface-me
 std::unique_ptr<BenchRunner> prepare_bench_method(const std::string& name, const BenchInput& in) {
   if (name == "mc") return std::make_unique<IsomeshRunner>(in.volume, MeshMethod::mc);
   if (name == "mc33") return std::make_unique<IsomeshRunner>(in.volume, MeshMethod::mc33);
+  if (name == "mc-refine") return std::make_unique<RefinedRunner>(in);
   if (name == "vtk-flying-edges" || name == "vtk-marching-cubes") {
     peers::set_vtk_threads(in.threads);
     return std::make_unique<VtkRunner>(in.volume, name == "vtk-flying-edges" ? peers::VtkFilter::flying_edges : peers::VtkFilter::marching_cubes);

@@ -1,6 +1,6 @@
 #pragma once
 // The extractors `isomesh bench` compares, behind one interface: isomesh's
-// mc and mc33, VTK's vtkFlyingEdges3D and vtkMarchingCubes, OpenVDB's
+// mc and mc33, mc with its vertices refined onto the field (mc-refine), VTK's vtkFlyingEdges3D and vtkMarchingCubes, OpenVDB's
 // volumeToMesh (adaptivity 0), and CGAL's Surface_mesher on the scene's
 // field itself (no voxels; facet size one voxel). Each is prepared once per
 // volume (VTK wraps the samples, OpenVDB copies them into a grid), then run

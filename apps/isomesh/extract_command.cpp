@@ -15,9 +15,12 @@
 #include "isomesh/io/input_source.h"
 #include "isomesh/io/mesh_writer.h"
 #include "isomesh/mesh/measures.h"
+#include "isomesh/mesh/simplification.h"
+#include "isomesh/mesh/surface_refinement.h"
 #include "isomesh/mesh/tri_mesh.h"
 #include "isomesh/mesher/method.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -38,6 +41,10 @@ struct ExtractArgs {
   bool ascii = false;
   bool quiet = false;
   NonFiniteArgs non_finite;
+  // Output refinement, in this order (each optional):
+  bool refine = false;         // vertices onto a procedural field's exact surface
+  int smooth = 0;              // Taubin iterations (volume restored)
+  double max_error = 0.0;      // decimate within this Hausdorff bound, in voxels
 };
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -53,6 +60,8 @@ void run_extract(const ExtractArgs& args) {
                      "' (use " + mesh_format_list() + ")");
   check_writable(args.output);
   if (!args.stats.empty()) check_writable(args.stats);
+  if (args.smooth < 0 || args.smooth > 10000) throw InputError("--smooth: the number of iterations must lie in 0..10000");
+  if (!(args.max_error >= 0.0) || !std::isfinite(args.max_error)) throw InputError("--max-error: must be a number of voxels >= 0");
   if (args.iso && !std::isfinite(*args.iso)) throw InputError("--iso: the threshold must be a finite number");
   const MeshMethod method = mesh_method_from_name(args.method);
   ThreadLimit limit(args.grid.threads);
@@ -60,6 +69,8 @@ void run_extract(const ExtractArgs& args) {
   LoadedInput in = load_input(args.input, args.grid.voxelize(), args.volume.read_options());
 
   args.volume.reduce(in);
+  if (args.refine && !in.scene)
+    throw InputError("--refine: " + args.input + " is not a procedural scene: there is no exact surface to refine onto");
   const ValueRange range = in.volume.range();
   const NonFinitePlan non_finite = plan_non_finite(args.input, in.volume, args.non_finite);
 
@@ -78,15 +89,43 @@ void run_extract(const ExtractArgs& args) {
 
   const MeshOptions mopt = args.grid.mesh_options();
   t = std::chrono::steady_clock::now();
-  const IndexedMesh indexed = extract_isosurface(in.volume, iso, method, mopt);
+  IndexedMesh indexed = extract_isosurface(in.volume, iso, method, mopt);
   const double mesh_seconds = seconds_since(t);
+
+  // Refinement steps, each reported; the figures below are of the final mesh.
+  const Vec3 h = in.volume.geometry().spacing;
+  const double voxel = std::max({h.x, h.y, h.z});
+  nlohmann::json post = nlohmann::json::object();
+  std::string post_line;
+  t = std::chrono::steady_clock::now();
+  if (args.refine) {
+    const RefineReport rr = refine_to_surface(indexed, *in.scene->field, iso, {4, voxel});
+    post["refine"] = {{"moved", rr.moved}, {"kept_too_far", rr.kept_too_far}, {"kept_would_flip", rr.kept_would_flip}};
+    post_line += "refined: " + std::to_string(rr.moved) + " vertices onto the surface, " +
+                 std::to_string(rr.kept_too_far + rr.kept_would_flip) + " kept";
+  }
+  TriMesh mesh = to_trimesh(indexed);
+  if (args.smooth > 0) {
+    taubin_smooth(mesh, args.smooth);
+    post["smooth"] = args.smooth;
+    post_line += std::string(post_line.empty() ? "" : "; ") + "Taubin " + std::to_string(args.smooth) + " iterations";
+  }
+  if (args.max_error > 0.0) {
+    const std::size_t before = mesh.n_faces();
+    decimate(mesh, {args.max_error * voxel, 0});
+    post["decimate"] = {{"max_error_voxels", args.max_error}, {"max_error", args.max_error * voxel}, {"triangles_before", before}};
+    post_line += std::string(post_line.empty() ? "" : "; ") + "decimated " + std::to_string(before) + " -> " +
+                 std::to_string(mesh.n_faces()) + " triangles within " + format_number(args.max_error) + " voxel";
+  }
+  const bool post_processed = args.refine || args.smooth > 0 || args.max_error > 0.0;
+  if (post_processed && (args.smooth > 0 || args.max_error > 0.0)) indexed = to_indexed(mesh);
+  const double post_seconds = seconds_since(t);
 
   t = std::chrono::steady_clock::now();
   const MeshMeasures m = measure_mesh(indexed);
   const double measure_seconds = seconds_since(t);
 
   t = std::chrono::steady_clock::now();
-  const TriMesh mesh = to_trimesh(indexed);
   MeshWriteOptions wopt;
   wopt.ascii = args.ascii;
   write_mesh(args.output, mesh, wopt);
@@ -103,6 +142,7 @@ void run_extract(const ExtractArgs& args) {
                    "(coincident vertices, zero-area triangles)"
                  : "a sample equal to iso is inside; vertices kept " + format_number(mopt.min_edge_fraction) +
                        " of an edge from samples (no coincident vertices, no zero-area triangles)");
+  if (post_processed) r.add("refinement", post, post_line);
   r.add("vertices", m.vertices);
   r.add("triangles", m.triangles);
   const std::string load_key = in.kind == InputKind::volume_file ? "read" : "voxelize";
@@ -113,9 +153,11 @@ void run_extract(const ExtractArgs& args) {
     seconds_line += ", replace " + format_number(replace_seconds, 3);
   }
   seconds["mesh"] = mesh_seconds;
+  if (post_processed) seconds["refine"] = post_seconds;
   seconds["measure"] = measure_seconds;
   seconds["write"] = write_seconds;
-  seconds_line += ", mesh " + format_number(mesh_seconds, 3) + ", measure " + format_number(measure_seconds, 3) +
+  seconds_line += ", mesh " + format_number(mesh_seconds, 3) + (post_processed ? ", refine " + format_number(post_seconds, 3) : "") +
+                  ", measure " + format_number(measure_seconds, 3) +
                   ", write " + format_number(write_seconds, 3);
   r.add("seconds", seconds, seconds_line);
   r.add("area", m.area, format_number(m.area, 8));
@@ -163,6 +205,13 @@ void add_extract_command(CLI::App& app) {
   cmd->add_option("-o,--output", args->output, "Output mesh file (.ply, .obj, .stl, .off, .vtp)")->required();
   cmd->add_option("--stats", args->stats, "Also write the printed figures as JSON to this file");
   add_non_finite_options(*cmd, args->non_finite);
+  cmd->add_flag("--refine", args->refine,
+                "Scenes only: move every vertex onto the field's exact surface (Newton steps along the gradient; "
+                "topology and orientation kept)");
+  cmd->add_option("--smooth", args->smooth, "Taubin smoothing iterations (lambda 0.5, mu -0.53; the enclosed volume is restored)");
+  cmd->add_option("--max-error", args->max_error,
+                  "Decimate (OpenMesh's quadric decimater) keeping the original vertices within this many voxels of the result; "
+                  "closed manifold meshes stay so");
   cmd->add_flag("--ascii", args->ascii, "Write text PLY/STL instead of binary");
   cmd->add_flag("--quiet,-q", args->quiet, "Do not print the summary");
   cmd->callback([args] { run_extract(*args); });

@@ -90,6 +90,41 @@ TEST_F(Cli, VtpOutputReadsBackThroughVtk) {
   }
 }
 
+TEST_F(Cli, RefineSmoothAndDecimateTheOutput) {
+  auto stats = [&](const std::string& extra) {
+    const Result r = run("extract torus -r 40 -o " + path("t.ply") + " --stats " + path("t.json") + extra);
+    EXPECT_EQ(r.exit_code, 0) << extra << ": " << r.err;
+    std::ifstream f(path("t.json"));
+    return nlohmann::json::parse(f);
+  };
+  const nlohmann::json plain = stats("");
+  const nlohmann::json refined = stats(" --refine");
+  EXPECT_EQ(refined["triangles"], plain["triangles"]);  // positions move, topology does not
+  EXPECT_EQ(refined["refinement"]["refine"]["moved"], plain["vertices"]);
+  EXPECT_EQ(refined["euler"], 0);
+  EXPECT_EQ(refined["closed"], true);
+  // The torus's true volume 2 pi^2 R r^2 (R 0.5, r 0.2): refinement gets closer.
+  const double truth = 2.0 * M_PI * M_PI * 0.5 * 0.04;
+  EXPECT_LT(std::abs(refined["volume"].get<double>() - truth), std::abs(plain["volume"].get<double>() - truth));
+  const nlohmann::json decimated = stats(" --refine --max-error 0.25");
+  EXPECT_LT(decimated["triangles"].get<std::size_t>() * 3, plain["triangles"].get<std::size_t>());
+  EXPECT_EQ(decimated["refinement"]["decimate"]["triangles_before"], plain["triangles"]);
+  EXPECT_EQ(decimated["euler"], 0);
+  EXPECT_EQ(decimated["closed"], true);
+  EXPECT_EQ(decimated["manifold"], true);
+  const nlohmann::json smoothed = stats(" --smooth 5");
+  EXPECT_NEAR(smoothed["volume"].get<double>(), plain["volume"].get<double>(), 1e-9);
+  EXPECT_EQ(smoothed["triangles"], plain["triangles"]);
+  // Bad values and inputs without an exact surface.
+  isomesh::DenseVolume v(isomesh::GridGeometry{{4, 4, 4}}, 0.0f);
+  v.at(1, 1, 1) = 1.0f;
+  isomesh::write_nrrd(path("v.nrrd"), v);
+  expect_bad_input(run("extract " + path("v.nrrd") + " --iso 0.5 --refine -o " + path("x.ply")), "not a procedural scene");
+  expect_bad_input(run("extract torus --max-error -1 -o " + path("x.ply")), "--max-error");
+  expect_bad_input(run("extract torus --smooth -2 -o " + path("x.ply")), "--smooth");
+  EXPECT_FALSE(fs::exists(path("x.ply")));
+}
+
 TEST_F(Cli, SameBytesWhateverTheThreadCount) {
   for (const std::string scene : {"gyroid", "noisy-sphere"}) {
     ASSERT_EQ(run("extract " + scene + " -r 64 --threads 1 -o " + path("a.ply")).exit_code, 0);
