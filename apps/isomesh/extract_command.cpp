@@ -14,6 +14,7 @@
 #include "isomesh/io/atomic_output.h"
 #include "isomesh/io/input_source.h"
 #include "isomesh/io/mesh_writer.h"
+#include "isomesh/io/openvdb_volume.h"
 #include "isomesh/mesh/measures.h"
 #include "isomesh/mesh/simplification.h"
 #include "isomesh/mesh/surface_refinement.h"
@@ -45,6 +46,7 @@ struct ExtractArgs {
   bool refine = false;         // vertices onto a procedural field's exact surface
   int smooth = 0;              // Taubin iterations (volume restored)
   double max_error = 0.0;      // decimate within this Hausdorff bound, in voxels
+  std::string save_volume;     // also write the meshed volume as .vdb
 };
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -60,6 +62,11 @@ void run_extract(const ExtractArgs& args) {
                      "' (use " + mesh_format_list() + ")");
   check_writable(args.output);
   if (!args.stats.empty()) check_writable(args.stats);
+  if (!args.save_volume.empty()) {
+    if (std::filesystem::path(args.save_volume).extension() != ".vdb")
+      throw InputError(args.save_volume + ": --save-volume writes OpenVDB files (.vdb)");
+    check_writable(args.save_volume);
+  }
   if (args.smooth < 0 || args.smooth > 10000) throw InputError("--smooth: the number of iterations must lie in 0..10000");
   if (!(args.max_error >= 0.0) || !std::isfinite(args.max_error)) throw InputError("--max-error: must be a number of voxels >= 0");
   if (args.iso && !std::isfinite(*args.iso)) throw InputError("--iso: the threshold must be a finite number");
@@ -126,6 +133,8 @@ void run_extract(const ExtractArgs& args) {
   const double measure_seconds = seconds_since(t);
 
   t = std::chrono::steady_clock::now();
+  // The samples as meshed (after --roi, --downsample and any --nan-as/--inf-as replacement).
+  if (!args.save_volume.empty()) write_openvdb(args.save_volume, in.volume);
   MeshWriteOptions wopt;
   wopt.ascii = args.ascii;
   write_mesh(args.output, mesh, wopt);
@@ -172,7 +181,7 @@ void run_extract(const ExtractArgs& args) {
   r.add("closed", m.closed(), yes_no(m.closed()));
   r.add("manifold", m.manifold(), yes_no(m.manifold()));
   r.add("oriented", m.oriented(), yes_no(m.oriented()));
-  r.add("output", args.output);
+  r.add("output", args.output + (args.save_volume.empty() ? "" : ", volume " + args.save_volume));
   if (!args.quiet) r.print(std::cout);
   if (!args.stats.empty()) r.save(args.stats);
 }
@@ -212,6 +221,7 @@ void add_extract_command(CLI::App& app) {
   cmd->add_option("--max-error", args->max_error,
                   "Decimate (OpenMesh's quadric decimater) keeping the original vertices within this many voxels of the result; "
                   "closed manifold meshes stay so");
+  cmd->add_option("--save-volume", args->save_volume, "Also write the meshed samples as an OpenVDB file (.vdb, one FloatGrid)");
   cmd->add_flag("--ascii", args->ascii, "Write text PLY/STL instead of binary");
   cmd->add_flag("--quiet,-q", args->quiet, "Do not print the summary");
   cmd->callback([args] { run_extract(*args); });

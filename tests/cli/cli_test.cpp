@@ -125,6 +125,21 @@ TEST_F(Cli, RefineSmoothAndDecimateTheOutput) {
   EXPECT_FALSE(fs::exists(path("x.ply")));
 }
 
+TEST_F(Cli, SaveVolumeWritesTheMeshedSamplesAsVdb) {
+  const Result a = run("extract sphere -r 24 -o " + path("a.ply") + " --stats " + path("a.json") + " --save-volume " + path("s.vdb"));
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  // Meshing the saved volume gives the same mesh.
+  const Result b = run("extract " + path("s.vdb") + " --iso 0 -o " + path("b.ply") + " --stats " + path("b.json"));
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  std::ifstream fa(path("a.json")), fb(path("b.json"));
+  const nlohmann::json ja = nlohmann::json::parse(fa), jb = nlohmann::json::parse(fb);
+  EXPECT_EQ(ja["triangles"], jb["triangles"]);
+  EXPECT_EQ(ja["vertices"], jb["vertices"]);
+  EXPECT_NEAR(ja["area"].get<double>(), jb["area"].get<double>(), 1e-9);
+  expect_bad_input(run("extract sphere -o " + path("x.ply") + " --save-volume " + path("x.nrrd")), ".vdb");
+  EXPECT_FALSE(fs::exists(path("x.ply")));
+}
+
 TEST_F(Cli, SameBytesWhateverTheThreadCount) {
   for (const std::string scene : {"gyroid", "noisy-sphere"}) {
     ASSERT_EQ(run("extract " + scene + " -r 64 --threads 1 -o " + path("a.ply")).exit_code, 0);
