@@ -4,12 +4,10 @@
 // state. A check on bench_mc's medians, which scatter on large outputs.
 //
 //   build/bench/bench_mc33_ratio [N]     (default 10)
+#include "bench_volumes.h"
 #include "isomesh/core/parallel.h"
-#include "isomesh/field/noise_field.h"
-#include "isomesh/field/scene.h"
 #include "isomesh/mesher/marching_cubes.h"
 #include "isomesh/mesher/marching_cubes_33.h"
-#include "isomesh/volume/voxelizer.h"
 
 #include <algorithm>
 #include <chrono>
@@ -19,14 +17,6 @@
 using namespace isomesh;
 
 namespace {
-
-GridGeometry cube_grid(const Box3& b, Index samples) {
-  GridGeometry g;
-  g.dims = {samples, samples, samples};
-  g.spacing = b.size() / double(samples - 1);
-  g.origin = b.lo;
-  return g;
-}
 
 void compare(const char* name, const DenseVolume& v, double iso, int rounds) {
   double best[2] = {1e30, 1e30};
@@ -43,13 +33,10 @@ void compare(const char* name, const DenseVolume& v, double iso, int rounds) {
 
 int main(int argc, char** argv) {
   const int rounds = argc > 1 ? std::max(1, std::atoi(argv[1])) : 10;
-  const Scene gyroid = builtin_scene("gyroid");
-  const DenseVolume g = voxelize(*gyroid.field, cube_grid(gyroid.field->bounds(), 256));
-  const NoiseField turbulence(NoiseKind::turbulence, 7, 4.0, 5);
-  const DenseVolume t = voxelize(turbulence, cube_grid(Box3::cube(1.0), 256));
+  const bench::BenchVolume g = bench::gyroid_volume(256), t = bench::turbulence_volume(256);
   const ThreadLimit one(1);
   std::printf("best of %d alternating runs, 1 thread\n", rounds);
-  compare("gyroid", g, gyroid.iso, rounds);
-  compare("turbulence", t, 0.25, rounds);
+  compare("gyroid", g.volume, g.iso, rounds);
+  compare("turbulence", t.volume, t.iso, rounds);
   return 0;
 }

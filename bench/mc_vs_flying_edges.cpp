@@ -10,6 +10,7 @@
 //     --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true
 // (medians; random interleaving spreads the machine's slow spells over every method)
 //   (--benchmark_filter='volume:[012]/' leaves out the 512^3 volumes: 0.5 GiB each, minutes to build)
+#include "bench_volumes.h"
 #include "isomesh/core/parallel.h"
 #include "isomesh/field/noise_field.h"
 #include "isomesh/field/scene.h"
@@ -37,19 +38,8 @@ using namespace isomesh;
 
 constexpr int kVolumes = 6;
 
-struct BenchVolume {
-  std::string name;
-  DenseVolume volume;
-  double iso = 0.0;
-};
-
-GridGeometry cube_grid(const Box3& b, Index samples) {
-  GridGeometry g;
-  g.dims = {samples, samples, samples};
-  g.spacing = b.size() / double(samples - 1);
-  g.origin = b.lo;
-  return g;
-}
+using bench::BenchVolume;
+using bench::cube_grid;
 
 // The MRI head resampled (trilinear) onto n^3 samples over its extent, meshed
 // at its Otsu threshold; empty if the data cache lacks it.
@@ -68,21 +58,12 @@ BenchVolume mri_head(Index n) {
   return {"mri head", std::move(v), otsu_threshold(value_histogram(head, 1024))};
 }
 
-BenchVolume gyroid(Index n) {
-  const Scene s = builtin_scene("gyroid");
-  return {"gyroid", voxelize(*s.field, cube_grid(s.field->bounds(), n)), s.iso};
-}
-BenchVolume turbulence(Index n) {
-  const NoiseField f(NoiseKind::turbulence, 7, 4.0, 5);
-  return {"turbulence", voxelize(f, cube_grid(Box3::cube(1.0), n)), 0.25};
-}
-
 // Built on first use only, so a filter that leaves a volume out never builds it.
 const BenchVolume& bench_volume(int which) {
   static std::map<int, BenchVolume> built;
   if (auto it = built.find(which); it != built.end()) return it->second;
   const Index n = which < 3 ? 256 : 512;
-  BenchVolume v = which % 3 == 0 ? gyroid(n) : which % 3 == 1 ? turbulence(n) : mri_head(n);
+  BenchVolume v = which % 3 == 0 ? bench::gyroid_volume(n) : which % 3 == 1 ? bench::turbulence_volume(n) : mri_head(n);
   v.name.append(1, ' ').append(std::to_string(n));
   return built.emplace(which, std::move(v)).first->second;
 }
