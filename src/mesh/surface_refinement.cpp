@@ -7,7 +7,6 @@
 
 #include <glm/geometric.hpp>
 
-#include <atomic>
 #include <vector>
 
 namespace isomesh {
@@ -33,23 +32,27 @@ RefineReport refine_to_surface(IndexedMesh& mesh, const Field& field, double iso
   });
   // Triangles turned over (or collapsed): put their moved corners back, and
   // look again, since a corner put back may turn a neighbour over.
+  std::vector<std::uint8_t> flipped(mesh.triangles.size());
   for (int round = 0; round < 8; ++round) {
-    std::atomic<bool> changed{false};
+    // Each triangle marks only itself (no shared writes); corners are put back serially.
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.triangles.size(), 4096), [&](const tbb::blocked_range<std::size_t>& r) {
       for (std::size_t t = r.begin(); t < r.end(); ++t) {
         const Triangle& tri = mesh.triangles[t];
         const Vec3 before = glm::cross(original[tri[1]] - original[tri[0]], original[tri[2]] - original[tri[0]]);
-        if (glm::dot(triangle_normal(mesh.positions, tri), before) > 0.0 || !(glm::dot(before, before) > 0.0)) continue;
-        for (VertexId v : tri)
-          if (state[v] == 0) {
-            state[v] = 2;  // benign race: every writer writes 2
-            changed = true;
-          }
+        flipped[t] = glm::dot(before, before) > 0.0 && !(glm::dot(triangle_normal(mesh.positions, tri), before) > 0.0);
       }
     });
+    bool changed = false;
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+      if (!flipped[t]) continue;
+      for (VertexId v : mesh.triangles[t])
+        if (state[v] == 0) {
+          state[v] = 2;
+          mesh.positions[v] = original[v];
+          changed = true;
+        }
+    }
     if (!changed) break;
-    for (std::size_t v = 0; v < nv; ++v)
-      if (state[v] == 2) mesh.positions[v] = original[v];
   }
   RefineReport report;
   for (std::size_t v = 0; v < nv; ++v) {
