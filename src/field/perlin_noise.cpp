@@ -33,8 +33,18 @@ inline double lerp(double t, double a, double b) { return a + t * (b - a); }
 
 // Integer cell (wrapped to 0..255) and the fraction within it.
 // (Truncation and a fix-up instead of std::floor, which is a library call
-// without SSE4.1; |x| must stay below 2⁶³.)
+// without SSE4.1.) From 2⁵² on every double is a whole number: the fraction
+// is 0 and the cell is x modulo 256, taken exactly by fmod, since converting
+// such an x to an integer may overflow (a fuzzed scene with bounds of 1e27
+// found that). Infinities and NaN fall in cell 0.
 inline int cell(double x, double& frac) {
+  constexpr double kWhole = 4503599627370496.0;  // 2^52
+  if (!(std::abs(x) < kWhole)) {
+    frac = 0.0;
+    if (!std::isfinite(x)) return 0;
+    const double m = std::fmod(x, 256.0);
+    return static_cast<int>(m < 0.0 ? m + 256.0 : m) & 255;
+  }
   std::int64_t i = static_cast<std::int64_t>(x);
   if (x < static_cast<double>(i)) --i;
   frac = x - static_cast<double>(i);

@@ -3,6 +3,9 @@
 
 #include "field_test_support.h"
 
+#include <cmath>
+#include <limits>
+
 using namespace isomesh;
 using isomesh::test::PointSampler;
 
@@ -42,6 +45,28 @@ TEST(PerlinNoise, StaysWithinMinusOneToOne) {
   // And it uses the range: not accidentally scaled down.
   EXPECT_LT(lo, -0.7);
   EXPECT_GT(hi, 0.7);
+}
+
+TEST(PerlinNoise, HugeAndNonFiniteCoordinatesGiveBoundedValues) {
+  // Beyond 2^52 every coordinate is whole: the fraction is 0 and the lattice
+  // wraps modulo 256 exactly (a fuzzed scene with bounds of 1e27 overflowed
+  // the integer conversion before).
+  const isomesh::PerlinNoise n(3);
+  const double big = 4503599627370496.0;  // 2^52
+  for (const double x : {1.5e27, -1.5e27, big, -big, 1e300})
+    for (const Vec3 p : {Vec3(x, 0.3, 0.7), Vec3(0.2, x, 0.9), Vec3(0.6, 0.4, x)}) {
+      Vec3 g;
+      const double v = n.value(p, g);
+      EXPECT_TRUE(std::isfinite(v)) << x;
+      EXPECT_LE(std::abs(v), 1.0);
+      EXPECT_EQ(v, n.value(p));
+      EXPECT_TRUE(std::isfinite(g.x) && std::isfinite(g.y) && std::isfinite(g.z));
+    }
+  // Period 256 of the lattice, on both sides of 2^52.
+  EXPECT_EQ(n.value(Vec3(big + 256.0 * 7, 0.3, 0.7)), n.value(Vec3(big, 0.3, 0.7)));
+  EXPECT_EQ(n.value(Vec3(big - 256.0, 0.3, 0.7)), n.value(Vec3(0.0, 0.3, 0.7)));
+  EXPECT_TRUE(std::isfinite(n.value(Vec3(std::numeric_limits<double>::infinity(), 0.5, 0.5))));
+  EXPECT_TRUE(std::isfinite(n.value(Vec3(std::numeric_limits<double>::quiet_NaN(), 0.5, 0.5))));
 }
 
 TEST(PerlinNoise, IsDeterministicAndSeedDependent) {
