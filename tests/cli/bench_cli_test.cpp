@@ -53,7 +53,9 @@ TEST_F(BenchCli, MeasuresEveryMethodOnTheSameVolume) {
     for (const std::string method : {"mc", "mc33", "openvdb", "cgal-surface-mesher"}) {
       const double voxel = std::stod(m[method]["voxel"]);
       const double mean = std::stod(m[method]["mean_distance"]), max = std::stod(m[method]["max_distance"]);
-      EXPECT_GT(std::stoul(m[method]["triangles"]), 1000u) << key << method;
+      // CGAL sizes facets to a voxel: about half mc's count, and its refinement order
+      // varies with the build (986 and 1132 triangles on the torus at 16).
+      EXPECT_GT(std::stoul(m[method]["triangles"]), method == "cgal-surface-mesher" ? 400u : 1000u) << key << method;
       EXPECT_GT(mean, 0.0) << key << method;
       EXPECT_LT(mean, 0.2 * voxel) << key << method;  // all within a fraction of a voxel on average
       EXPECT_LT(max, voxel) << key << method;
