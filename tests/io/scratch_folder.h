@@ -55,7 +55,7 @@ inline Bytes read_bytes(const std::filesystem::path& p) {
 }
 
 template <class T>
-Bytes bytes_of(const std::vector<T>& values, std::endian order) {
+Bytes bytes_of(const std::vector<T>& values, std::endian order = std::endian::little) {
   Bytes out;
   for (T v : values) {
     unsigned char b[sizeof(T)];
@@ -66,9 +66,10 @@ Bytes bytes_of(const std::vector<T>& values, std::endian order) {
   return out;
 }
 
-inline Bytes gzip(const Bytes& data) {
+// windowBits 15 + 16: gzip; 15: zlib (MetaImage's CompressedData).
+inline Bytes deflate_bytes(const Bytes& data, int window_bits) {
   z_stream zs{};
-  EXPECT_EQ(deflateInit2(&zs, 6, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY), Z_OK);
+  EXPECT_EQ(deflateInit2(&zs, 6, Z_DEFLATED, window_bits, 8, Z_DEFAULT_STRATEGY), Z_OK);
   Bytes out(deflateBound(&zs, uLong(data.size())) + 64, '\0');
   zs.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(data.data()));
   zs.avail_in = uInt(data.size());
@@ -79,6 +80,8 @@ inline Bytes gzip(const Bytes& data) {
   deflateEnd(&zs);
   return out;
 }
+inline Bytes gzip(const Bytes& data) { return deflate_bytes(data, 15 + 16); }
+inline Bytes zlib(const Bytes& data) { return deflate_bytes(data, 15); }
 
 // Expects read() to throw InputError whose one-line message starts with the
 // path and contains `problem`.

@@ -4,6 +4,7 @@
 // one line starting with the path, nothing printed by VTK).
 #include "isomesh/core/error.h"
 #include "isomesh/io/volume_reader.h"
+#include "scratch_folder.h"
 
 #include <gtest/gtest.h>
 #include <zlib.h>
@@ -24,43 +25,6 @@
 namespace isomesh::test {
 
 namespace fs = std::filesystem;
-using Bytes = std::string;
-
-template <class T>
-Bytes bytes_of(const std::vector<T>& values, std::endian order = std::endian::little) {
-  Bytes out;
-  for (T v : values) {
-    unsigned char b[sizeof(T)];
-    std::memcpy(b, &v, sizeof(T));
-    if (order != std::endian::native) std::reverse(b, b + sizeof(T));
-    out.append(reinterpret_cast<const char*>(b), sizeof(T));
-  }
-  return out;
-}
-
-// windowBits 15 + 16: gzip; 15: zlib (MetaImage's CompressedData).
-inline Bytes deflate_bytes(const Bytes& data, int window_bits) {
-  z_stream zs{};
-  EXPECT_EQ(deflateInit2(&zs, 6, Z_DEFLATED, window_bits, 8, Z_DEFAULT_STRATEGY), Z_OK);
-  Bytes out(deflateBound(&zs, uLong(data.size())) + 64, '\0');
-  zs.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(data.data()));
-  zs.avail_in = uInt(data.size());
-  zs.next_out = reinterpret_cast<Bytef*>(out.data());
-  zs.avail_out = uInt(out.size());
-  EXPECT_EQ(deflate(&zs, Z_FINISH), Z_STREAM_END);
-  out.resize(zs.total_out);
-  deflateEnd(&zs);
-  return out;
-}
-inline Bytes gzip(const Bytes& data) { return deflate_bytes(data, 15 + 16); }
-inline Bytes zlib(const Bytes& data) { return deflate_bytes(data, 15); }
-
-inline Bytes slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // What the process writes to stdout and stderr (file descriptors 1 and 2)
 // while it lives: VTK and MetaIO print there, bypassing C++ streams' buffers.
@@ -145,7 +109,7 @@ class VolumeFiles : public ::testing::Test {
   // Random damage to a valid file: reading either succeeds or throws
   // InputError naming the file, prints nothing, and never crashes or hangs.
   void expect_damage_is_input_error(const fs::path& valid, int iterations, unsigned seed) const {
-    const Bytes original = slurp(valid);
+    const Bytes original = read_bytes(valid);
     ASSERT_FALSE(original.empty());
     std::mt19937 rng(seed);
     const fs::path damaged = path("damaged" + valid.filename().string());

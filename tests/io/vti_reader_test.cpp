@@ -147,7 +147,7 @@ TEST_F(Vti, BadFiles) {
   const int extent[6] = {0, 4, 0, 3, 0, 2};
   write(vtk_volume(VTK_FLOAT, extent), path("raw.vti"), 1);
   write(vtk_volume(VTK_FLOAT, extent), path("zlib.vti"), 0);
-  const Bytes raw = slurp(path("raw.vti")), packed = slurp(path("zlib.vti"));
+  const Bytes raw = read_bytes(path("raw.vti")), packed = read_bytes(path("zlib.vti"));
   auto replaced = [](Bytes b, const std::string& from, const std::string& to) {
     const std::size_t at = b.find(from);
     EXPECT_NE(at, Bytes::npos) << from;
@@ -220,13 +220,13 @@ TEST_F(Vti, InlineDataThatDisagreesWithTheExtent) {
   const int extent[6] = {0, 4, 0, 3, 0, 2};
   write(vtk_volume(VTK_SHORT, extent), path("ascii.vti"), 3);
   write(vtk_volume(VTK_SHORT, extent), path("binary.vti"), 2);
-  Bytes ascii = slurp(path("ascii.vti"));
+  Bytes ascii = read_bytes(path("ascii.vti"));
   // Drop the last value ("127", the 60th: 59 * 3 - 50).
   const std::size_t last = ascii.rfind("127");
   ASSERT_NE(last, Bytes::npos);
   ascii.erase(last, 3);
   expect_error(file("ascii-short.vti", ascii), "Error reading extent 0 4 0 3 0 2 from piece 0 (VTK's vtkXMLImageDataReader)");
-  Bytes binary = slurp(path("binary.vti"));
+  Bytes binary = read_bytes(path("binary.vti"));
   const std::size_t end = binary.find("</DataArray>");
   ASSERT_NE(end, Bytes::npos);
   std::size_t cut = end;

@@ -28,12 +28,18 @@ TEST(BackgroundMesher, GivesTheNewestRequestAndNothingTwice) {
   EXPECT_FALSE(m.take());  // taken once
 }
 
-TEST(BackgroundMesher, StopsCleanlyWhileWorking) {
+TEST(BackgroundMesher, ARequestMadeWhileWorkingSupersedesAndStoppingJoins) {
   const Scene s = builtin_scene("gyroid");
   const DenseVolume vol = voxelize(*s.field, s.bounds, {96, 0.0});
-  for (int n = 0; n < 3; ++n) {
-    BackgroundMesher m(vol);
-    m.request({0.0, MeshMethod::mc33});
-  }  // destroyed with the request pending or running: joins, no crash
-  SUCCEED();
+  BackgroundMesher m(vol);
+  m.request({0.0, MeshMethod::mc33});   // the worker takes this one
+  m.request({0.4, MeshMethod::mc});     // replaces nothing yet taken, or waits behind the first
+  m.wait_idle();
+  const auto r = m.take();
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->request, (MeshRequest{0.4, MeshMethod::mc}));  // the newest is what is shown
+  EXPECT_EQ(r->mesh.triangles.size(), mesh_now(vol, {0.4, MeshMethod::mc}).mesh.triangles.size());
+  // Destroyed with a request running: the destructor joins the worker (ASan and
+  // LSan in the sanitizer configuration check that nothing is left behind).
+  m.request({-0.2, MeshMethod::mc33});
 }
