@@ -3,6 +3,7 @@
 // cannot set (TransformMatrix, big-endian data, HeaderSize, scaling); and
 // every kind of bad file.
 #include "volume_test_util.h"
+#include "vtk_image_match.h"
 
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
@@ -27,20 +28,6 @@ vtkSmartPointer<vtkImageData> vtk_volume(int vtk_type) {
   img->AllocateScalars(vtk_type, 1);
   for (vtkIdType n = 0; n < 60; ++n) img->GetPointData()->GetScalars()->SetComponent(n, 0, double(n * 7 - 100));
   return img;
-}
-
-void expect_matches(const DenseVolume& v, vtkImageData* img) {
-  int dims[3];
-  img->GetDimensions(dims);
-  ASSERT_EQ(v.dims(), (Index3{dims[0], dims[1], dims[2]}));
-  for (int a = 0; a < 3; ++a) {
-    EXPECT_EQ(v.geometry().spacing[a], img->GetSpacing()[a]);
-    EXPECT_EQ(v.geometry().origin[a], img->GetOrigin()[a]);
-  }
-  EXPECT_TRUE(v.geometry().axis_aligned());
-  for (vtkIdType n = 0; n < img->GetNumberOfPoints(); ++n) {
-    ASSERT_EQ(v.data()[n], float(img->GetPointData()->GetScalars()->GetComponent(n, 0))) << n;
-  }
 }
 
 TEST_F(MetaImage, VtkWriterRoundTripsMhaMhdAndCompressed) {
