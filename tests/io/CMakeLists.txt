@@ -24,8 +24,6 @@ isomesh_add_test(test_io_scans io
 target_sources(test_io PRIVATE inrimage_test.cpp openvdb_test.cpp)
 target_include_directories(test_io PRIVATE ${PROJECT_SOURCE_DIR}/tests/mesher)
 target_link_libraries(test_io PRIVATE isomesh_mesher isomesh_peers isomesh_test_cgal CGAL::CGAL_ImageIO OpenVDB::openvdb)
-# Until tests/support/test_data.h lands: the data cache's default folder.
-target_compile_definitions(test_io PRIVATE ISOMESH_CACHE_DATA_DIR="${PROJECT_SOURCE_DIR}/cache/data")
 
 # Inputs kept for the fuzz targets (tests/io/fuzz/), replayed here: seeds must
 # parse, inputs that once crashed must return or throw InputError.

@@ -1,6 +1,6 @@
 // INRIMAGE reader: files written by hand in the test (every word type, both
 // byte orders, gzip) and by CGAL's own writer, bad files of every kind, and
-// the real CT skull_2.9.inr from CGAL's demo data when the data cache has it.
+// the real CT skull_2.9.inr from CGAL's demo data (the data cache; missing fails).
 #include "isomesh/io/inrimage.h"
 
 #include "isomesh/core/error.h"
@@ -9,6 +9,7 @@
 #include "isomesh/mesher/method.h"
 #include "cgal_checks.h"
 #include "scratch_folder.h"
+#include "test_data.h"
 #include "vtk_agreement.h"
 
 #include <CGAL/ImageIO.h>
@@ -372,14 +373,8 @@ TEST(InrimageHeader, ParsedFieldsAndSizes) {
 
 // ---- the real CT: skull_2.9.inr from CGAL's demo data ---------------------
 
-fs::path data_dir() {
-  if (const char* env = std::getenv("ISOMESH_DATA_DIR"); env && *env) return env;
-  return ISOMESH_CACHE_DATA_DIR;
-}
-
 TEST(InrimageRealData, SkullCt) {
-  const fs::path p = data_dir() / "skull_2.9.inr";
-  if (!fs::exists(p)) GTEST_SKIP() << p.string() << " is missing: run scripts/fetch_data.sh to fetch the real scans";
+  ISOMESH_REQUIRE_DATA(p, "skull_2.9.inr");  // the data cache of scripts/fetch_data.sh (test_data.h)
 
   VolumeInfo info;
   const DenseVolume v = read_inrimage(p, &info);
