@@ -12,9 +12,12 @@
 // edges 0-11 (numbered as in mc_table.h), and 12 + n for extra vertex n inside
 // the cell, placed by the policy in the cell's unit coordinates:
 //   bool needs_values(int case) const;          // does the case look at samples?
-//   std::uint32_t triangle_count(int case) const;  // for cases that do not
+//   std::uint32_t triangle_count(int case) const;  // for cases that do not,
+//   const std::int8_t* plain_edges(int case) const;  // and their triangles
 //   int triangles(int case, const double* g, std::int8_t* ids, CellExtras& extras) const;
-// where g holds the cell's 8 samples minus iso when needs_values(case).
+// where g holds the cell's 8 samples minus iso, for the cases that need them.
+// Plain cases are read from the policy's table in place, and value cases from
+// the count pass's cache in place: no per-cell copy in the fill pass.
 #include "isomesh/mesher/inside_mask.h"
 #include "isomesh/mesher/marching_cubes.h"
 
@@ -144,9 +147,9 @@ class CellExtractor {
     for (int c = 0; c < 8; ++c) g[c] = double(p[(c & 1) + ((c >> 1) & 1) * sy + ((c >> 2) & 1) * sz]) - iso_;
   }
 
-  int cell_triangles(int cs, Index i, Index j, Index k, std::int8_t* edges, CellExtras& extras) const {
+  int value_cell_triangles(int cs, Index i, Index j, Index k, std::int8_t* edges, CellExtras& extras) const {
     double g[8];
-    if (cells_.needs_values(cs)) cell_values(i, j, k, g);
+    cell_values(i, j, k, g);
     extras.count = 0;
     return cells_.triangles(cs, g, edges, extras);
   }
@@ -164,14 +167,16 @@ class CellExtractor {
     std::memcpy(cache.data() + at + 2, edges, edge_bytes);
     if (extra_bytes) std::memcpy(cache.data() + at + 2 + edge_bytes, extras.position.data(), extra_bytes);
   }
-  static int load_cell(const std::uint8_t*& cursor, std::int8_t* edges, CellExtras& extras) {
-    const int ntri = cursor[0];
+  // Returns the cell's triangles' ids in place; the extra vertices are copied
+  // (they are rare, and the cache does not keep them aligned).
+  static const std::int8_t* load_cell(const std::uint8_t*& cursor, int& ntri, CellExtras& extras) {
+    ntri = cursor[0];
     extras.count = cursor[1];
     const std::size_t edge_bytes = std::size_t(3 * ntri), extra_bytes = std::size_t(extras.count) * sizeof(glm::dvec3);
-    std::memcpy(edges, cursor + 2, edge_bytes);
+    const std::int8_t* edges = reinterpret_cast<const std::int8_t*>(cursor + 2);
     if (extra_bytes) std::memcpy(extras.position.data(), cursor + 2 + edge_bytes, extra_bytes);
     cursor += 2 + edge_bytes + extra_bytes;
-    return ntri;
+    return edges;
   }
 
   void count(Index k0, Index k1) {
@@ -194,7 +199,7 @@ class CellExtractor {
               const Index i = w * 64 + std::countr_zero(m);
               const int cs = cell_case(a, b, c, d, i);
               if (cells_.needs_values(cs)) {
-                const int ntri = cell_triangles(cs, i, j, k, edges, extras);
+                const int ntri = value_cell_triangles(cs, i, j, k, edges, extras);
                 store_cell(cache, ntri, edges, extras);
                 rc.triangles += std::uint32_t(ntri);
                 rc.interior += std::uint32_t(extras.count);
@@ -284,7 +289,6 @@ class CellExtractor {
   }
 
   void fill(Index k0, Index k1) {
-    std::int8_t edges[3 * kMaxCellTriangles];
     CellExtras extras;
     // x-lines of rows (j,k), (j+1,k), (j,k+1), (j+1,k+1); y-lines of (j,k) and
     // (j,k+1); z-lines of (j,k) and (j+1,k).
@@ -333,7 +337,15 @@ class CellExtractor {
           for (std::uint64_t m = active_cells(a, b, c, d, w); m; m &= m - 1) {
             const Index i = w * 64 + std::countr_zero(m);
             const int cs = cell_case(a, b, c, d, i);
-            const int ntri = cells_.needs_values(cs) ? load_cell(cached, edges, extras) : cell_triangles(cs, i, j, k, edges, extras);
+            int ntri;
+            const std::int8_t* edges;
+            if (cells_.needs_values(cs)) {
+              edges = load_cell(cached, ntri, extras);
+            } else {
+              ntri = int(cells_.triangle_count(cs));
+              edges = cells_.plain_edges(cs);
+              extras.count = 0;
+            }
             const std::uint64_t yi00 = by00 + rank(y00.bits.data(), y00.prefix.data(), i);
             const std::uint64_t yi01 = by01 + rank(y01.bits.data(), y01.prefix.data(), i);
             const std::uint64_t zi00 = bz00 + rank(z00.bits.data(), z00.prefix.data(), i);

@@ -11,11 +11,8 @@ struct TableCells {
   const std::array<mc::CellCase, 256>& table = mc::case_table();
   bool needs_values(int) const { return false; }
   std::uint32_t triangle_count(int cs) const { return table[std::size_t(cs)].triangle_count; }
-  int triangles(int cs, const double*, std::int8_t* edges, detail::CellExtras&) const {
-    const mc::CellCase& cc = table[std::size_t(cs)];
-    std::copy(cc.edges.begin(), cc.edges.begin() + 3 * cc.triangle_count, edges);
-    return cc.triangle_count;
-  }
+  const std::int8_t* plain_edges(int cs) const { return table[std::size_t(cs)].edges.data(); }
+  int triangles(int, const double*, std::int8_t*, detail::CellExtras&) const { return 0; }  // no value cases
 };
 
 }  // namespace

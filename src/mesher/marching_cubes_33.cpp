@@ -634,24 +634,19 @@ struct TopologyCells {
 
   bool needs_values(int cs) const { return table.needs_values(cs); }
   std::uint32_t triangle_count(int cs) const { return table.plain_triangle_count(cs); }
+  const std::int8_t* plain_edges(int cs) const { return table.plain_edges(cs); }
 
+  // For the cases that need values only.
   int triangles(int cs, const double* samples, std::int8_t* out, detail::CellExtras& extras) const {
-    if (!needs_values(cs)) {
-      const int ntri = int(table.plain_triangle_count(cs));
-      std::copy_n(table.plain_edges(cs), 3 * ntri, out);
-      return ntri;
-    }
     // Samples exactly at iso count as inside; for the interpolant's topology
     // they are raised by a hair, as if infinitesimally (the case index, and so
     // the vertices on edges, are unchanged).
     double g[8];
-    if (needs_values(cs)) {
-      double scale = 0.0;
-      for (int c = 0; c < 8; ++c) scale = std::max(scale, std::abs(samples[c]));
-      for (int c = 0; c < 8; ++c) g[c] = samples[c] == 0.0 ? 1e-9 * scale : samples[c];
-    }
+    double scale = 0.0;
+    for (int c = 0; c < 8; ++c) scale = std::max(scale, std::abs(samples[c]));
+    for (int c = 0; c < 8; ++c) g[c] = samples[c] == 0.0 ? 1e-9 * scale : samples[c];
     const unsigned amb = table.ambiguous(cs);
-    const LoopSet& s = table.get(cs, needs_values(cs) ? joined_faces(g, amb) : 0u);
+    const LoopSet& s = table.get(cs, joined_faces(g, amb));
     std::array<glm::dvec3, 2> crit{};
     const int ncrit = s.loop_count >= 2 ? interior_critical_points(Trilinear(g), crit) : 0;
     // Most cells: every loop a disk from the table (no tube is possible
