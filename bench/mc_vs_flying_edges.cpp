@@ -28,6 +28,7 @@
 #include <tbb/parallel_reduce.h>
 
 #include <cstdio>
+#include <malloc.h>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -157,6 +158,12 @@ class RatioReporter : public benchmark::ConsoleReporter {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // glibc raises its mmap threshold to the size of the last large block freed,
+  // so after the first repetition some output buffers came from the reused
+  // heap (no page faults) and others from fresh mappings, at random: times
+  // scattered by 20-50%. A fixed threshold gives every method, in every
+  // iteration, fresh mappings as a one-shot command sees them.
+  mallopt(M_MMAP_THRESHOLD, 1 << 20);
   benchmark::Initialize(&argc, argv);
   RatioReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
