@@ -85,7 +85,7 @@ class CellExtractor {
   IndexedMesh run() {
     IndexedMesh mesh;
     if (nx_ < 2 || ny_ < 2 || nz_ < 2) return mesh;
-    mask_.emplace(vol_, iso_);
+    mask_.emplace(vol_, iso_, options_.blocks);
     words_ = mask_->words_per_row();
     rows_.assign(std::size_t(ny_ * nz_), RowCounts{});
     cell_cache_.assign(std::size_t(nz_), {});
@@ -249,7 +249,11 @@ class CellExtractor {
     Index i1 = i, j1 = j, k1 = k;
     (axis == 0 ? i1 : axis == 1 ? j1 : k1) += 1;
     const double a = vol_.at(i, j, k), b = vol_.at(i1, j1, k1);
-    const double t = std::clamp((iso_ - a) / (b - a), options_.min_edge_fraction, 1.0 - options_.min_edge_fraction);
+    double t = (iso_ - a) / (b - a);
+    // An infinite end: the linear interpolant crosses iso at the finite end
+    // (in the limit); two opposite infinities cross in the middle.
+    if (std::isnan(t)) t = std::isinf(a) && std::isinf(b) ? 0.5 : std::isinf(a) ? 1.0 : 0.0;
+    t = std::clamp(t, options_.min_edge_fraction, 1.0 - options_.min_edge_fraction);
     Vec3 grid{double(i), double(j), double(k)};
     grid[axis] += t;
     out_->positions[id] = g_.origin + grid * g_.spacing;

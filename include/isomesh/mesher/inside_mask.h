@@ -3,6 +3,7 @@
 // outside). Rows along x are packed into 64-bit words, so a mesher can find the
 // crossed edges and the cells that hold surface 64 at a time with bit
 // operations, and touch samples only where the surface is.
+#include "isomesh/volume/block_range.h"
 #include "isomesh/volume/dense_volume.h"
 
 #include <bit>
@@ -13,8 +14,11 @@ namespace isomesh {
 
 class InsideMask {
  public:
-  // Classifies every sample, in parallel over rows.
-  InsideMask(const DenseVolume& volume, double iso);
+  // Classifies every sample, in parallel over rows. With `blocks` (the
+  // volume's own BlockRange, of any block size), samples in a block whose
+  // range lies wholly on one side of iso are set without being read; the
+  // mask is the same bit for bit.
+  InsideMask(const DenseVolume& volume, double iso, const BlockRange* blocks = nullptr);
 
   // Words of row (j, k); bit b of word w is sample i = 64 w + b. Bits at and
   // past nx are zero. Word w + 1 may be read for any w < words_per_row(): it

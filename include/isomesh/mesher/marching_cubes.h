@@ -12,6 +12,8 @@
 
 namespace isomesh {
 
+class BlockRange;  // volume/block_range.h
+
 struct MarchingCubesOptions {
   bool compute_normals = true;
   // Samples equal to iso count as inside, so an edge from such a sample to an
@@ -21,6 +23,11 @@ struct MarchingCubesOptions {
   // surface by at most that much; the topology is that of the samples. 0 keeps
   // the raw output.
   double min_edge_fraction = 1e-6;
+  // Optional min/max per block of this very volume (volume/block_range.h):
+  // blocks that lie wholly on one side of iso are not read. The output is
+  // identical; worth it when the ranges serve many thresholds (sweep, viewer)
+  // and the volume is mostly empty, since building them reads every sample.
+  const BlockRange* blocks = nullptr;
 };
 
 IndexedMesh marching_cubes(const DenseVolume& volume, double iso, const MarchingCubesOptions& options = {});
