@@ -87,7 +87,7 @@ class CellExtractor {
     if (nx_ < 2 || ny_ < 2 || nz_ < 2) return mesh;
     mask_.emplace(vol_, iso_, options_.blocks);
     words_ = mask_->words_per_row();
-    rows_.assign(std::size_t(ny_ * nz_), RowCounts{});
+    rows_.resize(std::size_t(ny_ * nz_));  // every row is written by count()
     cell_cache_.assign(std::size_t(nz_), {});
     tbb::parallel_for(tbb::blocked_range<Index>(0, nz_), [&](const tbb::blocked_range<Index>& r) { count(r.begin(), r.end()); });
 
@@ -315,6 +315,7 @@ class CellExtractor {
         const std::uint64_t* c = k + 1 < nz_ ? bits(j, k + 1) : nullptr;
         const std::uint64_t* d = b && c ? bits(j + 1, k + 1) : nullptr;
         const RowCounts& rc = rows_[row_index(j, k)];
+        if (rc.x + rc.y + rc.z == 0 && rc.triangles == 0) continue;  // empty space: nothing to emit
         x_line(x00, a);
         across_line(y00, a, b);
         across_line(z00, a, c);
@@ -385,9 +386,9 @@ class CellExtractor {
   Index nx_, ny_, nz_;
   Index words_ = 0;
   std::optional<InsideMask> mask_;
-  std::vector<RowCounts> rows_;
+  std::vector<RowCounts, BulkAllocator<RowCounts>> rows_;
   std::vector<std::vector<std::uint8_t>> cell_cache_;  // per z-layer, see store_cell
-  std::vector<std::uint64_t> vertex_base_, triangle_base_;
+  std::vector<std::uint64_t, BulkAllocator<std::uint64_t>> vertex_base_, triangle_base_;  // all written by run()
   IndexedMesh* out_ = nullptr;
 };
 

@@ -48,10 +48,6 @@ std::uint64_t classify_partial_word(const float* v, Index count, float threshold
   return m;
 }
 
-void classify_row(const float* v, Index n, float threshold, std::uint64_t* out) {
-  for (Index w = 0; 64 * w < n; ++w) out[w] = classify_partial_word(v + 64 * w, std::min<Index>(64, n - 64 * w), threshold);
-}
-
 // Bits [lo, hi) of a row's words set to `value`.
 void set_range(std::uint64_t* words, Index lo, Index hi, bool value) {
   for (Index i = lo; i < hi;) {
@@ -63,30 +59,44 @@ void set_range(std::uint64_t* words, Index lo, Index hi, bool value) {
   }
 }
 
-// One row with block ranges: samples of blocks wholly outside or inside are
-// set from the range; a word is read only if one of its samples lies in a
-// block that may hold the threshold. Sample i of the row belongs to x-block
+// What the block ranges tell of the rows of one block row (bj, bk): the bits
+// `known` from a block wholly outside or inside iso, with their `value`.
+// Bits past the row's end are known and 0. Sample i belongs to x-block
 // min(i / B, blocks - 1) (a block's samples include its upper face; only
 // which side is known matters, and any block holding the sample tells it).
-void classify_row_with_blocks(const float* v, Index n, float threshold, const BlockRange& blocks, Index j, Index k,
-                              std::uint64_t* out, std::vector<std::uint64_t>& known) {
-  const Index B = blocks.block_cells(), bx = blocks.blocks()[0];
-  const Index bj = std::min(j / B, blocks.blocks()[1] - 1), bk = std::min(k / B, blocks.blocks()[2] - 1);
-  const Index words = (n + 63) / 64;
-  known.assign(std::size_t(words), 0);
-  for (Index bi = 0; bi < bx; ++bi) {
-    const Index b = blocks.linear(bi, bj, bk);
-    const bool outside = blocks.max(b) < threshold;  // also when the block holds only NaN
-    const bool inside = !blocks.has_nan(b) && blocks.min(b) >= threshold;
-    if (!outside && !inside) continue;
-    const Index lo = bi * B, hi = bi + 1 == bx ? n : std::min(n, (bi + 1) * B);
-    set_range(known.data(), lo, hi, true);
-    set_range(out, lo, hi, inside);
+struct RowPattern {
+  Index bj = -1, bk = -1;
+  std::vector<std::uint64_t> known, value;
+
+  void build(const BlockRange& blocks, Index n, Index words, float threshold, Index new_bj, Index new_bk) {
+    bj = new_bj;
+    bk = new_bk;
+    known.assign(std::size_t(words), 0);
+    value.assign(std::size_t(words), 0);
+    set_range(known.data(), n, 64 * words, true);
+    const Index B = blocks.block_cells(), bx = blocks.blocks()[0];
+    for (Index bi = 0; bi < bx; ++bi) {
+      const Index b = blocks.linear(bi, bj, bk);
+      const bool outside = blocks.max(b) < threshold;  // also when the block holds only NaN
+      const bool inside = !blocks.has_nan(b) && blocks.min(b) >= threshold;
+      if (!outside && !inside) continue;
+      const Index lo = bi * B, hi = bi + 1 == bx ? n : std::min(n, (bi + 1) * B);
+      set_range(known.data(), lo, hi, true);
+      if (inside) set_range(value.data(), lo, hi, true);
+    }
   }
+};
+
+// One row of n samples into `words` words (the words past the samples are 0);
+// with a pattern, words wholly known from it are not read.
+void classify_row(const float* v, Index n, Index words, float threshold, const RowPattern* pattern, std::uint64_t* out) {
   for (Index w = 0; w < words; ++w) {
-    const Index count = std::min<Index>(64, n - 64 * w);
-    const std::uint64_t all = count == 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << count) - 1;
-    if (known[std::size_t(w)] != all) out[w] = classify_partial_word(v + 64 * w, count, threshold);
+    if (pattern && pattern->known[std::size_t(w)] == ~std::uint64_t(0)) {
+      out[w] = pattern->value[std::size_t(w)];
+    } else {
+      const Index count = std::clamp<Index>(n - 64 * w, 0, 64);
+      out[w] = count > 0 ? classify_partial_word(v + 64 * w, count, threshold) : 0;
+    }
   }
 }
 
@@ -98,22 +108,25 @@ InsideMask::InsideMask(const DenseVolume& volume, double iso, const BlockRange* 
     nx_ = ny_ = nz_ = 0;
     return;
   }
-  // One zero word past the last row: readers look at word w + 1 (see the header).
-  bits_.assign(std::size_t(words_ * ny_ * nz_) + 1, 0);
+  // Every word is written below, so the buffer is not zeroed first; one zero
+  // word past the last row: readers look at word w + 1 (see the header).
+  bits_.resize(std::size_t(words_ * ny_ * nz_) + 1);
+  bits_.back() = 0;
   const float threshold = float_threshold(iso);
   const GridGeometry& g = volume.geometry();
   if (blocks && blocks->geometry().dims != g.dims)
     throw std::invalid_argument("InsideMask: the block ranges are of another volume");
   tbb::parallel_for(tbb::blocked_range<Index>(0, ny_ * nz_, 64), [&](const tbb::blocked_range<Index>& r) {
-    std::vector<std::uint64_t> known;
+    RowPattern pattern;
     for (Index row = r.begin(); row < r.end(); ++row) {
       const Index j = row % ny_, k = row / ny_;
-      const float* v = volume.data() + g.linear(0, j, k);
-      std::uint64_t* out = bits_.data() + std::size_t(row * words_);
-      if (blocks)
-        classify_row_with_blocks(v, nx_, threshold, *blocks, j, k, out, known);
-      else
-        classify_row(v, nx_, threshold, out);
+      if (blocks) {
+        const Index B = blocks->block_cells();
+        const Index bj = std::min(j / B, blocks->blocks()[1] - 1), bk = std::min(k / B, blocks->blocks()[2] - 1);
+        if (bj != pattern.bj || bk != pattern.bk) pattern.build(*blocks, nx_, words_, threshold, bj, bk);
+      }
+      classify_row(volume.data() + g.linear(0, j, k), nx_, words_, threshold, blocks ? &pattern : nullptr,
+                   bits_.data() + std::size_t(row * words_));
     }
   });
 }

@@ -38,6 +38,7 @@ IndexedMesh extract_isosurface(const DenseVolume& volume, double iso, MeshMethod
   MarchingCubesOptions o;
   o.compute_normals = options.compute_normals;
   o.min_edge_fraction = options.min_edge_fraction;
+  o.blocks = options.blocks;
   switch (method) {
     case MeshMethod::mc: return marching_cubes(volume, iso, o);
     case MeshMethod::mc33: return marching_cubes_33(volume, iso, o);

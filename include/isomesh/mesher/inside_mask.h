@@ -3,6 +3,7 @@
 // outside). Rows along x are packed into 64-bit words, so a mesher can find the
 // crossed edges and the cells that hold surface 64 at a time with bit
 // operations, and touch samples only where the surface is.
+#include "isomesh/core/bulk_allocator.h"
 #include "isomesh/volume/block_range.h"
 #include "isomesh/volume/dense_volume.h"
 
@@ -31,7 +32,7 @@ class InsideMask {
 
  private:
   Index nx_, ny_, nz_, words_;
-  std::vector<std::uint64_t> bits_;
+  std::vector<std::uint64_t, BulkAllocator<std::uint64_t>> bits_;  // not zeroed: every word is written
 };
 
 namespace mask_ops {

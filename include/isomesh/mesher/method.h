@@ -9,6 +9,8 @@
 
 namespace isomesh {
 
+class BlockRange;  // volume/block_range.h
+
 // mc: classic marching cubes; mc33: topology-correct marching cubes.
 enum class MeshMethod { mc, mc33 };
 
@@ -18,6 +20,9 @@ struct MeshOptions {
   // coincident vertices or zero-area triangles where samples equal iso);
   // 0 keeps the raw output. See MarchingCubesOptions.
   double min_edge_fraction = 1e-6;
+  // Block ranges of this volume, to skip blocks far from iso (see
+  // MarchingCubesOptions::blocks); the output is the same.
+  const BlockRange* blocks = nullptr;
 };
 
 std::string to_string(MeshMethod method);
