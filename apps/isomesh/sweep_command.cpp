@@ -19,6 +19,7 @@
 #include "isomesh/io/input_source.h"
 #include "isomesh/mesh/measures.h"
 #include "isomesh/mesher/method.h"
+#include "isomesh/volume/block_range.h"
 
 #include <algorithm>
 #include <chrono>
@@ -166,7 +167,12 @@ void run_sweep(const SweepArgs& args) {
   if (range.has_finite && range.min == range.max && !non_finite.found.any())
     std::cerr << "isomesh sweep: warning: the volume is constant (" << range.min << "): every mesh is empty\n";
 
-  const MeshOptions options = args.grid.mesh_options();
+  MeshOptions options = args.grid.mesh_options();
+  // One pass over the samples for block ranges lets every threshold skip the
+  // blocks far from it (the meshes are the same). Not when non-finite
+  // samples are replaced per threshold: then the volume changes each time.
+  std::optional<BlockRange> blocks;
+  if (!non_finite.rule) options.blocks = &blocks.emplace(in.volume, 16);
 
   const auto start = std::chrono::steady_clock::now();
   auto last_progress = start;

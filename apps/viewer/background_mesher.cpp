@@ -4,12 +4,17 @@
 #include <exception>
 
 namespace isomesh::viewer {
+namespace {
+constexpr Index kBlockCells = 16;  // as bench/block_skip.cpp measures
+}
 
-MeshResult mesh_now(const DenseVolume& volume, const MeshRequest& r) {
+MeshResult mesh_now(const DenseVolume& volume, const MeshRequest& r, const BlockRange* blocks) {
   MeshResult out;
   out.request = r;
+  MeshOptions options;
+  options.blocks = blocks;
   const auto t0 = std::chrono::steady_clock::now();
-  out.mesh = extract_isosurface(volume, r.iso, r.method);
+  out.mesh = extract_isosurface(volume, r.iso, r.method, options);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out.measures = measure_mesh(out.mesh);
   return out;
@@ -57,7 +62,8 @@ void BackgroundMesher::work() {
     lock.unlock();
     MeshResult result;
     try {
-      result = mesh_now(volume_, r);
+      if (!blocks_) blocks_.emplace(volume_, kBlockCells);
+      result = mesh_now(volume_, r, &*blocks_);
     } catch (const std::exception& e) {
       result.request = r;
       result.error = e.what();

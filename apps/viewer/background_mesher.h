@@ -6,6 +6,7 @@
 #include "isomesh/mesh/indexed_mesh.h"
 #include "isomesh/mesh/measures.h"
 #include "isomesh/mesher/method.h"
+#include "isomesh/volume/block_range.h"
 #include "isomesh/volume/dense_volume.h"
 
 #include <condition_variable>
@@ -46,6 +47,7 @@ class BackgroundMesher {
  private:
   void work();
   const DenseVolume& volume_;
+  std::optional<BlockRange> blocks_;  // built by the worker before its first mesh; serves every threshold
   std::mutex mutex_;
   std::condition_variable wake_, idle_;
   std::optional<MeshRequest> pending_;
@@ -54,7 +56,8 @@ class BackgroundMesher {
   std::thread thread_;
 };
 
-// Extracts and measures synchronously (the worker's job).
-MeshResult mesh_now(const DenseVolume& volume, const MeshRequest& r);
+// Extracts and measures synchronously (the worker's job); `blocks`, the
+// volume's block ranges if given, let the mesher skip empty space.
+MeshResult mesh_now(const DenseVolume& volume, const MeshRequest& r, const BlockRange* blocks = nullptr);
 
 }  // namespace isomesh::viewer
