@@ -7,6 +7,7 @@
 #include "grid_options.h"
 #include "volume_options.h"
 #include "report.h"
+#include "resolution_goal.h"
 #include "threshold_choice.h"
 
 #include "isomesh/core/error.h"
@@ -36,6 +37,7 @@ struct ExtractArgs {
   std::optional<double> iso;
   std::string method = "mc";
   GridArgs grid;
+  ResolutionGoalArgs goal;  // --tolerance / --max-triangles choose the resolution
   VolumeArgs volume;
   std::string output;
   std::string stats;
@@ -73,7 +75,21 @@ void run_extract(const ExtractArgs& args) {
   const MeshMethod method = mesh_method_from_name(args.method);
   ThreadLimit limit(args.grid.threads);
 
-  LoadedInput in = load_input(args.input, args.grid.voxelize(), args.volume.read_options());
+  // With a goal the search voxelizes at the resolutions it tries: load the
+  // scene on a token grid only.
+  const bool goal = args.goal.requested();
+  LoadedInput in = load_input(args.input, goal ? VoxelizeOptions{4, 0.0} : args.grid.voxelize(), args.volume.read_options());
+  std::optional<ResolutionChoice> searched;
+  double search_seconds = 0.0;
+  if (goal) {
+    if (!in.scene)
+      throw InputError(args.input + ": --tolerance and --max-triangles choose a procedural scene's resolution; " +
+                       "this is a volume file (use --downsample or --max-error)");
+    const auto t0 = std::chrono::steady_clock::now();
+    searched = mesh_to_goal(args.goal, *in.scene, args.iso.value_or(in.scene->iso), method, args.grid.mesh_options(), args.quiet);
+    search_seconds = seconds_since(t0);
+    in.volume = std::move(searched->volume);
+  }
 
   args.volume.reduce(in);
   if (args.refine && !in.scene)
@@ -96,8 +112,9 @@ void run_extract(const ExtractArgs& args) {
 
   const MeshOptions mopt = args.grid.mesh_options();
   t = std::chrono::steady_clock::now();
-  IndexedMesh indexed = extract_isosurface(in.volume, iso, method, mopt);
-  const double mesh_seconds = seconds_since(t);
+  // The search's mesh is of these very samples unless non-finite ones were replaced.
+  IndexedMesh indexed = searched && !non_finite.rule ? std::move(searched->mesh) : extract_isosurface(in.volume, iso, method, mopt);
+  const double mesh_seconds = searched && !non_finite.rule ? search_seconds : seconds_since(t);
 
   // Refinement steps, each reported; the figures below are of the final mesh.
   const Vec3 h = in.volume.geometry().spacing;
@@ -151,6 +168,7 @@ void run_extract(const ExtractArgs& args) {
                    "(coincident vertices, zero-area triangles)"
                  : "a sample equal to iso is inside; vertices kept " + format_number(mopt.min_edge_fraction) +
                        " of an edge from samples (no coincident vertices, no zero-area triangles)");
+  if (searched) add_resolution_search(r, args.goal, *searched);
   if (post_processed) r.add("refinement", post, post_line);
   r.add("vertices", m.vertices);
   r.add("triangles", m.triangles);
@@ -210,6 +228,7 @@ void add_extract_command(CLI::App& app) {
       ->check(CLI::IsMember(mesh_method_names()))
       ->capture_default_str();
   add_grid_options(*cmd, args->grid);
+  add_resolution_goal_options(*cmd, args->goal);
   add_volume_options(*cmd, args->volume);
   cmd->add_option("-o,--output", args->output, "Output mesh file (.ply, .obj, .stl, .off, .vtp)")->required();
   cmd->add_option("--stats", args->stats, "Also write the printed figures as JSON to this file");

@@ -90,6 +90,52 @@ TEST_F(Cli, VtpOutputReadsBackThroughVtk) {
   }
 }
 
+TEST_F(Cli, ToleranceAndTriangleBudgetChooseTheResolution) {
+  auto stats = [&](const std::string& extra, int expected_exit = 0) {
+    const Result r = run("extract torus -o " + path("t.ply") + " --stats " + path("t.json") + extra);
+    EXPECT_EQ(r.exit_code, expected_exit) << extra << ": " << r.err;
+    std::ifstream f(path("t.json"));
+    return nlohmann::json::parse(f);
+  };
+  // The torus knows its exact distance: the reported largest distance is of
+  // every triangle, within the tolerance, and the resolution one coarser
+  // than the chosen one that was tried did not meet it.
+  const nlohmann::json t = stats(" --tolerance 0.004");
+  const nlohmann::json& s = t["resolution_search"];
+  EXPECT_LE(s["max_distance"].get<double>(), 0.004);
+  EXPECT_EQ(s["points_measured"].get<std::size_t>(), 4 * t["triangles"].get<std::size_t>());
+  const long chosen = s["resolution"].get<long>();
+  long coarser_failed = 0;
+  for (const auto& trial : s["trials"])
+    if (!trial["meets"].get<bool>() && trial["resolution"].get<long>() < chosen)
+      coarser_failed = std::max(coarser_failed, trial["resolution"].get<long>());
+  EXPECT_GE(coarser_failed, chosen - std::max(1L, chosen / 16));
+  EXPECT_EQ(t["closed"], true);
+  EXPECT_EQ(t["euler"], 0);
+  // The mesh file is the measured one.
+  isomesh::TriMesh m;
+  ASSERT_TRUE(OpenMesh::IO::read_mesh(m, path("t.ply")));
+  EXPECT_EQ(m.n_faces(), t["triangles"].get<std::size_t>());
+
+  const nlohmann::json b = stats(" --max-triangles 20000 --method mc33");
+  EXPECT_LE(b["triangles"].get<std::size_t>(), 20000u);
+  EXPECT_GT(b["triangles"].get<std::size_t>(), 10000u);
+  EXPECT_EQ(b["resolution_search"]["max_triangles"], 20000);
+
+  // Goals that cannot be met, inputs that have no resolution to choose, and
+  // clashes with an explicit resolution: exit code 2, nothing written.
+  fs::remove(path("t.ply"));
+  fs::remove(path("t.json"));
+  expect_bad_input(run("extract sphere -q --tolerance 0.00001 --max-triangles 100 -o " + path("x.ply")), "more than 100");
+  expect_bad_input(run("extract sphere --tolerance 0 -o " + path("x.ply")), "--tolerance");
+  expect_bad_input(run("extract sphere --tolerance 0.01 -r 64 -o " + path("x.ply")), "--resolution");
+  isomesh::DenseVolume v(isomesh::GridGeometry{{4, 4, 4}}, 0.0f);
+  v.at(1, 1, 1) = 1.0f;
+  isomesh::write_nrrd(path("v.nrrd"), v);
+  expect_bad_input(run("extract " + path("v.nrrd") + " --iso 0.5 --max-triangles 10 -o " + path("x.ply")), "procedural scene");
+  EXPECT_FALSE(fs::exists(path("x.ply")));
+}
+
 TEST_F(Cli, RefineSmoothAndDecimateTheOutput) {
   auto stats = [&](const std::string& extra) {
     const Result r = run("extract torus -r 40 -o " + path("t.ply") + " --stats " + path("t.json") + extra);
