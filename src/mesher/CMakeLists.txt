@@ -1,9 +1,10 @@
 add_library(isomesh_mesher
   mc_table.cpp
+  vtk_case_triangles.cpp
   inside_mask.cpp
   method.cpp
   marching_cubes.cpp
   marching_cubes_33.cpp
   resolution_search.cpp
 )
-target_link_libraries(isomesh_mesher PUBLIC isomesh_core isomesh_volume isomesh_mesh PRIVATE TBB::tbb isomesh_build_options)
+target_link_libraries(isomesh_mesher PUBLIC isomesh_core isomesh_volume isomesh_mesh PRIVATE TBB::tbb VTK::CommonDataModel isomesh_build_options)

@@ -93,7 +93,7 @@ class LoopTable {
       s.tri_begin[l] = std::uint8_t(t);
       for (int edge : loops[l]) s.loop_edges[std::size_t(e++)] = std::int8_t(edge);
       const auto& loop = loops[l];
-      for (const auto& tri : mc::triangulate_loop(loop)) {
+      for (const auto& tri : mc::triangulate_case_loop(cs, loop)) {
         for (int k = 0; k < 3; ++k) {
           s.tri_edges[std::size_t(3 * t + k)] = std::int8_t(tri[std::size_t(k)]);
           // A triangle side that is not a loop side is a diagonal.

@@ -1,5 +1,7 @@
 #include "isomesh/mesher/mc_table.h"
 
+#include "vtk_case_triangles.h"
+
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
@@ -225,12 +227,43 @@ const std::array<std::array<int, 4>, 6>& face_corners() {
 
 namespace {
 
+// VTK's triangles for one of the case's loops, wound as the loop, if they
+// triangulate it and use no diagonal lying in a cube face; else empty.
+std::vector<std::array<int, 3>> vtk_loop_triangles(const std::vector<int>& loop, const std::vector<std::array<int, 3>>& vtk) {
+  auto at = [&](int e) { return int(std::find(loop.begin(), loop.end(), e) - loop.begin()); };
+  const int n = int(loop.size());
+  std::vector<std::array<int, 3>> out;
+  for (const auto& t : vtk) {
+    std::array<int, 3> pos{at(t[0]), at(t[1]), at(t[2])};
+    if (pos[0] == n || pos[1] == n || pos[2] == n) continue;  // another loop's
+    std::sort(pos.begin(), pos.end());  // the loop's cyclic order keeps its winding
+    out.push_back({loop[std::size_t(pos[0])], loop[std::size_t(pos[1])], loop[std::size_t(pos[2])]});
+  }
+  if (int(out.size()) != n - 2) return {};
+  // A triangulation of the loop: every side used once, every diagonal twice.
+  std::vector<int> uses(std::size_t(n * n), 0);
+  for (const auto& t : out)
+    for (int k = 0; k < 3; ++k) {
+      const int a = at(t[std::size_t(k)]), b = at(t[std::size_t((k + 1) % 3)]);
+      ++uses[std::size_t(std::min(a, b) * n + std::max(a, b))];
+      const bool side = (b - a + n) % n == 1 || (a - b + n) % n == 1;
+      if (!side && (edge_faces(t[std::size_t(k)]) & edge_faces(t[std::size_t((k + 1) % 3)]))) return {};  // in a face
+    }
+  for (int a = 0; a < n; ++a)
+    for (int b = a + 1; b < n; ++b) {
+      const bool side = b - a == 1 || (a == 0 && b == n - 1);
+      const int u = uses[std::size_t(a * n + b)];
+      if (side ? u != 1 : (u != 0 && u != 2)) return {};
+    }
+  return out;
+}
+
 CellCase make_case(int index) {
   CellCase out;
   int written = 0;
   for (const auto& loop : trace_loops(index, 0)) {
     for (int e : loop) out.edge_mask = std::uint16_t(out.edge_mask | (1u << e));
-    for (const auto& tri : triangulate_loop(loop)) {
+    for (const auto& tri : triangulate_case_loop(index, loop)) {
       if (written + 3 > 15) throw std::logic_error("mc_table: more than 5 triangles");
       for (int e : tri) out.edges[std::size_t(written++)] = std::int8_t(e);
     }
@@ -241,6 +274,11 @@ CellCase make_case(int index) {
 }
 
 }  // namespace
+
+std::vector<std::array<int, 3>> triangulate_case_loop(int case_index, const std::vector<int>& loop) {
+  std::vector<std::array<int, 3>> tris = vtk_loop_triangles(loop, vtk_case_triangles(case_index));
+  return tris.empty() ? triangulate_loop(loop) : tris;
+}
 
 std::array<int, 2> edge_corners(int edge) {
   const int axis = kEdgeAxis[edge];

@@ -66,7 +66,10 @@ TEST(SurfaceRefinement, CutsTheErrorOnEveryAnalyticScene) {
       // torus (clipped by a box, a union: creases) it must at least not grow.
       const bool smooth = name == "sphere" || name == "torus" || name == "noisy-sphere";
       EXPECT_LT(r.after.mean_distance, (smooth ? 0.9 : 1.05) * r.before.mean_distance) << name;
-      EXPECT_LT(r.vertex_residual, smooth ? 1e-6 : 1e-3) << name;
+      // Every vertex lands on the sphere and the torus; on the noisy sphere's
+      // bumps and the creases a few stay where a move would turn a triangle.
+      const bool exact = name == "sphere" || name == "torus";
+      EXPECT_LT(r.vertex_residual, exact ? 1e-6 : 1e-3) << name;
       EXPECT_LT(r.after.mean_normal_degrees, r.before.mean_normal_degrees * 1.05) << name;
       EXPECT_EQ(r.ma.euler, r.mb.euler) << name;
       EXPECT_EQ(r.ma.components, r.mb.components) << name;

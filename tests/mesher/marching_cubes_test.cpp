@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <random>
@@ -50,6 +51,27 @@ TEST(MarchingCubes, MatchesVtkFlyingEdgesOnRandomFields) {
       test::expect_same_as_vtk(v, iso);
     }
   }
+}
+
+// White noise holds every one of the 256 corner patterns many times: the
+// triangles are VTK's in every case (mc's table takes VTK's diagonals).
+TEST(MarchingCubes, SameTrianglesAsVtkInEveryCase) {
+  GridGeometry g;
+  g.dims = {36, 34, 32};
+  DenseVolume v(g);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  for (std::size_t n = 0; n < v.size(); ++n) v.data()[n] = u(rng);
+  std::vector<int> seen(256, 0);
+  for (Index k = 0; k + 1 < g.nz(); ++k)
+    for (Index j = 0; j + 1 < g.ny(); ++j)
+      for (Index i = 0; i + 1 < g.nx(); ++i) {
+        int c = 0;
+        for (int b = 0; b < 8; ++b) c |= int(v.at(i + (b & 1), j + ((b >> 1) & 1), k + ((b >> 2) & 1)) >= 0.0f) << b;
+        seen[std::size_t(c)] = 1;
+      }
+  EXPECT_EQ(std::count(seen.begin(), seen.end(), 1), 256);
+  test::expect_same_as_vtk(v, 0.0);
 }
 
 // Rows are processed 64 samples to a word: check rows that end just before,

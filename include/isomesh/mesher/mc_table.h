@@ -15,7 +15,9 @@
 // the surface, and chained into loops. Each loop is triangulated keeping its
 // winding (counter-clockwise seen from the outside) and using no diagonal
 // between two points on one cube face, which would lie in the face and be
-// shared with the neighbouring cell (a non-manifold edge).
+// shared with the neighbouring cell (a non-manifold edge); of the
+// triangulations that qualify, VTK's table's choice of diagonals is taken
+// (so that the triangles are the same as VTK's filters give).
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -49,5 +51,12 @@ std::vector<std::vector<int>> trace_loops(int case_index, unsigned joined_faces)
 // few diagonals between two points on one cube face as the loop allows (none
 // for every loop of the classic table), then the best worst triangle.
 std::vector<std::array<int, 3>> triangulate_loop(const std::vector<int>& loop);
+// The loop's triangles as VTK's case table (vtkMarchingCubesTriangleCases,
+// behind vtkMarchingCubes and vtkFlyingEdges3D) gives them for this case,
+// wound as the loop, when they triangulate exactly this loop with no
+// diagonal in a cube face (every loop of every case, for the classic loops);
+// else triangulate_loop's. mc's table is made of these, so its triangles
+// are VTK's.
+std::vector<std::array<int, 3>> triangulate_case_loop(int case_index, const std::vector<int>& loop);
 
 }  // namespace isomesh::mc
