@@ -31,7 +31,11 @@ class BulkAllocator {
       const std::size_t rounded = (bytes + kHugePage - 1) / kHugePage * kHugePage;
       void* p = std::aligned_alloc(kHugePage, rounded);
       if (!p) throw std::bad_alloc();
-      ::madvise(p, rounded, MADV_HUGEPAGE);  // advice only: failure is harmless
+      // Huge pages for the whole 2 MiB pages of the buffer only: a huge page
+      // over the tail would make all of it resident (up to 2 MiB more per
+      // buffer than is used); the tail gets 4 KiB pages. Advice only:
+      // failure is harmless.
+      ::madvise(p, bytes / kHugePage * kHugePage, MADV_HUGEPAGE);
       return static_cast<T*>(p);
     }
     void* p = std::malloc(bytes == 0 ? 1 : bytes);
