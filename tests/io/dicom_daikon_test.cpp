@@ -7,6 +7,7 @@
 #include "../mesher/vtk_agreement.h"
 #include "isomesh/core/error.h"
 #include "isomesh/io/dicom.h"
+#include "isomesh/mesh/measures.h"
 #include "isomesh/mesher/method.h"
 #include "test_data.h"
 #include "vtk_peer.h"
@@ -25,6 +26,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <random>
 #include <string>
 #include <vector>
@@ -161,8 +163,35 @@ TEST_F(DaikonSeries, SamplesMatchVtkDicomReader) {
   }
 }
 
+// Boundary edges of `mesh` that do not lie in one face of the volume's index
+// box (both ends at i = 0, i = nx - 1, j = 0, ...): holes inside the scan.
+// The series is oblique, so the ends are taken back to grid coordinates.
+std::size_t interior_boundary_edges(const IndexedMesh& mesh, const GridGeometry& g) {
+  std::map<std::pair<VertexId, VertexId>, int> uses;
+  for (const Triangle& t : mesh.triangles)
+    for (int e = 0; e < 3; ++e) {
+      const VertexId a = t[std::size_t(e)], b = t[std::size_t((e + 1) % 3)];
+      ++uses[{std::min(a, b), std::max(a, b)}];
+    }
+  auto on_face = [&](const Vec3& c, int axis, bool hi) {
+    return std::abs(c[axis] - (hi ? double(g.dims[std::size_t(axis)] - 1) : 0.0)) < 1e-6;
+  };
+  std::size_t n = 0;
+  for (const auto& [edge, count] : uses) {
+    if (count != 1) continue;
+    const Vec3 p = g.grid_coords(mesh.positions[edge.first]), q = g.grid_coords(mesh.positions[edge.second]);
+    bool shared_face = false;
+    for (int axis = 0; axis < 3; ++axis)
+      for (bool hi : {false, true}) shared_face |= on_face(p, axis, hi) && on_face(q, axis, hi);
+    n += !shared_face;
+  }
+  return n;
+}
+
 // At 200 (between the background, below 60, and the head) both methods
-// mesh the head inside the scan's extent, and mc matches vtkFlyingEdges3D.
+// mesh the head inside the scan's extent, manifold and closed except where
+// the head leaves the scan (its top and bottom slices), and mc matches
+// vtkFlyingEdges3D.
 TEST_F(DaikonSeries, MeshesAgreeWithFlyingEdgesAndStayInside) {
   constexpr double iso = 200.0;
   const Box3 extent = volume_->geometry().bounds();
@@ -177,6 +206,13 @@ TEST_F(DaikonSeries, MeshesAgreeWithFlyingEdgesAndStayInside) {
       EXPECT_GE(box.lo[c], extent.lo[c] - 1e-9);
       EXPECT_LE(box.hi[c], extent.hi[c] + 1e-9);
     }
+    const MeshMeasures m = measure_mesh(mesh);
+    EXPECT_EQ(m.non_manifold_edges, 0u);
+    EXPECT_EQ(m.degenerate_triangles, 0u);
+    EXPECT_EQ(m.coincident_vertices, 0u);
+    EXPECT_TRUE(m.oriented());
+    EXPECT_GT(m.boundary_edges, 0u);  // the head is cut by the first and last slices
+    EXPECT_EQ(interior_boundary_edges(mesh, volume_->geometry()), 0u);
     if (method == MeshMethod::mc) {
       mc_triangles = mesh.triangle_count();
       peers::VtkIsosurface vtk(*volume_, peers::VtkFilter::flying_edges);
