@@ -50,8 +50,10 @@ InputKind classify_input(const std::string& input, const ReadOptions& read) {
     return InputKind::volume_file;
   }
   if (exists) throw InputError(input + ": unknown input type '" + ext + "' (expected " + known_inputs() + ")");
-  if (ext.empty()) (void)builtin_scene(input);  // throws "unknown scene", with the list
-  throw InputError(input + ": no such file");
+  // A name without extension or folder part may be a mistyped scene; a path
+  // without extension is a DICOM folder that is not there.
+  if (ext.empty() && input.find('/') == std::string::npos) (void)builtin_scene(input);  // throws "unknown scene", with the list
+  throw InputError(input + (ext.empty() ? ": no such file or folder" : ": no such file"));
 }
 
 LoadedInput load_input(const std::string& input, const VoxelizeOptions& voxelize_options, const ReadOptions& read) {
