@@ -12,6 +12,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cstdint>
+#include <fstream>
 #include <numeric>
 
 namespace {
@@ -129,6 +131,54 @@ TEST_F(Scans, RoiAndDownsampleMeshTheReducedVolume) {
   test::expect_bad_input(run("extract " + path("ball.nrrd") + " --roi 5,0,0,4,5,5 -o " + path("x.ply")), "--roi");
   test::expect_bad_input(run("extract " + path("ball.nrrd") + " --downsample 0 -o " + path("x.ply")), "--downsample");
   EXPECT_FALSE(std::filesystem::exists(path("x.ply")));
+}
+
+// Every figure info reports, on an oriented int16 NRRD written by hand: the
+// grid with its axes, the stored type, the value range, the histogram and
+// percentiles of two classes, and Otsu's threshold between them.
+TEST_F(Scans, InfoReportsGridTypeRangeHistogramAndThresholds) {
+  // 10 x 8 x 6 samples: 100 where i < 5, 900 elsewhere (240 of each).
+  std::string data;
+  for (int k = 0; k < 6; ++k)
+    for (int j = 0; j < 8; ++j)
+      for (int i = 0; i < 10; ++i) {
+        const std::int16_t v = i < 5 ? 100 : 900;  // little endian below
+        data += char(v & 0xff);
+        data += char((v >> 8) & 0xff);
+      }
+  std::ofstream(path("two.nrrd"), std::ios::binary)
+      << "NRRD0004\ntype: short\ndimension: 3\nspace: left-posterior-superior\nsizes: 10 8 6\n"
+         "space directions: (0,0.5,0) (-0.75,0,0) (0,0,-2)\nspace origin: (10,-20,30)\nendian: little\nencoding: raw\n\n"
+      << data;
+  const test::CliResult r = run("info " + path("two.nrrd") + " --bins 8 --stats " + path("i.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = read_json(path("i.json"));
+  EXPECT_EQ(j["grid"]["dims"], nlohmann::json({10, 8, 6}));
+  EXPECT_EQ(j["grid"]["spacing"], nlohmann::json({0.5, 0.75, 2.0}));
+  EXPECT_EQ(j["grid"]["origin"], nlohmann::json({10.0, -20.0, 30.0}));
+  EXPECT_EQ(j["grid"]["axes"], nlohmann::json::parse("[[0,1,0],[-1,0,0],[0,0,-1]]"));
+  EXPECT_EQ(j["volume_file"]["format"], "NRRD");
+  EXPECT_EQ(j["volume_file"]["sample_type"], "int16");
+  EXPECT_EQ(j["samples"], 480);
+  EXPECT_EQ(j["value_range"], nlohmann::json({100.0, 900.0}));
+  EXPECT_EQ(j["nan_samples"], 0);
+  EXPECT_EQ(j["inf_samples"], 0);
+  EXPECT_EQ(j["histogram"]["min"], 100.0);
+  EXPECT_EQ(j["histogram"]["max"], 900.0);
+  EXPECT_EQ(j["histogram"]["counts"], nlohmann::json({240, 0, 0, 0, 0, 0, 0, 240}));
+  // Percentiles from 1024 bins of 0.78: within a bin of the class values.
+  EXPECT_NEAR(j["percentiles"]["25%"].get<double>(), 100.0, 0.8);
+  EXPECT_NEAR(j["percentiles"]["75%"].get<double>(), 900.0, 0.8);
+  ASSERT_EQ(j["suggested_thresholds"].size(), 1u);  // not CT numbers: Otsu alone
+  EXPECT_EQ(j["suggested_thresholds"][0]["name"], "otsu");
+  const double otsu = j["suggested_thresholds"][0]["value"].get<double>();
+  EXPECT_GT(otsu, 100.0);
+  EXPECT_LT(otsu, 900.0);
+  EXPECT_EQ(j["values_look_like_hounsfield"], false);
+  // The text: the same grid line and the threshold to try.
+  EXPECT_NE(r.out.find("10 x 8 x 6, spacing 0.5 0.75 2, origin 10 -20 30, axes (0 1 0) (-1 0 0) (0 0 -1)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("NRRD, int16"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("--iso "), std::string::npos) << r.out;
 }
 
 TEST_F(Scans, InfoRejectsBadOptions) {

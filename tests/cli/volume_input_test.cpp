@@ -6,6 +6,7 @@
 #include <OpenMesh/Core/IO/MeshIO.hh>
 
 #include "isomesh/io/nrrd.h"
+#include "isomesh/io/openvdb_volume.h"
 #include "isomesh/mesh/tri_mesh.h"
 #include "isomesh/volume/dense_volume.h"
 
@@ -13,6 +14,8 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <openvdb/io/File.h>
+#include <openvdb/openvdb.h>
 #include <vtkDataSetWriter.h>
 #include <vtkImageData.h>
 #include <vtkMetaImageWriter.h>
@@ -249,6 +252,44 @@ TEST_F(VolumeInput, SweepReadsVolumeFiles) {
   const Result bad = run("sweep " + path("ball.raw") + " --raw-dims 20,24,19 --raw-type int16");
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("ball.raw: file is 17280 bytes, expected 18240"), std::string::npos) << bad.err;
+}
+
+// An OpenVDB file of two float grids: the first (by name) unless --grid
+// names the other; the mesh of each is at its own grid's world positions.
+TEST_F(VolumeInput, OpenVdbFirstFloatGridOrTheGridNamed) {
+  openvdb::initialize();
+  auto grid = [](const std::string& name, int n, double voxel, double offset) {
+    auto g = openvdb::FloatGrid::create(-1.0f);
+    g->setName(name);
+    g->setTransform(openvdb::math::Transform::createLinearTransform(voxel));
+    g->transform().postTranslate(openvdb::Vec3d(offset));
+    const double c = 0.5 * (n - 1);
+    for (int k = 0; k < n; ++k)
+      for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i)
+          g->tree().setValueOn(openvdb::Coord(i, j, k), float(0.3 * c - std::sqrt((i - c) * (i - c) + (j - c) * (j - c) + (k - c) * (k - c))));
+    return g;
+  };
+  {
+    openvdb::io::File f(path("two.vdb"));
+    f.write({grid("b_small", 12, 0.5, -3.0), grid("a_big", 20, 0.25, 7.0)});
+    f.close();
+  }
+  const nlohmann::json first = stats(path("two.vdb") + " --iso 0");
+  EXPECT_EQ(first["grid"]["dims"], nlohmann::json({20, 20, 20}));
+  EXPECT_EQ(first["grid"]["spacing"], nlohmann::json({0.25, 0.25, 0.25}));
+  EXPECT_EQ(first["grid"]["origin"], nlohmann::json({7.0, 7.0, 7.0}));
+  EXPECT_EQ(first["volume_file"]["format"], "OpenVDB");
+  EXPECT_NE(first["volume_file"]["notes"][0].get<std::string>().find("grid 'a_big'"), std::string::npos) << first["volume_file"];
+  EXPECT_EQ(first["closed"], true);
+  const nlohmann::json named = stats(path("two.vdb") + " --iso 0 --grid b_small");
+  EXPECT_EQ(named["grid"]["dims"], nlohmann::json({12, 12, 12}));
+  EXPECT_EQ(named["grid"]["spacing"], nlohmann::json({0.5, 0.5, 0.5}));
+  EXPECT_EQ(named["grid"]["origin"], nlohmann::json({-3.0, -3.0, -3.0}));
+  EXPECT_NE(named["volume_file"]["notes"][0].get<std::string>().find("grid 'b_small'"), std::string::npos);
+  EXPECT_EQ(named["closed"], true);
+  EXPECT_NE(named["triangles"], first["triangles"]);
+  expect_rejected(path("two.vdb") + " --grid c", "two.vdb", "no grid named 'c'; the file holds 'a_big' (float), 'b_small' (float)");
 }
 
 TEST_F(VolumeInput, BadFilesExitWithCode2AndOneLine) {
