@@ -4,6 +4,7 @@
 #include "isomesh/field/scene.h"
 #include "isomesh/io/inrimage.h"
 #include "isomesh/io/nrrd.h"
+#include "isomesh/io/volume_reader.h"
 
 #include "dicom_parser.h"
 
@@ -131,6 +132,45 @@ bool dicom(const std::uint8_t* data, std::size_t size) {
   return true;
 }
 
+namespace {
+
+// read_volume on a scratch file named `name` holding the bytes.
+bool read_file(const std::string& name, std::string_view bytes, const ReadOptions& options = {}) {
+  const fs::path p = scratch().write(name, bytes);
+  try {
+    (void)read_volume(p, options);
+  } catch (const InputError&) {
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool metaimage(const std::uint8_t* data, std::size_t size) { return read_file("fuzz.mha", as_text(data, size)); }
+
+bool nifti(const std::uint8_t* data, std::size_t size) {
+  const bool gzipped = size >= 2 && data[0] == 0x1f && data[1] == 0x8b;
+  return read_file(gzipped ? "fuzz.nii.gz" : "fuzz.nii", as_text(data, size));
+}
+
+bool vti(const std::uint8_t* data, std::size_t size) { return read_file("fuzz.vti", as_text(data, size)); }
+
+bool vtk_legacy(const std::uint8_t* data, std::size_t size) { return read_file("fuzz.vtk", as_text(data, size)); }
+
+bool raw(const std::uint8_t* data, std::size_t size) {
+  constexpr std::size_t kLayoutBytes = 9;
+  if (size < kLayoutBytes) return false;
+  RawLayout layout;
+  layout.type = static_cast<RawSampleType>(data[0] % 8);
+  layout.byte_order = (data[1] & 1) ? ByteOrder::big : ByteOrder::little;
+  for (std::size_t a = 0; a < 3; ++a) layout.dims[a] = Index(data[2 + 2 * a]) | (Index(data[3 + 2 * a]) << 8);
+  layout.header_bytes = data[8];
+  ReadOptions options;
+  options.raw = layout;
+  return read_file("fuzz.raw", as_text(data + kLayoutBytes, size - kLayoutBytes), options);
+}
+
 const std::vector<Target>& targets() {
   static const std::vector<Target> all = {
       {"nrrd", &nrrd},
@@ -139,6 +179,11 @@ const std::vector<Target>& targets() {
       {"inr_header", &inr_header},
       {"inrimage", &inrimage},
       {"dicom", &dicom},
+      {"metaimage", &metaimage},
+      {"nifti", &nifti},
+      {"vti", &vti},
+      {"vtk_legacy", &vtk_legacy},
+      {"raw", &raw},
   };
   return all;
 }

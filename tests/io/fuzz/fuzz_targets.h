@@ -36,6 +36,21 @@ bool inrimage(const std::uint8_t* data, std::size_t size);
 // One DICOM Part 10 file from memory: the parser, then the pixel decoder
 // when the file has pixel data.
 bool dicom(const std::uint8_t* data, std::size_t size);
+// The readers below go through read_volume on a file holding the bytes:
+// this project's header check, then the decoding (VTK's, for the VTK-backed
+// formats) of whatever the check let through.
+// MetaImage with LOCAL data (.mha).
+bool metaimage(const std::uint8_t* data, std::size_t size);
+// NIfTI-1 (.nii; .nii.gz when the bytes start with gzip's magic).
+bool nifti(const std::uint8_t* data, std::size_t size);
+// VTK XML image data (.vti).
+bool vti(const std::uint8_t* data, std::size_t size);
+// Legacy VTK STRUCTURED_POINTS (.vtk).
+bool vtk_legacy(const std::uint8_t* data, std::size_t size);
+// A raw file and its layout: byte 0 the sample type (mod 8), byte 1 the byte
+// order (bit 0: big), bytes 2..7 the dims (three little-endian uint16, 0
+// allowed), byte 8 the header bytes to skip; the rest is the file.
+bool raw(const std::uint8_t* data, std::size_t size);
 
 // Every target, in a stable order.
 const std::vector<Target>& targets();
