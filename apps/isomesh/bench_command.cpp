@@ -1,12 +1,17 @@
 // isomesh bench [--scene NAME...] [--resolutions 32,64,...] [--methods mc,...]
-//               [--repeats N] [--threads T] [--csv OUT.csv] [--chart OUT.png]
+//               [--repeats N] [--threads T] [--raymarch-steps 2,1,...] [--raymarch-size WxH]
+//               [--csv OUT.csv] [--chart OUT.png]
 // Speed against accuracy on analytic scenes: every method on the same volume
 // at the same thread count, timed (median of N runs after a warm-up that also
-// measures peak memory) and measured against the scene's true surface.
+// measures peak memory) and measured against the scene's true surface. The
+// meshers' rows measure their mesh; raymarch-iso's rows (one per march step)
+// the hit points of one image rendered from the same volume.
 #include "bench_command.h"
 
 #include "bench_methods.h"
+#include "bench_raymarch.h"
 #include "chart.h"
+#include "image_size_option.h"
 #include "peak_memory.h"
 #include "report.h"
 
@@ -20,6 +25,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -40,6 +46,8 @@ struct BenchArgs {
   int threads = 1;
   std::size_t error_triangles = 200000;
   Index cgal_max_resolution = 64;
+  std::vector<double> raymarch_steps = {2.0, 1.0, 0.5, 0.25};  // voxels
+  std::string raymarch_size = "256x256";
   std::string csv, chart;
 };
 
@@ -57,6 +65,13 @@ struct Row {
   SurfaceError error;
   double area = 0.0, volume = 0.0;
   std::optional<double> area_error, volume_error;  // relative, where the truth is known
+  // raymarch-iso rows: no mesh (its columns stay empty); the error is of the
+  // hit points, each hit pixel alike, and the image's coverage is checked
+  // against the true surface's.
+  bool rendered = false;
+  double step_voxels = 0.0;
+  std::size_t image_pixels = 0, hit_pixels = 0;
+  double hit_miss_disagreement = 0.0;
 };
 
 // Closed forms for the scenes that have them (built-in definitions, scene.h).
@@ -78,15 +93,21 @@ double median(std::vector<double> v) {
 
 const std::vector<std::string> kColumns = {"scene", "resolution", "voxel", "method", "threads", "median_ms", "min_ms", "peak_mb", "memory_overhead",
                                            "vertices", "triangles", "mean_distance", "max_distance", "mean_normal_degrees",
-                                           "triangles_sampled", "area", "volume", "area_error", "volume_error"};
+                                           "triangles_sampled", "area", "volume", "area_error", "volume_error",
+                                           "step_voxels", "image_pixels", "hit_pixels", "hit_miss_disagreement"};
 
+// Cells that do not apply to a row are empty: the mesh's for raymarch-iso, the image's for meshes.
 std::vector<std::string> csv_cells(const Row& r) {
   auto opt = [](const std::optional<double>& v) { return v ? format_exact(*v) : std::string(); };
+  const bool mesh = !r.rendered;
+  auto m = [mesh](std::string cell) { return mesh ? cell : std::string(); };
+  auto i = [mesh](std::string cell) { return mesh ? std::string() : cell; };
   return {r.scene, std::to_string(r.resolution), format_exact(r.voxel), r.method, std::to_string(r.threads),
-          format_exact(1e3 * r.median_seconds), format_exact(1e3 * r.min_seconds), format_exact(r.peak_mb), format_exact(r.memory_overhead),
-          std::to_string(r.vertices), std::to_string(r.triangles), format_exact(r.error.mean_distance),
-          format_exact(r.error.max_distance), format_exact(r.error.mean_normal_degrees), std::to_string(r.error.triangles_sampled),
-          format_exact(r.area), format_exact(r.volume), opt(r.area_error), opt(r.volume_error)};
+          format_exact(1e3 * r.median_seconds), format_exact(1e3 * r.min_seconds), format_exact(r.peak_mb), m(format_exact(r.memory_overhead)),
+          m(std::to_string(r.vertices)), m(std::to_string(r.triangles)), format_exact(r.error.mean_distance),
+          format_exact(r.error.max_distance), format_exact(r.error.mean_normal_degrees), m(std::to_string(r.error.triangles_sampled)),
+          m(format_exact(r.area)), m(format_exact(r.volume)), opt(r.area_error), opt(r.volume_error),
+          i(format_exact(r.step_voxels)), i(std::to_string(r.image_pixels)), i(std::to_string(r.hit_pixels)), i(format_exact(r.hit_miss_disagreement))};
 }
 
 void write_csv(const std::filesystem::path& path, const std::vector<Row>& rows) {
@@ -104,44 +125,87 @@ void write_csv(const std::filesystem::path& path, const std::vector<Row>& rows) 
 void print_header(std::ostream& out) {
   out << std::left << std::setw(15) << "scene" << std::right << std::setw(5) << "res" << "  " << std::left << std::setw(19) << "method"
       << std::right << std::setw(10) << "ms" << std::setw(9) << "MB" << std::setw(8) << "mem+" << std::setw(11) << "triangles" << std::setw(13) << "mean dist/h"
-      << std::setw(12) << "max dist/h" << std::setw(10) << "normal°" << std::setw(10) << "area err" << std::setw(10) << "vol err" << '\n';
+      << std::setw(12) << "max dist/h" << std::setw(10) << "normal°" << std::setw(10) << "area err" << std::setw(10) << "vol err"
+      << std::setw(10) << "hit/miss" << '\n';
 }
 
+// raymarch-iso rows print their step after the name ("raymarch-iso 0.5") and,
+// instead of mem+ and triangles, "-"; the last column is their hit/miss disagreement.
 void print_row(std::ostream& out, const Row& r) {
   auto pct = [](const std::optional<double>& v) { return v ? format_number(100.0 * *v, 3) + "%" : std::string("-"); };
+  const std::string method = r.rendered ? r.method + " " + format_number(r.step_voxels, 3) : r.method;
+  const std::string overhead = r.rendered ? "-" : format_number(100.0 * r.memory_overhead, 2) + "%";
+  const std::string triangles = r.rendered ? "-" : std::to_string(r.triangles);
   out << std::left << std::setw(15) << r.scene << std::right << std::setw(5) << r.resolution << "  " << std::left << std::setw(19)
-      << r.method << std::right << std::setw(10) << format_number(1e3 * r.median_seconds, 4) << std::setw(9)
-      << format_number(r.peak_mb, 4) << std::setw(8) << (format_number(100.0 * r.memory_overhead, 2) + "%") << std::setw(11) << r.triangles << std::setw(13)
+      << method << std::right << std::setw(10) << format_number(1e3 * r.median_seconds, 4) << std::setw(9)
+      << format_number(r.peak_mb, 4) << std::setw(8) << overhead << std::setw(11) << triangles << std::setw(13)
       << format_number(r.error.mean_distance / r.voxel, 3) << std::setw(12) << format_number(r.error.max_distance / r.voxel, 3)
       << std::setw(10) << format_number(r.error.mean_normal_degrees, 3) << std::setw(10) << pct(r.area_error) << std::setw(10)
-      << pct(r.volume_error) << '\n'
+      << pct(r.volume_error) << std::setw(10) << (r.rendered ? pct(r.hit_miss_disagreement) : std::string("-")) << '\n'
       << std::flush;
 }
 
+// Per scene (a column each): error against time, error against resolution,
+// triangles against time, and with raymarch-iso a fourth row of its hit/miss
+// disagreement against the step. Meshers are a line each, points labelled by
+// resolution; raymarch-iso is a line per resolution, points labelled by step
+// ("s=0.5"), in the first row, and a line per step in the second.
 XyChartSpec chart_of(const BenchArgs& args, const std::vector<Row>& rows) {
+  const bool raymarch = std::any_of(args.methods.begin(), args.methods.end(), renders_rays);
   XyChartSpec spec;
   spec.title = "isomesh bench: speed against accuracy (" + std::to_string(args.threads) + " thread" + (args.threads == 1 ? "" : "s") + ")";
-  spec.rows = 3;
+  spec.rows = raymarch ? 4 : 3;
   spec.columns = int(args.scenes.size());
   spec.width = std::max(600, 520 * spec.columns);
-  spec.height = 1300;
-  spec.panels.resize(std::size_t(3 * spec.columns));
-  for (std::size_t s = 0; s < args.scenes.size(); ++s) {
+  spec.height = raymarch ? 1730 : 1300;
+  const std::size_t n = args.scenes.size();
+  spec.panels.resize(std::size_t(spec.rows) * n);
+  auto error_of = [](const Row& r) { return std::max(r.error.mean_distance, 1e-12); };
+  for (std::size_t s = 0; s < n; ++s) {
+    const std::string& scene = args.scenes[s];
     XyPanel& speed = spec.panels[s];
-    XyPanel& convergence = spec.panels[args.scenes.size() + s];
-    XyPanel& size = spec.panels[2 * args.scenes.size() + s];
-    speed = {args.scenes[s] + ": error against time", "time (ms)", "mean distance to the surface", true, true, {}};
-    convergence = {args.scenes[s] + ": error against resolution", "resolution (voxels across)", "mean distance to the surface", true, true, {}};
-    size = {args.scenes[s] + ": triangles against time", "time (ms)", "triangles", true, true, {}};
+    XyPanel& convergence = spec.panels[n + s];
+    XyPanel& size = spec.panels[2 * n + s];
+    speed = {scene + ": error against time", "time (ms)", "mean distance to the surface", true, true, {}};
+    convergence = {scene + ": error against resolution", "resolution (voxels across)", "mean distance to the surface", true, true, {}};
+    size = {scene + ": triangles against time", "time (ms)", "triangles", true, true, {}};
     for (const std::string& m : args.methods) {
+      if (renders_rays(m)) {
+        XyPanel& steps = spec.panels[3 * n + s];
+        steps = {scene + ": " + m + ", hit/miss wrong against step", "march step (voxels)", "pixels hit/miss wrong (% of covered)", true, false, {}};
+        for (Index res : args.resolutions) {
+          XySeries a{m + " res " + std::to_string(res), {}, {}, {}}, d{m + " res " + std::to_string(res), {}, {}, {}};
+          for (const Row& r : rows) {
+            if (r.scene != scene || r.method != m || r.resolution != res) continue;
+            a.x.push_back(1e3 * r.median_seconds);
+            a.y.push_back(error_of(r));
+            a.labels.push_back("s=" + format_number(r.step_voxels, 3));
+            d.x.push_back(r.step_voxels);
+            d.y.push_back(100.0 * r.hit_miss_disagreement);
+          }
+          if (a.x.empty()) continue;
+          speed.series.push_back(a);
+          steps.series.push_back(d);
+        }
+        for (double step : args.raymarch_steps) {
+          XySeries b{m + " s=" + format_number(step, 3), {}, {}, {}};
+          for (const Row& r : rows) {
+            if (r.scene != scene || r.method != m || r.step_voxels != step) continue;
+            b.x.push_back(double(r.resolution));
+            b.y.push_back(error_of(r));
+          }
+          if (!b.x.empty()) convergence.series.push_back(b);
+        }
+        continue;  // no triangles
+      }
       XySeries a{m, {}, {}, {}}, b{m, {}, {}, {}}, c{m, {}, {}, {}};
       for (const Row& r : rows) {
-        if (r.scene != args.scenes[s] || r.method != m) continue;
+        if (r.scene != scene || r.method != m) continue;
         a.x.push_back(1e3 * r.median_seconds);
-        a.y.push_back(std::max(r.error.mean_distance, 1e-12));
+        a.y.push_back(error_of(r));
         a.labels.push_back(std::to_string(r.resolution));
         b.x.push_back(double(r.resolution));
-        b.y.push_back(std::max(r.error.mean_distance, 1e-12));
+        b.y.push_back(error_of(r));
         c.x.push_back(1e3 * r.median_seconds);
         c.y.push_back(double(std::max<std::size_t>(r.triangles, 1)));
       }
@@ -153,6 +217,36 @@ XyChartSpec chart_of(const BenchArgs& args, const std::vector<Row>& rows) {
   return spec;
 }
 
+double median_of_runs(int repeats, const std::function<void()>& work, double& min_seconds) {
+  std::vector<double> times;
+  for (int n = 0; n < repeats; ++n) {
+    const auto t0 = std::chrono::steady_clock::now();
+    work();
+    times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  min_seconds = *std::min_element(times.begin(), times.end());
+  return median(times);
+}
+
+// One raymarch-iso row: a warm-up render that gives the peak memory, the
+// timed renders, then the last image's hits against the true surface.
+Row raymarch_row(Row r, const RaymarchBench& rays, const DenseVolume& volume, double step, int repeats) {
+  r.rendered = true;
+  r.step_voxels = step;
+  SurfaceImages images;
+  r.peak_mb = double(peak_extra_memory([&] { images = rays.render(volume, r.voxel, step); })) / (1024.0 * 1024.0);
+  r.median_seconds = median_of_runs(repeats, [&] { images = rays.render(volume, r.voxel, step); }, r.min_seconds);
+  const HitAccuracy a = rays.measure(images);
+  r.error.mean_distance = a.mean_distance;
+  r.error.max_distance = a.max_distance;
+  r.error.mean_normal_degrees = a.mean_normal_degrees;
+  r.error.samples = a.hits;
+  r.image_pixels = a.pixels;
+  r.hit_pixels = a.hits;
+  r.hit_miss_disagreement = a.disagreement_fraction();
+  return r;
+}
+
 void run_bench(const BenchArgs& args) {
   for (const std::string& s : args.scenes)
     if (!is_builtin_scene(s)) throw InputError("--scene: unknown scene '" + s + "' (built-in scenes: " + join_names(builtin_scene_names()) + ")");
@@ -162,6 +256,11 @@ void run_bench(const BenchArgs& args) {
     if (std::find(bench_method_names().begin(), bench_method_names().end(), m) == bench_method_names().end())
       throw InputError("--methods: unknown method '" + m + "' (known: " + join_names(bench_method_names()) + ")");
   if (args.repeats < 1) throw InputError("--repeats: at least 1");
+  const bool raymarch = std::any_of(args.methods.begin(), args.methods.end(), renders_rays);
+  const ImageSize image = parse_image_size(args.raymarch_size, "--raymarch-size");
+  if (raymarch && args.raymarch_steps.empty()) throw InputError("--raymarch-steps: give at least one step");
+  for (double step : args.raymarch_steps)
+    if (!(step >= 0.01 && step <= 100.0)) throw InputError("--raymarch-steps: " + format_number(step) + " is outside 0.01..100 voxels");
   if (!args.csv.empty()) check_writable(args.csv);
   std::filesystem::path gnuplot;
   if (!args.chart.empty()) {
@@ -177,6 +276,11 @@ void run_bench(const BenchArgs& args) {
   for (const std::string& name : args.scenes) {
     const Scene scene = builtin_scene(name);
     const auto truth = truth_of(name);
+    std::optional<RaymarchBench> rays;  // the camera and the true surface's hit mask, once per scene
+    if (raymarch) {
+      std::cerr << "bench: " << name << " reference hits...\r" << std::flush;
+      rays.emplace(scene, image.width, image.height);
+    }
     for (Index res : args.resolutions) {
       const DenseVolume volume = voxelize(*scene.field, scene.bounds, {res, 0.0});
       const Vec3 h = volume.geometry().spacing;
@@ -189,17 +293,18 @@ void run_bench(const BenchArgs& args) {
         r.resolution = res;
         r.voxel = std::max({h.x, h.y, h.z});
         r.threads = args.threads;
+        if (renders_rays(method)) {
+          for (double step : args.raymarch_steps) {
+            rows.push_back(raymarch_row(r, *rays, volume, step, args.repeats));
+            std::cerr << std::string(60, ' ') << '\r';
+            print_row(std::cout, rows.back());
+          }
+          continue;
+        }
         std::unique_ptr<BenchRunner> runner = prepare_bench_method(method, {scene, volume, r.voxel, args.threads});
         // Warm-up run, which also gives the peak memory (the sampler's cost stays out of the timings).
         r.peak_mb = double(peak_extra_memory([&] { runner->run(scene.iso); })) / (1024.0 * 1024.0);
-        std::vector<double> times;
-        for (int n = 0; n < args.repeats; ++n) {
-          const auto t0 = std::chrono::steady_clock::now();
-          r.triangles = runner->run(scene.iso);
-          times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-        }
-        r.median_seconds = median(times);
-        r.min_seconds = *std::min_element(times.begin(), times.end());
+        r.median_seconds = median_of_runs(args.repeats, [&] { r.triangles = runner->run(scene.iso); }, r.min_seconds);
         const IndexedMesh mesh = runner->mesh();
         runner.reset();
         r.vertices = mesh.positions.size();
@@ -255,6 +360,13 @@ void add_bench_command(CLI::App& app) {
       "the relative error of area and enclosed volume. Means are area-weighted. Distances print\n"
       "in voxels (h) and are saved in world units. Resolutions up to 2048 are accepted (512 needs\n"
       "about 0.5 GiB per volume and minutes per scene).\n"
+      "raymarch-iso renders the same volume (its trilinear interpolant) in iso mode, one row per\n"
+      "--raymarch-steps step (voxels): a --raymarch-size image framed on the scene's bounds, first\n"
+      "crossing refined by regula falsi. Its distances and normal angles are of the hit points,\n"
+      "each hit pixel alike; 'hit/miss' is the share of the pixels either covers where it\n"
+      "disagrees with the true surface (sphere-traced on the exact distance, else marched on the\n"
+      "field in steps of 1/4096 of its size). Mesh columns are empty in its CSV rows, and its\n"
+      "columns (step_voxels, image_pixels, hit_pixels, hit_miss_disagreement) in the meshers'.\n"
       "Methods: " + join_names(bench_method_names()) + ".\n"
       "Exit codes: 0 ok, 2 bad option or unwritable output, 1 internal failure.");
   cmd->add_option("--scene", args->scenes, "Built-in scenes (repeatable)")->capture_default_str();
@@ -265,6 +377,10 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option("--error-triangles", args->error_triangles, "Measure the error on at most this many triangles")->capture_default_str();
   cmd->add_option("--cgal-max-resolution", args->cgal_max_resolution, "Run CGAL's Surface_mesher only up to this resolution")
       ->capture_default_str();
+  cmd->add_option("--raymarch-steps", args->raymarch_steps, "raymarch-iso's march steps, in voxels (a row each)")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--raymarch-size", args->raymarch_size, "raymarch-iso's image, WxH")->capture_default_str();
   cmd->add_option("--csv", args->csv, "Write every row as CSV");
   cmd->add_option("--chart", args->chart, "Draw the charts (gnuplot) into this PNG");
   cmd->callback([args] { run_bench(*args); });

@@ -9,6 +9,8 @@
 #include "openvdb_peer.h"
 #include "vtk_peer.h"
 
+#include <stdexcept>
+
 namespace isomesh::cli {
 namespace {
 
@@ -82,11 +84,13 @@ class CgalRunner final : public BenchRunner {
 
 const std::vector<std::string>& bench_method_names() {
   static const std::vector<std::string> names = {"mc",      "mc33",    "mc-refine", "vtk-flying-edges", "vtk-marching-cubes",
-                                                 "openvdb", "cgal-surface-mesher"};
+                                                 "openvdb", "cgal-surface-mesher", "raymarch-iso"};
   return names;
 }
 
 bool meshes_the_field(const std::string& name) { return name == "cgal-surface-mesher"; }
+
+bool renders_rays(const std::string& name) { return name == "raymarch-iso"; }
 
 std::unique_ptr<BenchRunner> prepare_bench_method(const std::string& name, const BenchInput& in) {
   if (name == "mc") return std::make_unique<IsomeshRunner>(in.volume, MeshMethod::mc);
@@ -98,6 +102,7 @@ std::unique_ptr<BenchRunner> prepare_bench_method(const std::string& name, const
   }
   if (name == "openvdb") return std::make_unique<VdbRunner>(in.volume);
   if (name == "cgal-surface-mesher") return std::make_unique<CgalRunner>(in);
+  if (renders_rays(name)) throw std::logic_error("bench: " + name + " renders an image; it has no mesh runner (bench_raymarch.h)");
   throw InputError("--methods: unknown method '" + name + "' (known: " + join_names(bench_method_names()) + ")");
 }
 

@@ -4,7 +4,8 @@
 // volumeToMesh (adaptivity 0), and CGAL's Surface_mesher on the scene's
 // field itself (no voxels; facet size one voxel). Each is prepared once per
 // volume (VTK wraps the samples, OpenVDB copies them into a grid), then run
-// repeatedly.
+// repeatedly. The list also names raymarch-iso, which renders an image of
+// the volume instead of meshing it (bench_raymarch.h).
 #include "isomesh/field/scene.h"
 #include "isomesh/mesh/indexed_mesh.h"
 #include "isomesh/volume/dense_volume.h"
@@ -33,7 +34,9 @@ struct BenchInput {
 const std::vector<std::string>& bench_method_names();
 // Methods that mesh the field instead of the voxels (slow; see --cgal-max-resolution).
 bool meshes_the_field(const std::string& name);
-// Throws InputError for an unknown name.
+// Methods that render the volume by rays instead of meshing it (raymarch-iso).
+bool renders_rays(const std::string& name);
+// Throws InputError for an unknown name, std::logic_error for raymarch-iso.
 std::unique_ptr<BenchRunner> prepare_bench_method(const std::string& name, const BenchInput& input);
 
 }  // namespace isomesh::cli

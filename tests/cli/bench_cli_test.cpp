@@ -74,12 +74,61 @@ TEST_F(BenchCli, MeasuresEveryMethodOnTheSameVolume) {
   EXPECT_NE(r.out.find("mean dist/h"), std::string::npos);
 }
 
+// raymarch-iso: a row per step on the meshers' volume, its hits measured
+// against the sphere; the mesh columns empty in its rows, its own in the mesh's.
+TEST_F(BenchCli, RaymarchIsoRowsPerStep) {
+  const auto r = run("bench --scene sphere --resolutions 32 --methods mc,raymarch-iso --raymarch-steps 2,1,0.5,0.25 --raymarch-size 96x80 "
+                     "--repeats 1 --threads 2 --csv " + path("r.csv") + " --chart " + path("r.png"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = read_csv(path("r.csv"));
+  ASSERT_EQ(rows.size(), 5u);
+  const auto& mc = rows[0];
+  ASSERT_EQ(mc.at("method"), "mc");
+  for (const char* column : {"step_voxels", "image_pixels", "hit_pixels", "hit_miss_disagreement"}) EXPECT_EQ(mc.at(column), "") << column;
+  const std::vector<std::string> steps = {"2", "1", "0.5", "0.25"};
+  std::size_t previous_hits = 0;
+  double coarsest = 0.0, previous = 0.0;
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    const auto& row = rows[k + 1];
+    ASSERT_EQ(row.at("method"), "raymarch-iso");
+    ASSERT_EQ(row.at("step_voxels"), steps[k]);
+    // The same volume and thread count as the mesh row.
+    EXPECT_EQ(row.at("voxel"), mc.at("voxel"));
+    EXPECT_EQ(row.at("threads"), "2");
+    for (const char* column : {"memory_overhead", "vertices", "triangles", "triangles_sampled", "area", "volume", "area_error", "volume_error"})
+      EXPECT_EQ(row.at(column), "") << column;
+    EXPECT_EQ(row.at("image_pixels"), "7680");
+    const double voxel = std::stod(row.at("voxel"));
+    const double mean = std::stod(row.at("mean_distance")) / voxel, max = std::stod(row.at("max_distance")) / voxel;
+    const std::size_t hits = std::stoul(row.at("hit_pixels"));
+    EXPECT_GT(hits, 1200u);
+    EXPECT_GT(mean, 0.0);
+    EXPECT_LT(max, 0.05);
+    EXPECT_LT(std::stod(row.at("mean_normal_degrees")), 1.0);  // the trilinear gradient's normal
+    // Hit/miss as the true sphere's at >= 99% of the pixels either covers.
+    EXPECT_LE(std::stod(row.at("hit_miss_disagreement")), 0.01) << steps[k];
+    // A step's samples include the coarser step's (both count from the bounds' entry): a hit stays a hit.
+    EXPECT_GE(hits, previous_hits) << steps[k];
+    // Halving the step does not increase the depth error beyond the refinement's 1e-4 voxel.
+    if (k == 0) coarsest = mean;
+    else EXPECT_LE(mean, previous + 1e-4) << steps[k];
+    previous = mean;
+    previous_hits = hits;
+  }
+  EXPECT_LT(previous, 0.05);
+  EXPECT_LE(previous, coarsest + 1e-4);
+  EXPECT_GT(std::filesystem::file_size(path("r.png")), 10000u);
+  EXPECT_NE(r.out.find("raymarch-iso 0.25"), std::string::npos);
+}
+
 TEST_F(BenchCli, BadOptionsExitWith2AndWriteNothing) {
   expect_bad_input(run("bench --scene nope --csv " + path("x.csv")), "unknown scene");
   expect_bad_input(run("bench --methods mc,nope --csv " + path("x.csv")), "unknown method");
   expect_bad_input(run("bench --resolutions 2 --csv " + path("x.csv")), "--resolutions");
   expect_bad_input(run("bench --repeats 0 --csv " + path("x.csv")), "--repeats");
   expect_bad_input(run("bench --chart " + path("x.svg")), ".png");
+  expect_bad_input(run("bench --methods raymarch-iso --raymarch-steps 0 --csv " + path("x.csv")), "--raymarch-steps");
+  expect_bad_input(run("bench --methods raymarch-iso --raymarch-size 0x5 --csv " + path("x.csv")), "--raymarch-size");
   // CGAL only up to --cgal-max-resolution: no row above it.
   ASSERT_EQ(run("bench --scene sphere --resolutions 16,24 --methods cgal-surface-mesher --cgal-max-resolution 16 --repeats 1 --csv " +
                 path("c.csv")).exit_code, 0);
