@@ -124,7 +124,7 @@ void write_csv(const std::filesystem::path& path, const std::vector<Row>& rows) 
 
 void print_header(std::ostream& out) {
   out << std::left << std::setw(15) << "scene" << std::right << std::setw(5) << "res" << "  " << std::left << std::setw(19) << "method"
-      << std::right << std::setw(10) << "ms" << std::setw(9) << "MB" << std::setw(8) << "mem+" << std::setw(11) << "triangles" << std::setw(13) << "mean dist/h"
+      << std::right << std::setw(10) << "ms" << std::setw(9) << "MB" << std::setw(9) << "mem+" << std::setw(11) << "triangles" << std::setw(13) << "mean dist/h"
       << std::setw(12) << "max dist/h" << std::setw(10) << "normal°" << std::setw(10) << "area err" << std::setw(10) << "vol err"
       << std::setw(10) << "hit/miss" << '\n';
 }
@@ -134,11 +134,11 @@ void print_header(std::ostream& out) {
 void print_row(std::ostream& out, const Row& r) {
   auto pct = [](const std::optional<double>& v) { return v ? format_number(100.0 * *v, 3) + "%" : std::string("-"); };
   const std::string method = r.rendered ? r.method + " " + format_number(r.step_voxels, 3) : r.method;
-  const std::string overhead = r.rendered ? "-" : format_number(100.0 * r.memory_overhead, 2) + "%";
+  const std::string overhead = r.rendered ? "-" : format_number(100.0 * r.memory_overhead, 3) + "%";
   const std::string triangles = r.rendered ? "-" : std::to_string(r.triangles);
   out << std::left << std::setw(15) << r.scene << std::right << std::setw(5) << r.resolution << "  " << std::left << std::setw(19)
       << method << std::right << std::setw(10) << format_number(1e3 * r.median_seconds, 4) << std::setw(9)
-      << format_number(r.peak_mb, 4) << std::setw(8) << overhead << std::setw(11) << triangles << std::setw(13)
+      << format_number(r.peak_mb, 4) << std::setw(9) << overhead << std::setw(11) << triangles << std::setw(13)
       << format_number(r.error.mean_distance / r.voxel, 3) << std::setw(12) << format_number(r.error.max_distance / r.voxel, 3)
       << std::setw(10) << format_number(r.error.mean_normal_degrees, 3) << std::setw(10) << pct(r.area_error) << std::setw(10)
       << pct(r.volume_error) << std::setw(10) << (r.rendered ? pct(r.hit_miss_disagreement) : std::string("-")) << '\n'
