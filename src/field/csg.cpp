@@ -1,5 +1,6 @@
 #include "isomesh/field/csg.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -181,5 +182,32 @@ std::optional<double> DifferenceField::exact_distance(const Vec3& p, double iso)
   const Operand ops[2] = {{a_.get(), iso, false}, {b_.get(), 2.0 * threshold_ - iso, true}};
   return combined_exact_distance(ops, 2, p, false);
 }
+
+namespace {
+// The largest of the children's bounds, or nullopt if one is unknown.
+template <typename Get>
+std::optional<double> largest(const std::vector<FieldPtr>& children, Get get) {
+  std::optional<double> out;
+  for (const auto& c : children) {
+    const std::optional<double> v = get(*c);
+    if (!v) return std::nullopt;
+    out = out ? std::max(*out, *v) : *v;
+  }
+  return out;
+}
+std::optional<double> lipschitz_of(const Field& f) { return f.lipschitz_bound(); }
+std::optional<double> outside_of(const Field& f) { return f.outside_bound(); }
+}  // namespace
+
+std::optional<double> UnionField::lipschitz_bound() const { return largest(children_, lipschitz_of); }
+// Outside the merged box, p is outside every child's box.
+std::optional<double> UnionField::outside_bound() const { return largest(children_, outside_of); }
+std::optional<double> IntersectionField::lipschitz_bound() const { return largest(children_, lipschitz_of); }
+// Outside the intersected box, p is outside some child's box, and the min is
+// at most that child's value there.
+std::optional<double> IntersectionField::outside_bound() const { return largest(children_, outside_of); }
+std::optional<double> DifferenceField::lipschitz_bound() const { return largest({a_, b_}, lipschitz_of); }
+// min(a, 2c - b) <= a, and the bounds are a's.
+std::optional<double> DifferenceField::outside_bound() const { return a_->outside_bound(); }
 
 }  // namespace isomesh

@@ -20,5 +20,7 @@ Vec3 Field::gradient(const Vec3& p) const {
 }
 
 std::optional<double> Field::exact_distance(const Vec3&, double) const { return std::nullopt; }
+std::optional<double> Field::lipschitz_bound() const { return std::nullopt; }
+std::optional<double> Field::outside_bound() const { return std::nullopt; }
 
 }  // namespace isomesh

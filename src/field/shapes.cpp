@@ -148,6 +148,8 @@ Vec3 GyroidField::gradient(const Vec3& p) const {
 
 Box3 GyroidField::bounds() const { return clip_.bounds(); }
 
+std::optional<double> GyroidField::lipschitz_bound() const { return std::sqrt(6.0); }
+
 // ---- Marschner–Lobb --------------------------------------------------------
 
 MarschnerLobbField::MarschnerLobbField(double fm, double alpha, double iso)

@@ -104,4 +104,21 @@ std::optional<double> RotateField::exact_distance(const Vec3& p, double iso) con
   return child_->exact_distance(inverse_ * p, iso);
 }
 
+// Rigid motions keep distances; the transformed bounds hold the child's.
+std::optional<double> TranslateField::lipschitz_bound() const { return child_->lipschitz_bound(); }
+std::optional<double> TranslateField::outside_bound() const { return child_->outside_bound(); }
+std::optional<double> RotateField::lipschitz_bound() const { return child_->lipschitz_bound(); }
+std::optional<double> RotateField::outside_bound() const { return child_->outside_bound(); }
+// v·f(p/s): the slope scales by v/s, the values by v (> 0).
+std::optional<double> ScaleField::lipschitz_bound() const {
+  const std::optional<double> l = child_->lipschitz_bound();
+  if (!l) return std::nullopt;
+  return *l * value_scale_ * inverse_;
+}
+std::optional<double> ScaleField::outside_bound() const {
+  const std::optional<double> b = child_->outside_bound();
+  if (!b) return std::nullopt;
+  return *b * value_scale_;
+}
+
 }  // namespace isomesh

@@ -9,5 +9,6 @@ isomesh_add_test(test_field field
     surface_distance_test.cpp
     gradient_test.cpp
     scene_test.cpp
+    lipschitz_test.cpp
   LIBS isomesh_field)
 target_compile_definitions(test_field PRIVATE ISOMESH_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

@@ -42,6 +42,12 @@ class BiasGainField final : public Field {
   double value(const Vec3& p) const override;
   Vec3 gradient(const Vec3& p) const override;
   Box3 bounds() const override { return child_->bounds(); }
+  // gain(bias(clamp(.))) does not decrease: the child's bound, mapped.
+  std::optional<double> outside_bound() const override {
+    const std::optional<double> b = child_->outside_bound();
+    if (!b) return std::nullopt;
+    return gain(gain_, bias(bias_, *b));
+  }
 
  private:
   FieldPtr child_;

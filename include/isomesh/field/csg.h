@@ -3,7 +3,9 @@
 //   union = max, intersection = min, difference a ∖ b = min(a, 2c − b),
 // where c is the threshold b is complemented about (2c − b >= c ⇔ b <= c;
 // use the scene's iso). The gradient is the active child's. Bounds: union
-// merges, intersection intersects, difference keeps a's.
+// merges, intersection intersects, difference keeps a's. Lipschitz bounds:
+// the largest of the children's; outside bounds: the largest of the
+// children's (difference: a's), known only when every child's is.
 #include "isomesh/field/field.h"
 
 #include <vector>
@@ -19,6 +21,8 @@ class UnionField final : public Field {
   // Exact outside; inside wherever the nearest child surface point lies on
   // the union's surface (everywhere but near the creases); else nullopt.
   std::optional<double> exact_distance(const Vec3& p, double iso) const override;
+  std::optional<double> lipschitz_bound() const override;
+  std::optional<double> outside_bound() const override;
 
   const std::vector<FieldPtr>& children() const { return children_; }
 
@@ -34,6 +38,8 @@ class IntersectionField final : public Field {
   Vec3 gradient(const Vec3& p) const override;
   Box3 bounds() const override;
   std::optional<double> exact_distance(const Vec3& p, double iso) const override;
+  std::optional<double> lipschitz_bound() const override;
+  std::optional<double> outside_bound() const override;
 
   const std::vector<FieldPtr>& children() const { return children_; }
 
@@ -49,6 +55,8 @@ class DifferenceField final : public Field {
   Vec3 gradient(const Vec3& p) const override;
   Box3 bounds() const override;
   std::optional<double> exact_distance(const Vec3& p, double iso) const override;
+  std::optional<double> lipschitz_bound() const override;
+  std::optional<double> outside_bound() const override;
 
  private:
   FieldPtr a_;

@@ -29,6 +29,16 @@ class Field {
   // exact); std::nullopt otherwise. Not for hot loops: see
   // surface_distance.h for the function that accuracy checks should call.
   virtual std::optional<double> exact_distance(const Vec3& p, double iso) const;
+
+  // For proving that a box holds no surface (the sparse voxelizer): a
+  // Lipschitz constant of value() over all space, |f(p) - f(q)| <= L |p - q|,
+  // where a cheap exact one is known (negated distances: 1; CSG, rigid and
+  // uniformly scaled copies of such; the gyroid); std::nullopt otherwise
+  // (noise, densities shaped by bias and gain).
+  virtual std::optional<double> lipschitz_bound() const;
+  // An upper bound of value() at every point outside bounds() (-infinity when
+  // bounds() is all space); std::nullopt when not known.
+  virtual std::optional<double> outside_bound() const;
 };
 
 using FieldPtr = std::shared_ptr<const Field>;

@@ -20,6 +20,7 @@ class HypertextureField final : public Field {
   double value(const Vec3& p) const override;
   Vec3 gradient(const Vec3& p) const override;
   Box3 bounds() const override;
+  std::optional<double> outside_bound() const override { return 0.0; }  // D = 0 there
 
  private:
   Vec3 center_;
@@ -41,6 +42,7 @@ class FireField final : public Field {
   double value(const Vec3& p) const override;
   Vec3 gradient(const Vec3& p) const override;
   Box3 bounds() const override;
+  std::optional<double> outside_bound() const override { return 0.0; }  // D = 0 there
 
  private:
   Vec3 center_;

@@ -16,6 +16,8 @@ class NoiseField final : public Field {
   double value(const Vec3& p) const override;
   Vec3 gradient(const Vec3& p) const override;
   Box3 bounds() const override { return unbounded_box(); }
+  // Nothing lies outside all space.
+  std::optional<double> outside_bound() const override { return -std::numeric_limits<double>::infinity(); }
 
   // Value and gradient at once.
   double value(const Vec3& p, Vec3& gradient) const;

@@ -15,6 +15,8 @@ class SphereField final : public Field {
   Vec3 gradient(const Vec3& p) const override;
   Box3 bounds() const override;
   std::optional<double> exact_distance(const Vec3& p, double iso) const override;
+  std::optional<double> lipschitz_bound() const override { return 1.0; }
+  std::optional<double> outside_bound() const override { return 0.0; }
 
   const Vec3& center() const { return center_; }
   double radius() const { return radius_; }
@@ -32,6 +34,8 @@ class TorusField final : public Field {
   Vec3 gradient(const Vec3& p) const override;
   Box3 bounds() const override;
   std::optional<double> exact_distance(const Vec3& p, double iso) const override;
+  std::optional<double> lipschitz_bound() const override { return 1.0; }
+  std::optional<double> outside_bound() const override { return 0.0; }
 
  private:
   Vec3 center_;
@@ -48,6 +52,8 @@ class BoxField final : public Field {
   Vec3 gradient(const Vec3& p) const override;
   Box3 bounds() const override;
   std::optional<double> exact_distance(const Vec3& p, double iso) const override;
+  std::optional<double> lipschitz_bound() const override { return 1.0; }
+  std::optional<double> outside_bound() const override { return 0.0; }
 
  private:
   Vec3 center_;
@@ -64,6 +70,10 @@ class GyroidField final : public Field {
   double value(const Vec3& p) const override;
   Vec3 gradient(const Vec3& p) const override;
   Box3 bounds() const override;
+  // |∇(g/k)| <= √6 (each component is a dot product of two vectors of
+  // lengths 1 and at most √2), and the clip box is a distance: √6.
+  std::optional<double> lipschitz_bound() const override;
+  std::optional<double> outside_bound() const override { return 0.0; }
 
   // The unclipped gyroid term g(x)/k and its gradient.
   double gyroid_value(const Vec3& p) const;

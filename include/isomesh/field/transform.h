@@ -15,6 +15,8 @@ class TranslateField final : public Field {
   Vec3 gradient(const Vec3& p) const override;
   Box3 bounds() const override;
   std::optional<double> exact_distance(const Vec3& p, double iso) const override;
+  std::optional<double> lipschitz_bound() const override;
+  std::optional<double> outside_bound() const override;
 
  private:
   FieldPtr child_;
@@ -30,6 +32,8 @@ class ScaleField final : public Field {
   Vec3 gradient(const Vec3& p) const override;
   Box3 bounds() const override;
   std::optional<double> exact_distance(const Vec3& p, double iso) const override;
+  std::optional<double> lipschitz_bound() const override;
+  std::optional<double> outside_bound() const override;
 
  private:
   FieldPtr child_;
@@ -47,6 +51,8 @@ class RotateField final : public Field {
   Vec3 gradient(const Vec3& p) const override;
   Box3 bounds() const override;
   std::optional<double> exact_distance(const Vec3& p, double iso) const override;
+  std::optional<double> lipschitz_bound() const override;
+  std::optional<double> outside_bound() const override;
 
   const glm::dmat3& rotation() const { return rotation_; }
 
