@@ -443,4 +443,14 @@ void write_openvdb(const fs::path& path, const DenseVolume& volume, const std::s
   out.commit();
 }
 
+void write_openvdb(const fs::path& path, const SparseVolume& volume, const std::string& grid_name) {
+  AtomicOutput out(path);
+  try {
+    volume.write_vdb_file(out.temp_path(), grid_name);
+  } catch (const std::exception& e) {
+    throw OutputError(path.string() + ": cannot write (" + one_line(e.what()) + ")");
+  }
+  out.commit();
+}
+
 }  // namespace isomesh

@@ -4,5 +4,6 @@ add_library(isomesh_mesher
   method.cpp
   marching_cubes.cpp
   marching_cubes_33.cpp
+  sparse_marching_cubes.cpp
 )
 target_link_libraries(isomesh_mesher PUBLIC isomesh_core isomesh_volume isomesh_mesh PRIVATE TBB::tbb isomesh_build_options)

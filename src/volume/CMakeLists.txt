@@ -7,5 +7,7 @@ add_library(isomesh_volume
   threshold_suggestions.cpp
   volume_field.cpp
   block_range.cpp
+  sparse_volume.cpp
+  sparse_voxelizer.cpp
 )
-target_link_libraries(isomesh_volume PUBLIC isomesh_core isomesh_field PRIVATE TBB::tbb isomesh_build_options)
+target_link_libraries(isomesh_volume PUBLIC isomesh_core isomesh_field PRIVATE TBB::tbb OpenVDB::openvdb isomesh_build_options)

@@ -24,6 +24,7 @@
 // name and renamed into place. Failures throw OutputError "<path>: <problem>".
 #include "isomesh/io/volume_reader.h"
 #include "isomesh/volume/dense_volume.h"
+#include "isomesh/volume/sparse_volume.h"
 
 #include <filesystem>
 #include <string>
@@ -34,6 +35,12 @@ DenseVolume read_openvdb(const std::filesystem::path& path, const std::string& g
                          VolumeInfo* info = nullptr);
 
 void write_openvdb(const std::filesystem::path& path, const DenseVolume& volume,
+                   const std::string& grid_name = "density");
+
+// Write: the sparse grid itself (SparseVolume::write_vdb_file: stored samples
+// active, stand-ins on their side of the threshold inactive), atomically.
+// Read back, its active box densifies to samples whose mesh is the sparse one.
+void write_openvdb(const std::filesystem::path& path, const SparseVolume& volume,
                    const std::string& grid_name = "density");
 
 }  // namespace isomesh
