@@ -7,6 +7,7 @@
 #include "grid_options.h"
 #include "volume_options.h"
 #include "report.h"
+#include "sparse_input.h"
 #include "threshold_choice.h"
 
 #include "isomesh/core/error.h"
@@ -20,6 +21,7 @@
 #include "isomesh/mesh/surface_refinement.h"
 #include "isomesh/mesh/tri_mesh.h"
 #include "isomesh/mesher/method.h"
+#include "isomesh/mesher/sparse_marching_cubes.h"
 
 #include <algorithm>
 #include <chrono>
@@ -47,6 +49,7 @@ struct ExtractArgs {
   int smooth = 0;              // Taubin iterations (volume restored)
   double max_error = 0.0;      // decimate within this Hausdorff bound, in voxels
   std::string save_volume;     // also write the meshed volume as .vdb
+  bool sparse = false;         // scenes: voxelize and mesh only the band around iso
 };
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -73,17 +76,26 @@ void run_extract(const ExtractArgs& args) {
   const MeshMethod method = mesh_method_from_name(args.method);
   ThreadLimit limit(args.grid.threads);
 
-  LoadedInput in = load_input(args.input, args.grid.voxelize(), args.volume.read_options());
-
-  args.volume.reduce(in);
+  if (args.sparse && (!args.volume.roi.empty() || args.volume.downsample != 1 || !args.volume.raw_dims.empty() ||
+                      !args.volume.grid.empty() || !args.non_finite.nan_as.empty() || !args.non_finite.inf_as.empty()))
+    throw InputError("--sparse: takes no volume-file options (--roi, --downsample, --raw-dims, --grid, --nan-as, --inf-as)");
+  std::optional<SparseInput> sparse;
+  if (args.sparse) sparse.emplace(load_sparse_input(args.input, args.grid.voxelize(), args.iso, args.quiet));
+  LoadedInput in = sparse ? std::move(sparse->input) : load_input(args.input, args.grid.voxelize(), args.volume.read_options());
+  if (!sparse) args.volume.reduce(in);
+  const GridGeometry& grid = sparse ? sparse->volume.geometry() : in.volume.geometry();
   if (args.refine && !in.scene)
     throw InputError("--refine: " + args.input + " is not a procedural scene: there is no exact surface to refine onto");
-  const ValueRange range = in.volume.range();
+  const ValueRange range = sparse ? sparse->volume.range() : in.volume.range();
   const NonFinitePlan non_finite = plan_non_finite(args.input, in.volume, args.non_finite);
 
   const ChosenThreshold chosen = choose_threshold(args.iso, in, range);
   const double iso = chosen.iso;
-  if (!range.has_finite || iso < double(range.min) || iso > double(range.max))
+  if (sparse) {
+    // The range is the band's, not the scene's: no warning from it.
+    if (sparse->volume.active_blocks().empty())
+      std::cerr << "isomesh extract: warning: no block of the lattice holds threshold " << iso << ": the mesh is empty\n";
+  } else if (!range.has_finite || iso < double(range.min) || iso > double(range.max))
     std::cerr << "isomesh extract: warning: threshold " << iso << " lies outside the value range ["
               << range.min << ", " << range.max << "]: the mesh is empty\n";
   else if (range.min == range.max && !non_finite.found.any())
@@ -96,11 +108,12 @@ void run_extract(const ExtractArgs& args) {
 
   const MeshOptions mopt = args.grid.mesh_options();
   t = std::chrono::steady_clock::now();
-  IndexedMesh indexed = extract_isosurface(in.volume, iso, method, mopt);
+  IndexedMesh indexed = sparse ? sparse_extract_isosurface(sparse->volume, iso, method, {mopt, {}})
+                               : extract_isosurface(in.volume, iso, method, mopt);
   const double mesh_seconds = seconds_since(t);
 
   // Refinement steps, each reported; the figures below are of the final mesh.
-  const Vec3 h = in.volume.geometry().spacing;
+  const Vec3 h = grid.spacing;
   const double voxel = std::max({h.x, h.y, h.z});
   nlohmann::json post = nlohmann::json::object();
   std::string post_line;
@@ -134,14 +147,20 @@ void run_extract(const ExtractArgs& args) {
 
   t = std::chrono::steady_clock::now();
   // The samples as meshed (after --roi, --downsample and any --nan-as/--inf-as replacement).
-  if (!args.save_volume.empty()) write_openvdb(args.save_volume, in.volume);
+  if (!args.save_volume.empty()) {
+    if (sparse)
+      write_openvdb(args.save_volume, sparse->volume);  // the sparse grid itself
+    else
+      write_openvdb(args.save_volume, in.volume);
+  }
   MeshWriteOptions wopt;
   wopt.ascii = args.ascii;
   write_mesh(args.output, mesh, wopt);
   const double write_seconds = seconds_since(t);
 
   Report r;
-  add_input(r, in);
+  add_input(r, in, grid);
+  if (sparse) add_sparse(r, *sparse);
   r.add("value_range", {range.min, range.max}, "[" + format_number(range.min) + ", " + format_number(range.max) + "]");
   non_finite.report(r);
   r.add("method", args.method);
@@ -222,6 +241,10 @@ void add_extract_command(CLI::App& app) {
                   "Decimate (OpenMesh's quadric decimater) keeping the original vertices within this many voxels of the result; "
                   "closed manifold meshes stay so");
   cmd->add_option("--save-volume", args->save_volume, "Also write the meshed samples as an OpenVDB file (.vdb, one FloatGrid)");
+  cmd->add_flag("--sparse", args->sparse,
+                "Scenes only: voxelize only the blocks of 8^3 samples where the surface can be (proven from the field's "
+                "bounds, its Lipschitz bound or the block's samples) into an OpenVDB grid and mesh those; the same mesh as "
+                "without it, in another vertex order. With --save-volume, saves the sparse grid");
   cmd->add_flag("--ascii", args->ascii, "Write text PLY/STL instead of binary");
   cmd->add_flag("--quiet,-q", args->quiet, "Do not print the summary");
   cmd->callback([args] { run_extract(*args); });

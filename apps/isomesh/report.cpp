@@ -54,9 +54,11 @@ std::string join_names(const std::vector<std::string>& names, const std::string&
   return s;
 }
 
-void add_input(Report& r, const LoadedInput& in) {
+void add_input(Report& r, const LoadedInput& in) { add_input(r, in, in.volume.geometry()); }
+
+void add_input(Report& r, const LoadedInput& in, const GridGeometry& grid) {
   r.add("input", in.input, in.input + " (" + to_string(in.kind) + (in.description.empty() ? "" : ": " + in.description) + ")");
-  add_grid(r, in.volume.geometry());
+  add_grid(r, grid);
   if (in.volume_info) add_volume_file(r, *in.volume_info);
 }
 

@@ -37,6 +37,8 @@ std::string join_names(const std::vector<std::string>& names, const std::string&
 
 // "input" (as given, its kind and description), "grid", and "volume_file" for volume files.
 void add_input(Report& report, const LoadedInput& input);
+// The same with the grid given (the sparse path leaves input.volume empty).
+void add_input(Report& report, const LoadedInput& input, const GridGeometry& grid);
 // "grid": dims, spacing, origin, and the axes when the grid is rotated or mirrored.
 void add_grid(Report& report, const GridGeometry& grid);
 // "volume_file": what a volume file's header said (format, type, rescale, files, notes).
