@@ -12,3 +12,9 @@ target_link_libraries(bench_render PRIVATE isomesh_render isomesh_volume isomesh
 # mc33 against mc, alternating in one process (best of N).
 add_executable(bench_mc33_ratio mc33_ratio.cpp)
 target_link_libraries(bench_mc33_ratio PRIVATE isomesh_mesher isomesh_volume isomesh_field isomesh_core TBB::tbb isomesh_build_options)
+
+# The sparse path against the dense one: time and peak memory (peak_memory.cpp
+# is the isomesh command's resident-set sampler, compiled in here too).
+add_executable(bench_sparse sparse_vs_dense.cpp ${PROJECT_SOURCE_DIR}/apps/isomesh/peak_memory.cpp)
+target_link_libraries(bench_sparse PRIVATE isomesh_mesher isomesh_volume isomesh_field isomesh_core
+  benchmark::benchmark TBB::tbb isomesh_build_options)
