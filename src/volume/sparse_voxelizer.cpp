@@ -82,8 +82,11 @@ class BandFinder {
     const Box3 box = world_box(s0, s1);
     // Rule 1: outside the field's bounds.
     if (outside_bound_ && iso_ > *outside_bound_ + margin(*outside_bound_, iso_, 0.0)) {
+      // With a hair of slack for rotated lattices, whose samples can lie
+      // beyond the box of the corners by rounding.
+      const double slack = 1e-9 * (glm::length(box.size()) + glm::length(box.center()));
       bool misses = false;
-      for (int a = 0; a < 3; ++a) misses = misses || box.hi[a] < bounds_.lo[a] || box.lo[a] > bounds_.hi[a];
+      for (int a = 0; a < 3; ++a) misses = misses || box.hi[a] + slack < bounds_.lo[a] || box.lo[a] - slack > bounds_.hi[a];
       if (misses) {
         f.by_bounds += b.count();
         return Side::outside;
