@@ -18,3 +18,9 @@ add_executable(bench_block_skip block_skip.cpp)
 target_link_libraries(bench_block_skip PRIVATE isomesh_mesher isomesh_io isomesh_volume isomesh_core
   benchmark::benchmark TBB::tbb isomesh_build_options)
 target_compile_definitions(bench_block_skip PRIVATE ISOMESH_DATA_DIR="${ISOMESH_DATA_DIR}")
+
+# The sparse path against the dense one: time and peak memory (peak_memory.cpp
+# is the isomesh command's resident-set sampler, compiled in here too).
+add_executable(bench_sparse sparse_vs_dense.cpp ${PROJECT_SOURCE_DIR}/apps/isomesh/peak_memory.cpp)
+target_link_libraries(bench_sparse PRIVATE isomesh_mesher isomesh_volume isomesh_field isomesh_core
+  benchmark::benchmark TBB::tbb isomesh_build_options)

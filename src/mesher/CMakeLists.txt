@@ -6,5 +6,6 @@ add_library(isomesh_mesher
   marching_cubes.cpp
   marching_cubes_33.cpp
   resolution_search.cpp
+  sparse_marching_cubes.cpp
 )
 target_link_libraries(isomesh_mesher PUBLIC isomesh_core isomesh_volume isomesh_mesh PRIVATE TBB::tbb VTK::CommonDataModel isomesh_build_options)
