@@ -24,6 +24,7 @@
 #include "isomesh/volume/voxelizer.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <chrono>
 #include <functional>
 #include <cmath>
@@ -134,7 +135,9 @@ void print_header(std::ostream& out) {
 void print_row(std::ostream& out, const Row& r) {
   auto pct = [](const std::optional<double>& v) { return v ? format_number(100.0 * *v, 3) + "%" : std::string("-"); };
   const std::string method = r.rendered ? r.method + " " + format_number(r.step_voxels, 3) : r.method;
-  const std::string overhead = r.rendered ? "-" : format_number(100.0 * r.memory_overhead, 3) + "%";
+  char overhead_text[32];
+  std::snprintf(overhead_text, sizeof overhead_text, "%.1f%%", 100.0 * r.memory_overhead);  // fixed point: 1234.5% fits
+  const std::string overhead = r.rendered ? "-" : overhead_text;
   const std::string triangles = r.rendered ? "-" : std::to_string(r.triangles);
   out << std::left << std::setw(15) << r.scene << std::right << std::setw(5) << r.resolution << "  " << std::left << std::setw(19)
       << method << std::right << std::setw(10) << format_number(1e3 * r.median_seconds, 4) << std::setw(9)
