@@ -361,6 +361,13 @@ DenseVolume read_openvdb(const fs::path& path, const std::string& grid_name, Vol
   }
   if (pid == 0) {
     ::close(fds[0]);
+    // What the child has to say goes through the pipe; whatever a damaged
+    // file makes OpenVDB (or a sanitizer's abort) print would break the
+    // one-line error the parent gives.
+    if (const int null = ::open("/dev/null", O_WRONLY); null >= 0) {
+      ::dup2(null, STDERR_FILENO);
+      ::close(null);
+    }
     limit_child(file_size, seconds);
     try {
       read_in_child(fds[1], path, grid_name);
