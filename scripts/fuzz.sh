@@ -33,9 +33,10 @@ fi
 cmake --build "$build" -j "$(nproc)" --target fuzzers
 
 mapfile -t targets < "$build/tests/io/fuzz/fuzz_targets.txt"
-# Leaks are bugs here too: the fuzzed code is ours (and header code compiled
-# into it); no suppressions.
+# Leaks are bugs here too, except those inside third-party readers listed,
+# with their reasons, in scripts/lsan.supp.
 export ASAN_OPTIONS="detect_leaks=1:allocator_may_return_null=1"
+export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 
 run_target() {
