@@ -55,9 +55,12 @@ Vec3 closest_surface_point(const Field& field, double iso, const Vec3& p, int it
   return q;
 }
 
-double distance_to_surface(const Field& field, double iso, const Vec3& p) {
-  if (const auto d = field.exact_distance(p, iso)) return *d;
-  return glm::length(p - closest_surface_point(field, iso, p));
+double distance_to_surface(const Field& field, double iso, const Vec3& p) { return surface_distance(field, iso, p).distance; }
+
+SurfaceDistance surface_distance(const Field& field, double iso, const Vec3& p) {
+  if (const auto d = field.exact_distance(p, iso)) return {*d, p};
+  const Vec3 q = closest_surface_point(field, iso, p);
+  return {glm::length(p - q), q};
 }
 
 }  // namespace isomesh

@@ -46,14 +46,7 @@ SurfaceError measure_surface_error(const IndexedMesh& mesh, const Field& field, 
           const double weight = 0.125 * area2;  // a quarter of the area
           const Vec3 points[4] = {(a + b + c) / 3.0, (4.0 * a + b + c) / 6.0, (a + 4.0 * b + c) / 6.0, (a + b + 4.0 * c) / 6.0};
           for (const Vec3& p : points) {
-            double d;
-            Vec3 normal_at = p;
-            if (const auto exact = field.exact_distance(p, iso)) {
-              d = *exact;
-            } else {
-              normal_at = closest_surface_point(field, iso, p);
-              d = glm::length(p - normal_at);
-            }
+            const auto [d, normal_at] = surface_distance(field, iso, p);
             ++s.samples;
             s.max_distance = std::max(s.max_distance, d);
             if (!(weight > 0.0)) continue;  // zero-area triangles cover nothing

@@ -106,14 +106,7 @@ HitAccuracy measure_hit_accuracy(const SurfaceImages& images, const Camera& came
             ++s.hits;
             const Vec3 p = camera.pixel_ray(x, y).at(double(images.depth.at(x, y)));
             // As the mesh rows measure (surface_error.cpp): the exact distance, or the closest point.
-            double d;
-            Vec3 on_surface = p;
-            if (const auto exact = truth.exact_distance(p, iso)) {
-              d = *exact;
-            } else {
-              on_surface = closest_surface_point(truth, iso, p);
-              d = glm::length(p - on_surface);
-            }
+            const auto [d, on_surface] = surface_distance(truth, iso, p);
             s.distance += d;
             s.max_distance = std::max(s.max_distance, d);
             const Vec3 n(images.normal.at(x, y));

@@ -24,4 +24,13 @@ Vec3 closest_surface_point(const Field& field, double iso, const Vec3& p, int it
 // |p − closest_surface_point(p)|.
 double distance_to_surface(const Field& field, double iso, const Vec3& p);
 
+// The same distance, with the point to take the surface's normal at: the
+// closest surface point when it was searched for, else p itself (an exact
+// distance field's gradient at p is the normal of its nearest surface point).
+struct SurfaceDistance {
+  double distance;
+  Vec3 normal_at;
+};
+SurfaceDistance surface_distance(const Field& field, double iso, const Vec3& p);
+
 }  // namespace isomesh
