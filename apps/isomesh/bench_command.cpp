@@ -18,7 +18,7 @@
 #include "isomesh/core/error.h"
 #include "isomesh/core/parallel.h"
 #include "isomesh/field/scene.h"
-#include "isomesh/io/atomic_output.h"
+#include "isomesh/io/output_file.h"
 #include "isomesh/mesh/measures.h"
 #include "isomesh/mesh/surface_error.h"
 #include "isomesh/volume/voxelizer.h"
@@ -111,16 +111,10 @@ std::vector<std::string> csv_cells(const Row& r) {
           i(format_exact(r.step_voxels)), i(std::to_string(r.image_pixels)), i(std::to_string(r.hit_pixels)), i(format_exact(r.hit_miss_disagreement))};
 }
 
-void write_csv(const std::filesystem::path& path, const std::vector<Row>& rows) {
-  std::ofstream f(path);
-  for (std::size_t c = 0; c < kColumns.size(); ++c) f << (c ? "," : "") << kColumns[c];
-  f << '\n';
-  for (const Row& r : rows) {
-    const auto cells = csv_cells(r);
-    for (std::size_t c = 0; c < cells.size(); ++c) f << (c ? "," : "") << cells[c];
-    f << '\n';
-  }
-  if (!f.flush()) throw OutputError(path.string() + ": could not write the CSV");
+void write_csv(ByteSink& out, const std::vector<Row>& rows) {
+  std::string text = join_names(kColumns, ",") + '\n';
+  for (const Row& r : rows) text += join_names(csv_cells(r), ",") + '\n';
+  out.write(text);
 }
 
 void print_header(std::ostream& out) {
@@ -264,12 +258,12 @@ void run_bench(const BenchArgs& args) {
   if (raymarch && args.raymarch_steps.empty()) throw InputError("--raymarch-steps: give at least one step");
   for (double step : args.raymarch_steps)
     if (!(step >= 0.01 && step <= 100.0)) throw InputError("--raymarch-steps: " + format_number(step) + " is outside 0.01..100 voxels");
-  if (!args.csv.empty()) check_writable(args.csv);
+  if (!args.csv.empty()) check_output(args.csv);
   std::filesystem::path gnuplot;
   if (!args.chart.empty()) {
-    if (std::filesystem::path(args.chart).extension() != ".png")
+    if (!written_in_place(args.chart) && std::filesystem::path(args.chart).extension() != ".png")
       throw InputError(args.chart + ": --chart writes PNG; give the file a .png extension");
-    check_writable(args.chart);
+    check_output(args.chart);
     gnuplot = find_gnuplot("--chart");
   }
   ThreadLimit limit(args.threads);
@@ -329,14 +323,15 @@ void run_bench(const BenchArgs& args) {
     }
   }
 
-  std::optional<AtomicOutput> csv_out, chart_out;
+  // Both outputs are written under temporary names, then renamed together.
+  std::optional<OutputFile> csv_out, chart_out;
   if (!args.csv.empty()) {
     csv_out.emplace(args.csv);
-    write_csv(csv_out->temp_path(), rows);
+    write_csv(*csv_out, rows);
   }
   if (!args.chart.empty()) {
     chart_out.emplace(args.chart);
-    render_xy_chart(gnuplot, chart_out->temp_path(), chart_of(args, rows));
+    render_xy_chart(gnuplot, *chart_out, chart_of(args, rows));
   }
   if (csv_out) csv_out->commit();
   if (chart_out) chart_out->commit();

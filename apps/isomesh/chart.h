@@ -1,7 +1,11 @@
 #pragma once
 // Line charts rendered to PNG by gnuplot (Debian's gnuplot-nox), run as a
-// subprocess on a script and data written to a temporary folder. VTK's charts
-// need an X server here; gnuplot's png and pngcairo terminals do not.
+// subprocess: the script and its data (datablocks) on its stdin, the image
+// from its stdout, no temporary files; stopped after $ISOMESH_GNUPLOT_TIMEOUT
+// seconds (default 60). VTK's charts need an X server here; gnuplot's png and
+// pngcairo terminals do not.
+#include "isomesh/io/output_file.h"
+
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -45,11 +49,11 @@ struct XyChartSpec {
   int width = 1200, height = 1200;
   std::vector<XyPanel> panels;  // row by row
 };
-void render_xy_chart(const std::filesystem::path& gnuplot, const std::filesystem::path& png, const XyChartSpec& spec);
+void render_xy_chart(const std::filesystem::path& gnuplot, OutputFile& png, const XyChartSpec& spec);
 
 // Renders the panels one above the other into `png`. Throws
-// std::runtime_error with gnuplot's first error line if it fails.
-void render_line_chart(const std::filesystem::path& gnuplot, const std::filesystem::path& png, const ChartSpec& spec,
+// std::runtime_error naming png and with gnuplot's first error line if it fails.
+void render_line_chart(const std::filesystem::path& gnuplot, OutputFile& png, const ChartSpec& spec,
                        const std::vector<ChartSeries>& series);
 
 }  // namespace isomesh::cli

@@ -16,7 +16,7 @@
 
 #include "isomesh/core/error.h"
 #include "isomesh/core/parallel.h"
-#include "isomesh/io/atomic_output.h"
+#include "isomesh/io/output_file.h"
 #include "isomesh/io/image_writer.h"
 #include "isomesh/io/input_source.h"
 #include "isomesh/mesher/method.h"
@@ -69,14 +69,15 @@ ColorImage side_by_side(const std::vector<const ColorImage*>& panels) {
 
 void run_compare(const CompareArgs& args) {
   // Everything that can be checked before the long work.
-  if (std::filesystem::path(args.output).extension() != ".png")
+  note_input_file(args.input);
+  if (!written_in_place(args.output) && std::filesystem::path(args.output).extension() != ".png")
     throw InputError(args.output + ": compare writes PNG; give the output a .png extension");
   const ImageSize size = parse_image_size(args.size);
   if (!(args.step >= 0.01 && args.step <= 100.0))
     throw InputError("--step: the step must lie in 0.01..100 voxels, got " + format_number(args.step));
   if (args.iso && !std::isfinite(*args.iso)) throw InputError("--iso: the threshold must be a finite number");
-  check_writable(args.output);
-  if (!args.stats.empty()) check_writable(args.stats);
+  check_output(args.output);
+  if (!args.stats.empty()) check_output(args.stats);
   const MeshMethod method = mesh_method_from_name(args.method);
   ThreadLimit limit(args.grid.threads);
 
@@ -151,7 +152,7 @@ void run_compare(const CompareArgs& args) {
             format_number(mesh_seconds, 3) + ", raycast " + format_number(cast_seconds, 3) + ", march " +
             format_number(march_seconds, 3));
   r.add("output", args.output);
-  if (!args.quiet) r.print(std::cout);
+  if (!args.quiet) r.print(summary_stream({args.output, args.stats}));
   if (!args.stats.empty()) r.save(args.stats);
 }
 

@@ -13,7 +13,7 @@
 
 #include "isomesh/core/error.h"
 #include "isomesh/core/parallel.h"
-#include "isomesh/io/atomic_output.h"
+#include "isomesh/io/output_file.h"
 #include "isomesh/io/input_source.h"
 #include "isomesh/io/mesh_writer.h"
 #include "isomesh/io/openvdb_volume.h"
@@ -42,6 +42,7 @@ struct ExtractArgs {
   ResolutionGoalArgs goal;  // --tolerance / --max-triangles choose the resolution
   VolumeArgs volume;
   std::string output;
+  std::string format;  // else from the output's extension
   std::string stats;
   bool ascii = false;
   bool quiet = false;
@@ -62,15 +63,21 @@ std::string yes_no(bool b) { return b ? "yes" : "no"; }
 
 void run_extract(const ExtractArgs& args) {
   // Check everything that can be checked before the long work starts.
-  if (!mesh_format_for(args.output))
-    throw InputError(args.output + ": unknown mesh format '" + std::filesystem::path(args.output).extension().string() +
-                     "' (use " + mesh_format_list() + ")");
-  check_writable(args.output);
-  if (!args.stats.empty()) check_writable(args.stats);
+  note_input_file(args.input);
+  std::optional<MeshFormat> format = mesh_format_for(args.output);
+  if (!args.format.empty()) {
+    format = mesh_format_named(args.format);
+    if (!format) throw InputError("--format: unknown mesh format '" + args.format + "' (use " + mesh_format_list() + ")");
+  } else if (!format) {
+    throw InputError(output_name(args.output) + ": unknown mesh format '" + std::filesystem::path(args.output).extension().string() +
+                     "' (use " + mesh_format_list() + (written_in_place(args.output) ? ", or --format" : "") + ")");
+  }
+  check_output(args.output);
+  if (!args.stats.empty()) check_output(args.stats);
   if (!args.save_volume.empty()) {
     if (std::filesystem::path(args.save_volume).extension() != ".vdb")
       throw InputError(args.save_volume + ": --save-volume writes OpenVDB files (.vdb)");
-    check_writable(args.save_volume);
+    check_output(args.save_volume);
   }
   if (args.smooth < 0 || args.smooth > 10000) throw InputError("--smooth: the number of iterations must lie in 0..10000");
   if (!(args.max_error >= 0.0) || !std::isfinite(args.max_error)) throw InputError("--max-error: must be a number of voxels >= 0");
@@ -147,21 +154,23 @@ void run_extract(const ExtractArgs& args) {
     post_line += "refined: " + std::to_string(rr.moved) + " vertices onto the surface, " +
                  std::to_string(rr.kept_too_far + rr.kept_would_flip) + " kept";
   }
-  TriMesh mesh = to_trimesh(indexed);
+  // The half-edge mesh only where smoothing or decimation need its connectivity.
+  std::optional<TriMesh> mesh;
+  if (args.smooth > 0 || args.max_error > 0.0) mesh = to_trimesh(indexed);
   if (args.smooth > 0) {
-    taubin_smooth(mesh, args.smooth);
+    taubin_smooth(*mesh, args.smooth);
     post["smooth"] = args.smooth;
     post_line += std::string(post_line.empty() ? "" : "; ") + "Taubin " + std::to_string(args.smooth) + " iterations";
   }
   if (args.max_error > 0.0) {
-    const std::size_t before = mesh.n_faces();
-    decimate(mesh, {args.max_error * voxel, 0});
+    const std::size_t before = mesh->n_faces();
+    decimate(*mesh, {args.max_error * voxel, 0});
     post["decimate"] = {{"max_error_voxels", args.max_error}, {"max_error", args.max_error * voxel}, {"triangles_before", before}};
     post_line += std::string(post_line.empty() ? "" : "; ") + "decimated " + std::to_string(before) + " -> " +
-                 std::to_string(mesh.n_faces()) + " triangles within " + format_number(args.max_error) + " voxel";
+                 std::to_string(mesh->n_faces()) + " triangles within " + format_number(args.max_error) + " voxel";
   }
   const bool post_processed = args.refine || args.smooth > 0 || args.max_error > 0.0;
-  if (post_processed && (args.smooth > 0 || args.max_error > 0.0)) indexed = to_indexed(mesh);
+  if (mesh) indexed = to_indexed(*mesh);
   const double post_seconds = seconds_since(t);
 
   t = std::chrono::steady_clock::now();
@@ -178,7 +187,8 @@ void run_extract(const ExtractArgs& args) {
   }
   MeshWriteOptions wopt;
   wopt.ascii = args.ascii;
-  write_mesh(args.output, mesh, wopt);
+  wopt.format = format;
+  write_mesh(args.output, indexed, wopt);
   const double write_seconds = seconds_since(t);
 
   Report r;
@@ -225,7 +235,7 @@ void run_extract(const ExtractArgs& args) {
   r.add("manifold", m.manifold(), yes_no(m.manifold()));
   r.add("oriented", m.oriented(), yes_no(m.oriented()));
   r.add("output", args.output + (args.save_volume.empty() ? "" : ", volume " + args.save_volume));
-  if (!args.quiet) r.print(std::cout);
+  if (!args.quiet) r.print(summary_stream({args.output, args.stats}));
   if (!args.stats.empty()) r.save(args.stats);
 }
 
@@ -246,7 +256,11 @@ void add_extract_command(CLI::App& app) {
       non_finite_help +
       "\nOutput formats by extension: .ply and .stl binary (text with --ascii), .obj and .off\n"
       "text, .vtp VTK XML polydata (binary, text with --ascii).\n"
-      "Exit codes: 0 ok, 2 bad input or option or unwritable output, 1 internal failure.");
+      "Outputs are written under a temporary name in their folder, synced to disk (unless\n"
+      "--no-sync) and renamed into place: a failed or interrupted run leaves no partial file\n"
+      "and an existing one untouched. Devices, FIFOs and '-' are written directly.\n"
+      "Exit codes: 0 ok, 2 bad input or option or unwritable output, 1 failed write (disk full)\n"
+      "or internal failure, 128 + N when stopped by signal N (130 SIGINT, 143 SIGTERM).");
   cmd->add_option("input", args->input, "Scene name, scene file (.json) or volume file")->required();
   cmd->add_option("--iso", args->iso, "Threshold (default: the scene's, or the middle of a volume's value range)");
   cmd->add_option("--method", args->method, "Meshing method: " + join_names(mesh_method_names()))
@@ -255,7 +269,11 @@ void add_extract_command(CLI::App& app) {
   add_grid_options(*cmd, args->grid);
   add_resolution_goal_options(*cmd, args->goal);
   add_volume_options(*cmd, args->volume);
-  cmd->add_option("-o,--output", args->output, "Output mesh file (.ply, .obj, .stl, .off, .vtp)")->required();
+  cmd->add_option("-o,--output", args->output,
+                  "Output mesh file (.ply, .obj, .stl, .off, .vtp); '-' is standard output (with --format; the summary then "
+                  "goes to stderr)")
+      ->required();
+  cmd->add_option("--format", args->format, "Mesh format when the output's name does not say it: " + mesh_format_list());
   cmd->add_option("--stats", args->stats, "Also write the printed figures as JSON to this file");
   add_non_finite_options(*cmd, args->non_finite);
   cmd->add_flag("--refine", args->refine,

@@ -8,7 +8,7 @@
 
 #include "isomesh/core/error.h"
 #include "isomesh/core/parallel.h"
-#include "isomesh/io/atomic_output.h"
+#include "isomesh/io/output_file.h"
 #include "isomesh/io/input_source.h"
 #include "isomesh/volume/histogram.h"
 #include "isomesh/volume/threshold_suggestions.h"
@@ -46,7 +46,8 @@ std::string histogram_lines(const ValueHistogram& h) {
 
 void run_info(const InfoArgs& args) {
   if (args.bins < 1 || args.bins > 4096) throw InputError("--bins: " + std::to_string(args.bins) + " is not in 1..4096");
-  if (!args.stats.empty()) check_writable(args.stats);
+  note_input_file(args.input);
+  if (!args.stats.empty()) check_output(args.stats);
   ThreadLimit limit(args.grid.threads);
   LoadedInput in = load_input(args.input, args.grid.voxelize(), args.volume.read_options());
   args.volume.reduce(in);

@@ -8,6 +8,9 @@
 #include "view_command.h"
 
 #include "isomesh/core/error.h"
+#include "isomesh/core/interrupt_cleanup.h"
+#include "isomesh/io/library_messages.h"
+#include "isomesh/io/output_file.h"
 
 #include <CLI/CLI.hpp>
 
@@ -16,9 +19,20 @@
 #include <string>
 
 int main(int argc, char** argv) {
+  // First: an interrupt from here on removes the outputs in progress.
+  isomesh::install_interrupt_cleanup();
   CLI::App app{"isomesh: turns density fields (procedural scenes, scans) into meshes, and measures them."};
   app.require_subcommand(1);
   app.set_version_flag("--version", "isomesh 0.1.0");
+  // Options of every command, given before or after the command's name.
+  app.fallthrough();
+  // Flag callbacks run while parsing, before any command runs.
+  isomesh::route_library_messages(false);
+  app.add_flag_callback("--no-sync", [] { isomesh::set_output_sync(false); },
+                        "Do not flush outputs to disk before renaming them into place (faster on slow disks; a crash "
+                        "right after may then leave an empty or partial file)");
+  app.add_flag_callback("--verbose", [] { isomesh::route_library_messages(true); },
+                        "Also print the libraries' own warnings and errors (VTK's), each prefixed, to stderr");
   isomesh::cli::add_extract_command(app);
   isomesh::cli::add_sweep_command(app);
   isomesh::cli::add_info_command(app);
@@ -50,6 +64,9 @@ int main(int argc, char** argv) {
   } catch (const isomesh::InputError& e) {
     std::cerr << "isomesh: " << e.what() << '\n';
     return 2;
+  } catch (const isomesh::WriteError& e) {
+    std::cerr << "isomesh: " << e.what() << '\n';
+    return 1;
   } catch (const isomesh::OutputError& e) {
     std::cerr << "isomesh: " << e.what() << '\n';
     return 2;

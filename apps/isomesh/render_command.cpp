@@ -11,7 +11,7 @@
 
 #include "isomesh/core/error.h"
 #include "isomesh/core/parallel.h"
-#include "isomesh/io/atomic_output.h"
+#include "isomesh/io/output_file.h"
 #include "isomesh/io/image_writer.h"
 #include "isomesh/io/input_source.h"
 #include "isomesh/render/fog.h"
@@ -202,8 +202,8 @@ void run_render(const RenderArgs& args) {
   // Everything that can be checked is checked before the long work starts.
   const auto mode = modes().find(args.mode);
   if (mode == modes().end()) throw InputError("--mode " + args.mode + ": unknown mode (valid: " + mode_names() + ")");
-  if (lower_extension(args.output) != ".png") throw InputError(args.output + ": the output must be a .png file");
-  if (!args.pfm.empty() && lower_extension(args.pfm) != ".pfm") throw InputError(args.pfm + ": --pfm must name a .pfm file");
+  if (!written_in_place(args.output) && lower_extension(args.output) != ".png") throw InputError(args.output + ": the output must be a .png file");
+  if (!args.pfm.empty() && !written_in_place(args.pfm) && lower_extension(args.pfm) != ".pfm") throw InputError(args.pfm + ": --pfm must name a .pfm file");
   const ImageSize size = parse_image_size(args.size);
   const int width = size.width, height = size.height;
   if (!(args.step > 0.0) || !std::isfinite(args.step)) throw InputError("--step " + format_number(args.step) + ": must be a positive number of voxels");
@@ -234,10 +234,11 @@ void run_render(const RenderArgs& args) {
   const Vec3 up = args.up.empty() ? Vec3(0.0, 1.0, 0.0) : vec3_option("--up", args.up, "a direction");
   const Vec3 background = color_option("--background", args.background);
   if (!(args.ambient >= 0.0 && std::isfinite(args.ambient))) throw InputError("--ambient: must be a number >= 0");
-  check_writable(args.output);
-  if (!args.pfm.empty()) check_writable(args.pfm);
-  if (!args.depth.empty()) check_writable(args.depth);
-  if (!args.normals.empty()) check_writable(args.normals);
+  note_input_file(args.input);
+  check_output(args.output);
+  if (!args.pfm.empty()) check_output(args.pfm);
+  if (!args.depth.empty()) check_output(args.depth);
+  if (!args.normals.empty()) check_output(args.normals);
   ThreadLimit limit(args.grid.threads);
 
   // Procedural inputs are marched directly; volume files (and scenes cropped or
@@ -370,7 +371,7 @@ void run_render(const RenderArgs& args) {
   for (const std::string* p : {&args.pfm, &args.depth, &args.normals})
     if (!p->empty()) outputs += ", " + *p;
   r.add("output", outputs);
-  if (!args.quiet) r.print(std::cout);
+  if (!args.quiet) r.print(summary_stream({args.output, args.pfm, args.depth, args.normals}));
 }
 
 }  // namespace

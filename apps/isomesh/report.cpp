@@ -1,11 +1,11 @@
 #include "report.h"
 
 #include "isomesh/core/error.h"
-#include "isomesh/io/atomic_output.h"
+#include "isomesh/io/output_file.h"
 
 #include <array>
 #include <charconv>
-#include <fstream>
+#include <iostream>
 #include <iomanip>
 #include <sstream>
 
@@ -26,14 +26,12 @@ void Report::print(std::ostream& out) const {
   for (const auto& [k, v] : lines_) out << std::left << std::setw(int(width) + 2) << k << v << '\n';
 }
 
-void Report::save(const std::filesystem::path& path) const {
-  AtomicOutput out(path);
-  {
-    std::ofstream f(out.temp_path());
-    f << ordered_.dump(2) << '\n';
-    if (!f) throw OutputError(path.string() + ": cannot write");
-  }
-  out.commit();
+void Report::save(const std::filesystem::path& path) const { write_output(path, ordered_.dump(2) + '\n'); }
+
+std::ostream& summary_stream(std::initializer_list<std::string> outputs) {
+  for (const std::string& o : outputs)
+    if (is_standard_output(o)) return std::cerr;
+  return std::cout;
 }
 
 std::string format_number(double v, int precision) {

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <initializer_list>
 #include <ostream>
 #include <string>
 #include <utility>
@@ -23,12 +24,16 @@ class Report {
 
   void print(std::ostream& out) const;
   const nlohmann::ordered_json& json() const { return ordered_; }
-  void save(const std::filesystem::path& path) const;  // atomic
+  void save(const std::filesystem::path& path) const;  // through an OutputFile (output_file.h)
 
  private:
   nlohmann::ordered_json ordered_;
   std::vector<std::pair<std::string, std::string>> lines_;
 };
+
+// Where a command prints its summary: stdout, or stderr when one of its
+// outputs is standard output ("-"), so that the summary and the data never mix.
+std::ostream& summary_stream(std::initializer_list<std::string> outputs);
 
 std::string format_number(double v, int precision = 6);
 // The shortest text that reads back as exactly v (for CSV and thresholds to pass on).

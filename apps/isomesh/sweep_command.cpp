@@ -15,7 +15,7 @@
 
 #include "isomesh/core/error.h"
 #include "isomesh/core/parallel.h"
-#include "isomesh/io/atomic_output.h"
+#include "isomesh/io/output_file.h"
 #include "isomesh/io/input_source.h"
 #include "isomesh/mesh/measures.h"
 #include "isomesh/mesher/method.h"
@@ -90,11 +90,10 @@ void print_table(std::ostream& out, const std::vector<Row>& rows) {
   }
 }
 
-void write_csv(const std::filesystem::path& path, const std::vector<Row>& rows) {
-  std::ofstream f(path);
-  f << join_names(kColumns, ",") << '\n';
-  for (const Row& r : rows) f << join_names(fields(r, true), ",") << '\n';
-  if (!f) throw OutputError(path.string() + ": cannot write");
+void write_csv(ByteSink& out, const std::vector<Row>& rows) {
+  std::string text = join_names(kColumns, ",") + '\n';
+  for (const Row& r : rows) text += join_names(fields(r, true), ",") + '\n';
+  out.write(text);
 }
 
 // N thresholds from a to b inclusive, evenly spaced (a alone for N = 1). The
@@ -137,12 +136,13 @@ void run_sweep(const SweepArgs& args) {
   const std::vector<MeshMethod> methods = parse_methods(args.methods);
   if (args.from && !std::isfinite(*args.from)) throw InputError("--from: the threshold must be a finite number");
   if (args.to && !std::isfinite(*args.to)) throw InputError("--to: the threshold must be a finite number");
-  if (!args.csv.empty()) check_writable(args.csv);
+  note_input_file(args.input);
+  if (!args.csv.empty()) check_output(args.csv);
   std::filesystem::path gnuplot;
   if (!args.chart.empty()) {
-    if (std::filesystem::path(args.chart).extension() != ".png")
+    if (!written_in_place(args.chart) && std::filesystem::path(args.chart).extension() != ".png")
       throw InputError(args.chart + ": --chart writes PNG; give the file a .png extension");
-    check_writable(args.chart);
+    check_output(args.chart);
     gnuplot = find_gnuplot("--chart");
   }
   ThreadLimit limit(args.grid.threads);
@@ -220,10 +220,10 @@ void run_sweep(const SweepArgs& args) {
   }
 
   // Both outputs are written under temporary names, then renamed together.
-  std::optional<AtomicOutput> csv_out, chart_out;
+  std::optional<OutputFile> csv_out, chart_out;
   if (!args.csv.empty()) {
     csv_out.emplace(args.csv);
-    write_csv(csv_out->temp_path(), rows);
+    write_csv(*csv_out, rows);
   }
   if (!args.chart.empty()) {
     chart_out.emplace(args.chart);
@@ -248,7 +248,7 @@ void run_sweep(const SweepArgs& args) {
     spec.x_label = "threshold";
     spec.panel_labels = {"area", "components", "Euler characteristic"};
     spec.panel_integer = {false, true, true};
-    render_line_chart(gnuplot, chart_out->temp_path(), spec, series);
+    render_line_chart(gnuplot, *chart_out, spec, series);
   }
   if (csv_out) csv_out->commit();
   if (chart_out) chart_out->commit();

@@ -10,7 +10,7 @@
 
 #include "isomesh/core/error.h"
 #include "isomesh/core/parallel.h"
-#include "isomesh/io/atomic_output.h"
+#include "isomesh/io/output_file.h"
 #include "isomesh/io/input_source.h"
 #include "isomesh/mesher/method.h"
 #include "viewer.h"
@@ -43,9 +43,10 @@ void run_view(const ViewArgs& args) {
   if (size.width < 16 || size.height < 16) throw InputError("--size: the window must be at least 16x16, got '" + args.size + "'");
   const int width = size.width, height = size.height;
   if (!args.screenshot.empty()) {
-    if (std::filesystem::path(args.screenshot).extension() != ".png")
+    note_input_file(args.input);
+    if (!written_in_place(args.screenshot) && std::filesystem::path(args.screenshot).extension() != ".png")
       throw InputError(args.screenshot + ": the screenshot must be a .png file");
-    check_writable(args.screenshot);
+    check_output(args.screenshot);
   }
   if (args.iso && !std::isfinite(*args.iso)) throw InputError("--iso: the threshold must be a finite number");
   const MeshMethod method = mesh_method_from_name(args.method);

@@ -3,7 +3,7 @@
 #include "background_mesher.h"
 
 #include "isomesh/core/error.h"
-#include "isomesh/io/atomic_output.h"
+#include "isomesh/io/output_file.h"
 #include "isomesh/io/vtk_polydata.h"
 
 #include <vtkActor.h>
@@ -30,6 +30,7 @@
 #include <vtkSmartVolumeMapper.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
+#include <vtkUnsignedCharArray.h>
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
 #include <vtkWindowToImageFilter.h>
@@ -315,13 +316,15 @@ struct Viewer::Impl {
     grab->SetInputBufferTypeToRGB();
     grab->ReadFrontBufferOff();
     grab->Update();
-    AtomicOutput out(path);
+    // Encoded in memory; the bytes go through the checked OutputFile.
     vtkNew<vtkPNGWriter> writer;
     writer->SetInputConnection(grab->GetOutputPort());
-    writer->SetFileName(out.temp_path().string().c_str());
+    writer->WriteToMemoryOn();
     writer->Write();
-    if (writer->GetErrorCode() != 0) throw OutputError(path.string() + ": could not write the screenshot");
-    out.commit();
+    vtkUnsignedCharArray* png = writer->GetResult();
+    if (writer->GetErrorCode() != 0 || !png || png->GetNumberOfValues() == 0)
+      throw std::runtime_error(output_name(path) + ": VTK could not encode the screenshot");
+    write_output(path, std::string_view(reinterpret_cast<const char*>(png->GetPointer(0)), std::size_t(png->GetNumberOfValues())));
   }
 };
 

@@ -4,7 +4,9 @@ add_library(isomesh_io
   dicom_parser.cpp
   dicom_reader.cpp
   mesh_writer.cpp
-  atomic_output.cpp
+  output_file.cpp
+  library_messages.cpp
+  mesh_encoders.cpp
   input_source.cpp
   volume_reader.cpp
   volume_file.cpp
@@ -24,5 +26,5 @@ target_link_libraries(isomesh_io PUBLIC isomesh_core isomesh_field isomesh_volum
 
 # INRIMAGE through CGAL's ImageIO (header-only here; zlib inside for .inr.gz)
 # and OpenVDB files through OpenVDB's own IO.
-target_sources(isomesh_io PRIVATE inrimage_header.cpp inrimage_reader.cpp openvdb_reader.cpp)
+target_sources(isomesh_io PRIVATE inrimage_header.cpp inrimage_reader.cpp openvdb_reader.cpp openvdb_writer.cpp)
 target_link_libraries(isomesh_io PRIVATE CGAL::CGAL_ImageIO OpenVDB::openvdb)

@@ -1,17 +1,17 @@
 #include "isomesh/io/image_writer.h"
 
 #include "isomesh/core/error.h"
-#include "isomesh/io/atomic_output.h"
+#include "isomesh/io/output_file.h"
 
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPNGReader.h>
 #include <vtkPNGWriter.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <string>
 
 namespace isomesh {
@@ -23,9 +23,10 @@ std::uint8_t unit_byte(float v) {
   return std::uint8_t(std::lround(v * 255.0f));
 }
 
-// Writes 8-bit RGBA rows (row 0 at the top) as a PNG.
+// Writes 8-bit RGBA rows (row 0 at the top) as a PNG: VTK encodes into
+// memory, the bytes go through the checked OutputFile.
 void write_rgba8(const std::filesystem::path& path, int width, int height, const std::vector<std::uint8_t>& rgba) {
-  if (width <= 0 || height <= 0) throw InputError(path.string() + ": cannot write an empty image");
+  if (width <= 0 || height <= 0) throw InputError(output_name(path) + ": cannot write an empty image");
   vtkNew<vtkImageData> img;
   img->SetDimensions(width, height, 1);
   img->AllocateScalars(VTK_UNSIGNED_CHAR, 4);
@@ -33,25 +34,24 @@ void write_rgba8(const std::filesystem::path& path, int width, int height, const
   // VTK's row 0 is the bottom row of the file.
   const std::size_t row = std::size_t(width) * 4;
   for (int y = 0; y < height; ++y) std::memcpy(dst + std::size_t(height - 1 - y) * row, rgba.data() + std::size_t(y) * row, row);
-  AtomicOutput out(path);
+  OutputFile out(path);
   vtkNew<vtkPNGWriter> writer;
   writer->SetInputData(img);
-  writer->SetFileName(out.temp_path().string().c_str());
+  writer->WriteToMemoryOn();
   writer->Write();
-  if (writer->GetErrorCode() != 0) throw OutputError(path.string() + ": could not write the PNG image");
+  vtkUnsignedCharArray* png = writer->GetResult();
+  if (writer->GetErrorCode() != 0 || !png || png->GetNumberOfValues() == 0)
+    throw std::runtime_error(output_name(path) + ": VTK could not encode the PNG image");
+  out.write(png->GetPointer(0), std::size_t(png->GetNumberOfValues()));
   out.commit();
 }
 
 void write_pfm_channels(const std::filesystem::path& path, int width, int height, int channels, const float* rows) {
-  if (width <= 0 || height <= 0) throw InputError(path.string() + ": cannot write an empty image");
-  AtomicOutput out(path);
-  {
-    std::ofstream f(out.temp_path(), std::ios::binary);
-    f << (channels == 1 ? "Pf" : "PF") << "\n" << width << " " << height << "\n-1.0\n";
-    const std::size_t row = std::size_t(width) * std::size_t(channels);
-    for (int y = height - 1; y >= 0; --y) f.write(reinterpret_cast<const char*>(rows + std::size_t(y) * row), std::streamsize(row * sizeof(float)));
-    if (!f.flush()) throw OutputError(path.string() + ": could not write the PFM image");
-  }
+  if (width <= 0 || height <= 0) throw InputError(output_name(path) + ": cannot write an empty image");
+  OutputFile out(path);
+  out.write(std::string(channels == 1 ? "Pf" : "PF") + "\n" + std::to_string(width) + " " + std::to_string(height) + "\n-1.0\n");
+  const std::size_t row = std::size_t(width) * std::size_t(channels);
+  for (int y = height - 1; y >= 0; --y) out.write(rows + std::size_t(y) * row, row * sizeof(float));
   out.commit();
 }
 

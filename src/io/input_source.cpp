@@ -1,5 +1,7 @@
 #include "isomesh/io/input_source.h"
 
+#include "isomesh/io/output_file.h"
+
 #include "isomesh/core/error.h"
 #include "isomesh/io/volume_reader.h"
 
@@ -64,9 +66,12 @@ LoadedInput load_input(const std::string& input, const VoxelizeOptions& voxelize
     throw InputError("--grid " + read.grid_name + ": " + input + " is not an OpenVDB file (.vdb): only those have named grids");
   }
   const auto start = std::chrono::steady_clock::now();
+  // No output of this run may replace what it reads (output_file.h).
+  if (out.kind != InputKind::builtin_scene) note_input_file(input);
   if (out.kind == InputKind::volume_file) {
     VolumeInfo info;
     out.volume = read_volume(fs::path(input), read, &info);
+    for (const fs::path& f : info.files) note_input_file(f);
     out.description = info.format + " volume" + (info.sample_type.empty() ? "" : ", " + info.sample_type);
     out.volume_info = std::move(info);
   } else {

@@ -1,11 +1,9 @@
 #include "isomesh/io/mesh_writer.h"
 
-// MeshIO registers OpenMesh's readers and writers; include it before the mesh.
-#include <OpenMesh/Core/IO/MeshIO.hh>
-#include <OpenMesh/Core/System/omstream.hh>
+#include "mesh_encoders.h"
 
 #include "isomesh/core/error.h"
-#include "isomesh/io/atomic_output.h"
+#include "isomesh/io/output_file.h"
 #include "isomesh/io/vtk_polydata.h"
 
 #include <vtkNew.h>
@@ -18,55 +16,66 @@
 
 namespace isomesh {
 
-std::optional<MeshFormat> mesh_format_for(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  if (ext == ".ply") return MeshFormat::ply;
-  if (ext == ".obj") return MeshFormat::obj;
-  if (ext == ".stl") return MeshFormat::stl;
-  if (ext == ".off") return MeshFormat::off;
-  if (ext == ".vtp") return MeshFormat::vtp;
+std::optional<MeshFormat> mesh_format_named(const std::string& name) {
+  std::string n = name;
+  std::transform(n.begin(), n.end(), n.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  if (n == "ply") return MeshFormat::ply;
+  if (n == "obj") return MeshFormat::obj;
+  if (n == "stl") return MeshFormat::stl;
+  if (n == "off") return MeshFormat::off;
+  if (n == "vtp") return MeshFormat::vtp;
   return std::nullopt;
+}
+
+std::optional<MeshFormat> mesh_format_for(const std::filesystem::path& path) {
+  const std::string ext = path.extension().string();
+  if (ext.size() < 2) return std::nullopt;
+  return mesh_format_named(ext.substr(1));
 }
 
 std::string mesh_format_list() { return "ply, obj, stl, off, vtp"; }
 
 namespace {
 
-void write_vtp(const std::filesystem::path& path, const TriMesh& mesh, const MeshWriteOptions& options) {
+// VTK writes into memory; the bytes then go through the checked sink (VTK's
+// file writer does not report every short write).
+void write_vtp(ByteSink& sink, const IndexedMesh& mesh, const MeshWriteOptions& options) {
   vtkSmartPointer<vtkPolyData> pd = to_polydata(mesh);
   if (!options.normals) pd->GetPointData()->SetNormals(nullptr);
-  AtomicOutput out(path);
   vtkNew<vtkXMLPolyDataWriter> writer;
   writer->SetInputData(pd);
-  writer->SetFileName(out.temp_path().string().c_str());
+  writer->WriteToOutputStringOn();
   if (options.ascii) writer->SetDataModeToAscii();
   else writer->SetDataModeToAppended();
-  if (writer->Write() != 1 || writer->GetErrorCode() != 0) throw OutputError(path.string() + ": VTK could not write the polydata");
-  out.commit();
+  if (writer->Write() != 1 || writer->GetErrorCode() != 0) throw std::runtime_error("VTK could not encode the polydata");
+  sink.write(writer->GetOutputString());
 }
 
 }  // namespace
 
-void write_mesh(const std::filesystem::path& path, const TriMesh& mesh, const MeshWriteOptions& options) {
-  const auto format = mesh_format_for(path);
-  if (!format) throw InputError(path.string() + ": unknown mesh format '" + path.extension().string() + "' (use " + mesh_format_list() + ")");
-  if (*format == MeshFormat::vtp) return write_vtp(path, mesh, options);
-  OpenMesh::IO::Options opt;
-  const bool binary = !options.ascii && (*format == MeshFormat::ply || *format == MeshFormat::stl);
-  if (binary) opt += OpenMesh::IO::Options::Binary;
-  if (options.normals && mesh.has_vertex_normals() && (*format == MeshFormat::ply || *format == MeshFormat::obj))
-    opt += OpenMesh::IO::Options::VertexNormal;
-  AtomicOutput out(path);
-  // OpenMesh logs every write ("[STLWriter] : write binary file"); the command's
-  // own summary says what was written.
-  omlog().disable();
-  omout().disable();
-  // 10 significant digits in the text formats keeps sub-micrometre detail at
-  // scanner origins of 1e6 mm; OpenMesh's binary PLY and STL store float32.
-  if (!OpenMesh::IO::write_mesh(mesh, out.temp_path().string(), opt, 10))
-    throw OutputError(path.string() + ": OpenMesh could not write the mesh");
+void write_mesh(ByteSink& sink, MeshFormat format, const IndexedMesh& mesh, const MeshWriteOptions& options) {
+  const detail::MeshEncoding e{options.ascii, options.normals};
+  switch (format) {
+    case MeshFormat::ply: return detail::encode_ply(sink, mesh, e);
+    case MeshFormat::stl: return detail::encode_stl(sink, mesh, e);
+    case MeshFormat::obj: return detail::encode_obj(sink, mesh, e);
+    case MeshFormat::off: return detail::encode_off(sink, mesh);
+    case MeshFormat::vtp: return write_vtp(sink, mesh, options);
+  }
+}
+
+void write_mesh(const std::filesystem::path& path, const IndexedMesh& mesh, const MeshWriteOptions& options) {
+  const auto format = options.format ? options.format : mesh_format_for(path);
+  if (!format)
+    throw InputError(output_name(path) + ": unknown mesh format '" + path.extension().string() + "' (use " + mesh_format_list() +
+                     (path == "-" ? "; standard output needs --format" : "") + ")");
+  OutputFile out(path);
+  write_mesh(out, *format, mesh, options);
   out.commit();
+}
+
+void write_mesh(const std::filesystem::path& path, const TriMesh& mesh, const MeshWriteOptions& options) {
+  write_mesh(path, to_indexed(mesh), options);
 }
 
 }  // namespace isomesh

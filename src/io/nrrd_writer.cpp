@@ -2,21 +2,17 @@
 #include "isomesh/io/nrrd.h"
 
 #include "isomesh/core/error.h"
+#include "isomesh/io/output_file.h"
 
 #include <zlib.h>
 
-#include <atomic>
 #include <bit>
 #include <charconv>
 #include <cstring>
-#include <fstream>
 #include <ostream>
 #include <stdexcept>
 #include <string>
-#include <system_error>
 #include <vector>
-
-#include <unistd.h>
 
 namespace isomesh {
 namespace fs = std::filesystem;
@@ -121,33 +117,9 @@ void write_nrrd(std::ostream& out, const DenseVolume& volume, NrrdEncoding encod
 
 void write_nrrd(const fs::path& path, const DenseVolume& volume, NrrdEncoding encoding) {
   if (volume.geometry().empty() || volume.size() == 0) throw std::invalid_argument("write_nrrd: empty volume");
-  static std::atomic<unsigned> counter{0};
-  fs::path temp = path;
-  temp += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-  auto fail = [&](const std::string& problem) {
-    std::error_code ignored;
-    fs::remove(temp, ignored);
-    throw OutputError(path.string() + ": " + problem);
-  };
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) fail("cannot create (" + std::generic_category().message(errno) + ")");
-    try {
-      write_nrrd(out, volume, encoding);
-    } catch (...) {
-      out.close();
-      std::error_code ignored;
-      fs::remove(temp, ignored);
-      throw;
-    }
-    out.flush();
-    if (!out) fail("write failed (" + std::generic_category().message(errno) + ")");
-    out.close();
-    if (!out) fail("write failed (" + std::generic_category().message(errno) + ")");
-  }
-  std::error_code ec;
-  fs::rename(temp, path, ec);
-  if (ec) fail("cannot rename the temporary file into place (" + ec.message() + ")");
+  OutputFile out(path);
+  write_nrrd(out.stream(), volume, encoding);
+  out.commit();
 }
 
 }  // namespace isomesh

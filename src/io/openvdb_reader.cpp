@@ -1,4 +1,4 @@
-// OpenVDB reader and writer: OpenVDB's io::File, densified with
+// OpenVDB reader: OpenVDB's io::File, densified with
 // tools::copyToDense into the project's x-fastest DenseVolume.
 //
 // OpenVDB trusts its input: a damaged or truncated file makes it read
@@ -9,7 +9,6 @@
 #include "isomesh/io/openvdb_volume.h"
 
 #include "isomesh/core/error.h"
-#include "isomesh/io/atomic_output.h"
 
 #include <openvdb/io/File.h>
 #include <openvdb/openvdb.h>
@@ -408,56 +407,6 @@ DenseVolume read_openvdb(const fs::path& path, const std::string& grid_name, Vol
     if (level_set) info->rescale_slope = -1.0;
   }
   return volume;
-}
-
-void write_openvdb(const fs::path& path, const DenseVolume& volume, const std::string& grid_name) {
-  const GridGeometry& g = volume.geometry();
-  if (g.empty()) throw std::invalid_argument("write_openvdb: empty volume");
-  for (Index d : g.dims)
-    if (d > Index(std::numeric_limits<openvdb::Int32>::max()))
-      throw std::invalid_argument("write_openvdb: dims beyond OpenVDB's 32-bit index range");
-  openvdb::initialize();
-
-  auto grid = openvdb::FloatGrid::create(0.0f);
-  grid->setName(grid_name);
-  // The linear part first, then the translation: OpenVDB simplifies a
-  // transform when it is made, and finding the scale of a matrix that also
-  // translates costs the voxel size its last bits.
-  openvdb::Mat4d m = openvdb::Mat4d::identity();
-  for (int r = 0; r < 3; ++r) {
-    const Vec3 step = g.axes[r] * g.spacing[r];
-    for (int c = 0; c < 3; ++c) m(r, c) = step[c];
-  }
-  auto xf = std::make_shared<openvdb::math::Transform>(std::make_shared<openvdb::math::AffineMap>(m));
-  xf->postTranslate(openvdb::Vec3d(g.origin.x, g.origin.y, g.origin.z));
-  grid->setTransform(xf);
-
-  // Every sample active, so that a read gives back the same box.
-  auto acc = grid->getAccessor();
-  for (Index k = 0; k < g.dims[2]; ++k)
-    for (Index j = 0; j < g.dims[1]; ++j)
-      for (Index i = 0; i < g.dims[0]; ++i)
-        acc.setValueOn(openvdb::Coord(openvdb::Int32(i), openvdb::Int32(j), openvdb::Int32(k)), volume.at(i, j, k));
-
-  AtomicOutput out(path);
-  try {
-    openvdb::io::File file(out.temp_path().string());
-    file.write(openvdb::GridCPtrVec{grid});
-    file.close();
-  } catch (const std::exception& e) {
-    throw OutputError(path.string() + ": cannot write (" + one_line(e.what()) + ")");
-  }
-  out.commit();
-}
-
-void write_openvdb(const fs::path& path, const SparseVolume& volume, const std::string& grid_name) {
-  AtomicOutput out(path);
-  try {
-    volume.write_vdb_file(out.temp_path(), grid_name);
-  } catch (const std::exception& e) {
-    throw OutputError(path.string() + ": cannot write (" + one_line(e.what()) + ")");
-  }
-  out.commit();
 }
 
 }  // namespace isomesh

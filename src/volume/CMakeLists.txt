@@ -9,5 +9,6 @@ add_library(isomesh_volume
   block_range.cpp
   sparse_volume.cpp
   sparse_voxelizer.cpp
+  vdb_archive.cpp
 )
 target_link_libraries(isomesh_volume PUBLIC isomesh_core isomesh_field PRIVATE TBB::tbb OpenVDB::openvdb isomesh_build_options)

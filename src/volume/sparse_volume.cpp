@@ -2,7 +2,7 @@
 
 #include "sparse_volume_impl.h"
 
-#include <openvdb/io/File.h>
+#include "isomesh/volume/vdb_archive.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
@@ -82,24 +82,12 @@ ValueRange SparseVolume::range() const {
       });
 }
 
-void SparseVolume::write_vdb_file(const std::filesystem::path& path, const std::string& grid_name) const {
-  const GridGeometry& g = impl_->geometry;
+void SparseVolume::write_vdb(std::ostream& os, const std::string& grid_name) const {
   openvdb::FloatGrid::Ptr grid = impl_->grid->deepCopy();
   grid->setName(grid_name);
-  // As io's dense writer does: the linear part first, then the translation,
-  // so that OpenVDB keeps the voxel size's last bits.
-  openvdb::Mat4d m = openvdb::Mat4d::identity();
-  for (int r = 0; r < 3; ++r) {
-    const Vec3 step = g.axes[r] * g.spacing[r];
-    for (int c = 0; c < 3; ++c) m(r, c) = step[c];
-  }
-  auto xf = std::make_shared<openvdb::math::Transform>(std::make_shared<openvdb::math::AffineMap>(m));
-  xf->postTranslate(openvdb::Vec3d(g.origin.x, g.origin.y, g.origin.z));
-  grid->setTransform(xf);
+  grid->setTransform(vdb_transform(impl_->geometry));
   grid->insertMeta("isomesh_iso", openvdb::DoubleMetadata(impl_->iso));
-  openvdb::io::File file(path.string());
-  file.write(openvdb::GridCPtrVec{grid});
-  file.close();
+  write_vdb_archive(os, grid);
 }
 
 }  // namespace isomesh

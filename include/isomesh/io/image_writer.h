@@ -1,7 +1,7 @@
 #pragma once
 // Image files: PNG (8 bits per channel, sRGB-encoded RGBA, through VTK's PNG
 // writer) and PFM (32-bit float, linear: "Pf" for one channel, "PF" for RGB).
-// Writes are atomic (atomic_output.h): a failed write leaves no file.
+// Written through an OutputFile (output_file.h): checked, synced, renamed into place.
 #include "isomesh/render/image.h"
 
 #include <cstdint>

@@ -1,8 +1,11 @@
 #pragma once
-// Mesh output, format chosen by the file extension: .ply and .stl binary by
-// default, .obj and .off text (all through OpenMesh's IO), and .vtp, VTK's
-// XML polydata (binary, compressed; through vtk_polydata.h and VTK's XML
-// writer). Atomic (see AtomicOutput).
+// Mesh output, format chosen by the file extension (or given): .ply and .stl
+// binary by default, .obj and .off text, and .vtp, VTK's XML polydata (binary,
+// compressed; through vtk_polydata.h and VTK's XML writer, into memory). Every
+// byte goes through an OutputFile (see output_file.h): checked, synced,
+// renamed into place.
+#include "isomesh/io/byte_sink.h"
+#include "isomesh/mesh/indexed_mesh.h"
 #include "isomesh/mesh/tri_mesh.h"
 
 #include <filesystem>
@@ -15,14 +18,21 @@ enum class MeshFormat { ply, obj, stl, off, vtp };
 
 // Lower-case extension lookup; nullopt if the extension names no format.
 std::optional<MeshFormat> mesh_format_for(const std::filesystem::path& path);
+// A format's name ("ply") and back; nullopt for an unknown name.
+std::optional<MeshFormat> mesh_format_named(const std::string& name);
 std::string mesh_format_list();  // "ply, obj, stl, off, vtp" for messages
 
 struct MeshWriteOptions {
   bool ascii = false;    // text PLY / STL / VTP instead of binary
   bool normals = true;   // write vertex normals where the format has them (PLY, OBJ, VTP)
+  std::optional<MeshFormat> format;  // else from the extension (needed for "-", standard output)
 };
 
-// Throws InputError for an unknown extension and OutputError if writing fails.
+// Throws InputError for an unknown format, OutputError if the target cannot
+// be made and WriteError if writing fails.
+void write_mesh(const std::filesystem::path& path, const IndexedMesh& mesh, const MeshWriteOptions& options = {});
 void write_mesh(const std::filesystem::path& path, const TriMesh& mesh, const MeshWriteOptions& options = {});
+// The same bytes into any sink (tests write to memory).
+void write_mesh(ByteSink& sink, MeshFormat format, const IndexedMesh& mesh, const MeshWriteOptions& options = {});
 
 }  // namespace isomesh

@@ -62,8 +62,8 @@ DenseVolume read_nrrd(std::istream& in, const std::filesystem::path& source, Nrr
 // Writes a float32 NRRD (NRRD0004, little endian, space directions (axes
 // times spacing) and space origin from the volume's geometry, exact to the
 // last bit for axis-aligned, permuted or mirrored axes). The file is
-// written under a temporary name and renamed into place; failures throw
-// OutputError "<path>: <problem>" and leave no file. Throws
+// written through an OutputFile (output_file.h); failures throw OutputError
+// or WriteError "<path>: <problem>" and leave no file. Throws
 // std::invalid_argument for an empty volume.
 void write_nrrd(const std::filesystem::path& path, const DenseVolume& volume,
                 NrrdEncoding encoding = NrrdEncoding::raw);

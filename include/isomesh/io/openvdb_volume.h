@@ -20,8 +20,9 @@
 //
 // Write: one FloatGrid (fog volume, background 0) holding every sample of
 // the volume as an active voxel at index (i, j, k), with a linear transform
-// giving the volume's spacing, axes and origin; written under a temporary
-// name and renamed into place. Failures throw OutputError "<path>: <problem>".
+// giving the volume's spacing, axes and origin; written through an
+// OutputFile (output_file.h). Failures throw OutputError or WriteError
+// "<path>: <problem>".
 #include "isomesh/io/volume_reader.h"
 #include "isomesh/volume/dense_volume.h"
 #include "isomesh/volume/sparse_volume.h"
@@ -37,8 +38,8 @@ DenseVolume read_openvdb(const std::filesystem::path& path, const std::string& g
 void write_openvdb(const std::filesystem::path& path, const DenseVolume& volume,
                    const std::string& grid_name = "density");
 
-// Write: the sparse grid itself (SparseVolume::write_vdb_file: stored samples
-// active, stand-ins on their side of the threshold inactive), atomically.
+// Write: the sparse grid itself (SparseVolume::write_vdb: stored samples
+// active, stand-ins on their side of the threshold inactive), likewise.
 // Read back, its active box densifies to samples whose mesh is the sparse one.
 void write_openvdb(const std::filesystem::path& path, const SparseVolume& volume,
                    const std::string& grid_name = "density");

@@ -20,6 +20,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -56,9 +57,9 @@ class SparseVolume {
 
   // One FloatGrid named grid_name: stored samples active, stand-ins inactive
   // (background: outside_value()), the lattice's spacing, axes and origin as
-  // its linear transform. Throws std::runtime_error from OpenVDB's IO; callers
-  // that need atomic output write to a temporary name (io/openvdb_volume.h).
-  void write_vdb_file(const std::filesystem::path& path, const std::string& grid_name) const;
+  // its linear transform, as an OpenVDB file's bytes onto a seekable stream
+  // (io/openvdb_volume.h writes it to a file). Throws openvdb::Exception.
+  void write_vdb(std::ostream& os, const std::string& grid_name) const;
 
   struct Impl;
   explicit SparseVolume(std::unique_ptr<Impl> impl);

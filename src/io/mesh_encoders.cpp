@@ -1,0 +1,221 @@
+#include "mesh_encoders.h"
+
+#include "isomesh/core/error.h"
+
+#include <tbb/parallel_for.h>
+
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace isomesh::detail {
+namespace {
+
+constexpr std::size_t kChunk = 1 << 15;      // elements per chunk
+constexpr std::size_t kWindow = 64;          // chunks encoded at once (bounds the memory held)
+
+// Encodes elements [0, count) in fixed chunks, in parallel, and writes the
+// chunks in order. `encode(begin, end, out)` appends the bytes of [begin, end).
+template <typename Encode>
+void encode_chunks(ByteSink& sink, std::size_t count, Encode encode) {
+  const std::size_t chunks = (count + kChunk - 1) / kChunk;
+  std::vector<std::string> window(kWindow);
+  for (std::size_t first = 0; first < chunks; first += kWindow) {
+    const std::size_t n = std::min(kWindow, chunks - first);
+    tbb::parallel_for(std::size_t(0), n, [&](std::size_t c) {
+      const std::size_t begin = (first + c) * kChunk, end = std::min(count, begin + kChunk);
+      window[c].clear();
+      encode(begin, end, window[c]);
+    });
+    for (std::size_t c = 0; c < n; ++c) sink.write(window[c]);
+  }
+}
+
+bool has_normals(const IndexedMesh& mesh, const MeshEncoding& e) {
+  return e.normals && !mesh.normals.empty() && mesh.normals.size() == mesh.positions.size();
+}
+
+// %.10g for positions (sub-micrometre detail at scanner origins of 1e6 mm),
+// the shortest exact text for float normals.
+void put(std::string& s, double v) {
+  char buf[32];
+  s.append(buf, std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 10).ptr);
+}
+void put(std::string& s, float v) {
+  char buf[32];
+  s.append(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+}
+void put(std::string& s, std::uint64_t v) {
+  char buf[24];
+  s.append(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+}
+template <typename T>
+void put3(std::string& s, const T& v) {
+  put(s, v.x);
+  s += ' ';
+  put(s, v.y);
+  s += ' ';
+  put(s, v.z);
+}
+
+template <typename T>
+void put_binary(std::string& s, T v) {
+  char b[sizeof(T)];
+  std::memcpy(b, &v, sizeof(T));  // little-endian on every machine this builds for
+  s.append(b, sizeof(T));
+}
+
+void check_index_range(const IndexedMesh& mesh, const char* format) {
+  if (mesh.positions.size() > std::size_t(std::numeric_limits<std::int32_t>::max()))
+    throw InputError(std::string(format) + ": more vertices than 32-bit indices can name");
+}
+
+Vec3f face_normal(const IndexedMesh& mesh, const Triangle& t) {
+  const Vec3 a = mesh.positions[t[0]], b = mesh.positions[t[1]], c = mesh.positions[t[2]];
+  const Vec3 n = glm::cross(b - a, c - a);
+  const double len = glm::length(n);
+  return len > 0.0 ? Vec3f(n / len) : Vec3f(0.0f);
+}
+
+}  // namespace
+
+void encode_ply(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e) {
+  check_index_range(mesh, "PLY");
+  const bool normals = has_normals(mesh, e);
+  std::string h = "ply\nformat ";
+  h += e.ascii ? "ascii 1.0\n" : "binary_little_endian 1.0\n";
+  h += "comment isomesh\nelement vertex " + std::to_string(mesh.positions.size()) + "\n";
+  // Binary PLY stores float32 positions, as viewers expect; text keeps 10 digits.
+  const char* type = e.ascii ? "double" : "float";
+  for (const char* axis : {"x", "y", "z"}) h += std::string("property ") + type + " " + axis + "\n";
+  if (normals)
+    for (const char* axis : {"nx", "ny", "nz"}) h += std::string("property float ") + axis + "\n";
+  h += "element face " + std::to_string(mesh.triangles.size()) + "\nproperty list uchar int vertex_indices\nend_header\n";
+  sink.write(h);
+  encode_chunks(sink, mesh.positions.size(), [&](std::size_t b, std::size_t end, std::string& s) {
+    for (std::size_t v = b; v < end; ++v) {
+      const Vec3& p = mesh.positions[v];
+      if (e.ascii) {
+        put3(s, p);
+        if (normals) {
+          s += ' ';
+          put3(s, mesh.normals[v]);
+        }
+        s += '\n';
+      } else {
+        for (int a = 0; a < 3; ++a) put_binary(s, float(p[a]));
+        if (normals)
+          for (int a = 0; a < 3; ++a) put_binary(s, mesh.normals[v][a]);
+      }
+    }
+  });
+  encode_chunks(sink, mesh.triangles.size(), [&](std::size_t b, std::size_t end, std::string& s) {
+    for (std::size_t f = b; f < end; ++f) {
+      const Triangle& t = mesh.triangles[f];
+      if (e.ascii) {
+        s += '3';
+        for (VertexId v : t) {
+          s += ' ';
+          put(s, std::uint64_t(v));
+        }
+        s += '\n';
+      } else {
+        put_binary(s, std::uint8_t(3));
+        for (VertexId v : t) put_binary(s, std::int32_t(v));
+      }
+    }
+  });
+}
+
+void encode_stl(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e) {
+  if (e.ascii) {
+    sink.write("solid isomesh\n");
+  } else {
+    if (mesh.triangles.size() > std::numeric_limits<std::uint32_t>::max())
+      throw InputError("STL: more triangles than binary STL's 32-bit count holds");
+    std::string h(80, ' ');
+    const char title[] = "binary STL written by isomesh";
+    std::memcpy(h.data(), title, sizeof title - 1);
+    put_binary(h, std::uint32_t(mesh.triangles.size()));
+    sink.write(h);
+  }
+  encode_chunks(sink, mesh.triangles.size(), [&](std::size_t b, std::size_t end, std::string& s) {
+    for (std::size_t f = b; f < end; ++f) {
+      const Triangle& t = mesh.triangles[f];
+      const Vec3f n = face_normal(mesh, t);
+      if (e.ascii) {
+        s += "facet normal ";
+        put3(s, n);
+        s += "\n  outer loop\n";
+        for (VertexId v : t) {
+          s += "    vertex ";
+          put3(s, mesh.positions[v]);
+          s += '\n';
+        }
+        s += "  endloop\nendfacet\n";
+      } else {
+        for (int a = 0; a < 3; ++a) put_binary(s, n[a]);
+        for (VertexId v : t)
+          for (int a = 0; a < 3; ++a) put_binary(s, float(mesh.positions[v][a]));
+        put_binary(s, std::uint16_t(0));
+      }
+    }
+  });
+  if (e.ascii) sink.write("endsolid isomesh\n");
+}
+
+void encode_obj(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e) {
+  const bool normals = has_normals(mesh, e);
+  sink.write("# isomesh\n");
+  encode_chunks(sink, mesh.positions.size(), [&](std::size_t b, std::size_t end, std::string& s) {
+    for (std::size_t v = b; v < end; ++v) {
+      s += "v ";
+      put3(s, mesh.positions[v]);
+      s += '\n';
+      if (normals) {
+        s += "vn ";
+        put3(s, mesh.normals[v]);
+        s += '\n';
+      }
+    }
+  });
+  encode_chunks(sink, mesh.triangles.size(), [&](std::size_t b, std::size_t end, std::string& s) {
+    for (std::size_t f = b; f < end; ++f) {
+      s += 'f';
+      for (VertexId v : mesh.triangles[f]) {
+        s += ' ';
+        put(s, std::uint64_t(v) + 1);  // OBJ counts from 1
+        if (normals) {
+          s += "//";
+          put(s, std::uint64_t(v) + 1);
+        }
+      }
+      s += '\n';
+    }
+  });
+}
+
+void encode_off(ByteSink& sink, const IndexedMesh& mesh) {
+  sink.write("OFF\n" + std::to_string(mesh.positions.size()) + " " + std::to_string(mesh.triangles.size()) + " 0\n");
+  encode_chunks(sink, mesh.positions.size(), [&](std::size_t b, std::size_t end, std::string& s) {
+    for (std::size_t v = b; v < end; ++v) {
+      put3(s, mesh.positions[v]);
+      s += '\n';
+    }
+  });
+  encode_chunks(sink, mesh.triangles.size(), [&](std::size_t b, std::size_t end, std::string& s) {
+    for (std::size_t f = b; f < end; ++f) {
+      s += '3';
+      for (VertexId v : mesh.triangles[f]) {
+        s += ' ';
+        put(s, std::uint64_t(v));
+      }
+      s += '\n';
+    }
+  });
+}
+
+}  // namespace isomesh::detail

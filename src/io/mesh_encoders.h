@@ -1,0 +1,21 @@
+#pragma once
+// The bytes of a mesh in PLY, STL, OBJ and OFF, written here rather than by
+// OpenMesh so that every byte goes through a checked sink (OpenMesh's writers
+// do not report a short write) and large meshes are encoded in parallel. The
+// output is the same whatever the thread count: fixed chunks, written in order.
+#include "isomesh/io/byte_sink.h"
+#include "isomesh/mesh/indexed_mesh.h"
+
+namespace isomesh::detail {
+
+struct MeshEncoding {
+  bool ascii = false;    // PLY and STL: text instead of binary
+  bool normals = true;   // PLY and OBJ: vertex normals, if the mesh has them
+};
+
+void encode_ply(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e);
+void encode_stl(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e);
+void encode_obj(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e);
+void encode_off(ByteSink& sink, const IndexedMesh& mesh);
+
+}  // namespace isomesh::detail
