@@ -10,6 +10,7 @@ add_library(isomesh_io
   volume_file.cpp
   vtk_reading.cpp
   vtk_image_geometry.cpp
+  header_checks.cpp
   raw_reader.cpp
   metaimage_reader.cpp
   vti_reader.cpp
