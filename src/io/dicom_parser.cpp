@@ -2,6 +2,8 @@
 // reading the tags of an image slice and skipping everything else.
 #include "dicom_parser.h"
 
+#include "header_checks.h"
+
 #include "isomesh/core/error.h"
 
 #include <charconv>
@@ -68,6 +70,7 @@ class Walker {
       : data_(data), size_(size), source_(source) {}
 
   [[noreturn]] void fail(const std::string& problem) const { throw InputError(source_ + ": " + problem); }
+  const std::string& source() const { return source_; }
 
   std::size_t pos() const { return pos_; }
   void seek(std::size_t p) { pos_ = p; }
@@ -296,7 +299,10 @@ void take(const Walker& w, const Element& e, Encoding enc, DicomSlice& s) {
     case tag(0x0028, 0x0011): s.columns = binary_u16(w, e, enc, "Columns"); break;
     case tag(0x0028, 0x0030): s.pixel_spacing = decimals<2>(w, e, "PixelSpacing"); break;
     case tag(0x0028, 0x0100): s.bits_allocated = binary_u16(w, e, enc, "BitsAllocated"); break;
-    case tag(0x0028, 0x0101): s.bits_stored = binary_u16(w, e, enc, "BitsStored"); break;
+    case tag(0x0028, 0x0101):
+      s.bits_stored = binary_u16(w, e, enc, "BitsStored");
+      s.bits_stored_given = true;
+      break;
     case tag(0x0028, 0x0102): s.high_bit = binary_u16(w, e, enc, "HighBit"); break;
     case tag(0x0028, 0x0103): s.pixel_representation = binary_u16(w, e, enc, "PixelRepresentation"); break;
     case tag(0x0028, 0x1052): s.rescale_intercept = decimal(w, e, "RescaleIntercept"); break;
@@ -320,7 +326,9 @@ void check_image(const Walker& w, DicomSlice& s) {
            " columns (Rows (0028,0010) and Columns (0028,0011) must be positive)");
   if (s.bits_allocated != 8 && s.bits_allocated != 16 && s.bits_allocated != 32)
     w.fail("bits allocated is " + std::to_string(s.bits_allocated) + "; only 8, 16 or 32 are supported");
-  if (s.bits_stored == 0) s.bits_stored = s.bits_allocated;
+  if (s.bits_stored_given && s.bits_stored == 0)
+    w.fail("bits stored is 0 (BitsStored (0028,0101) must be 1 to the " + std::to_string(s.bits_allocated) + " bits allocated)");
+  if (!s.bits_stored_given) s.bits_stored = s.bits_allocated;
   if (s.bits_stored > s.bits_allocated)
     w.fail("bits stored " + std::to_string(s.bits_stored) + " exceeds bits allocated " +
            std::to_string(s.bits_allocated));
@@ -331,10 +339,14 @@ void check_image(const Walker& w, DicomSlice& s) {
   s.high_bit = std::uint16_t(high);
   if (s.pixel_representation > 1)
     w.fail("pixel representation is " + std::to_string(s.pixel_representation) + " (0 unsigned or 1 signed)");
-  if (s.pixel_length < s.pixel_bytes_needed())
-    w.fail("pixel data holds " + std::to_string(s.pixel_length) + " bytes; " + std::to_string(s.rows) + " x " +
-           std::to_string(s.columns) + " samples of " + std::to_string(s.bits_allocated) + " bits need " +
-           std::to_string(s.pixel_bytes_needed()));
+  // Exactly one frame (values have even lengths: an odd frame has a pad
+  // byte): more bytes mean Rows, Columns or BitsAllocated are wrong, and
+  // decoding would shear the image.
+  const std::size_t needed = s.pixel_bytes_needed();
+  require_exact_size(s.pixel_length, needed + (needed & 1), w.source(),
+                     "pixel data holds " + std::to_string(s.pixel_length) + " bytes; " + std::to_string(s.rows) + " x " +
+                         std::to_string(s.columns) + " samples of " + std::to_string(s.bits_allocated) + " bits need " +
+                         std::to_string(needed) + (needed & 1 ? " and a pad byte" : ""));
 }
 
 }  // namespace

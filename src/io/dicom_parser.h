@@ -40,7 +40,8 @@ struct DicomSlice {
   std::uint16_t rows = 0;               // (0028,0010)
   std::uint16_t columns = 0;            // (0028,0011)
   std::uint16_t bits_allocated = 0;     // (0028,0100)
-  std::uint16_t bits_stored = 0;        // (0028,0101); 0 if absent (= bits allocated)
+  std::uint16_t bits_stored = 0;        // (0028,0101); absent: bits allocated
+  bool bits_stored_given = false;       // (0028,0101) was in the file
   std::optional<std::uint16_t> high_bit;  // (0028,0102); absent: bits stored - 1
   std::uint16_t pixel_representation = 0;  // (0028,0103): 0 unsigned, 1 two's complement
 

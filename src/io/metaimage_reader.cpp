@@ -6,6 +6,7 @@
 // the header checked here; VTK only decodes (and byte-swaps, and inflates).
 #include "volume_formats.h"
 
+#include "header_checks.h"
 #include "index_axes.h"
 #include "volume_file.h"
 #include "vtk_reading.h"
@@ -16,7 +17,9 @@
 #include <vtkPointData.h>
 #include <vtkSmartPointer.h>
 
+#include <algorithm>
 #include <array>
+#include <cctype>
 #include <charconv>
 #include <limits>
 #include <cmath>
@@ -128,14 +131,6 @@ Header read_header(const fs::path& path, std::uint64_t file_size) {
   fail(path, "no ElementDataFile line (the header's last line, naming the data)");
 }
 
-std::optional<double> parse_number(std::string_view s) {
-  double v = 0.0;
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || end != s.data() + s.size()) return std::nullopt;
-  return v;
-}
-
 std::optional<std::int64_t> parse_integer(std::string_view s) {
   std::int64_t v = 0;
   if (!s.empty() && s.front() == '+') s.remove_prefix(1);
@@ -145,17 +140,7 @@ std::optional<std::int64_t> parse_integer(std::string_view s) {
 }
 
 std::vector<double> numbers(const fs::path& path, const Field& f, std::size_t count) {
-  const auto w = words(f.value);
-  if (w.size() != count) {
-    fail(path, where(f) + "expected " + std::to_string(count) + " numbers, found " + std::to_string(w.size()));
-  }
-  std::vector<double> out;
-  for (std::string_view x : w) {
-    const auto v = parse_number(x);
-    if (!v || !std::isfinite(*v)) fail(path, where(f) + "bad number " + shown(x));
-    out.push_back(*v);
-  }
-  return out;
+  return finite_numbers(f.value, count, path, "line " + std::to_string(f.line) + ": " + f.key);
 }
 
 bool boolean(const fs::path& path, const Field& f) {
@@ -276,8 +261,9 @@ DenseVolume read_metaimage(const fs::path& path, VolumeInfo& info) {
     for (std::size_t r = 0; r < n; ++r) {
       directions[r] = Vec3(0.0);
       for (std::size_t c = 0; c < n; ++c) directions[r][int(c)] = m[r * n + c];
-      if (glm::length(directions[r]) == 0.0) fail(path, where(*f) + "row " + std::to_string(r) + " is zero");
     }
+    // Colinear rows make a flat grid: refused, not meshed.
+    require_regular_axes(directions, path, "line " + std::to_string(f->line) + ": " + f->key);
     const IndexAxes axes = index_axes_from_directions(directions);
     if (axes.orthogonal) {
       g.axes = axes.axes;
@@ -341,6 +327,25 @@ DenseVolume read_metaimage(const fs::path& path, VolumeInfo& info) {
   }
 
   if (!compressed) {
+    if (lower(data_name) == "local" && available > data_bytes) {
+      // Attached data starts right after the ElementDataFile line, so more
+      // bytes than the header declares mean that the two disagree about
+      // where the data starts (a header line after ElementDataFile is read
+      // as samples).
+      const std::string next = read_file_bytes(path, data_offset, std::size_t(std::min<std::uint64_t>(available, 256)), path);
+      const std::string_view line = trim(std::string_view(next).substr(0, next.find('\n')));
+      const std::size_t eq = line.find('=');
+      const std::string_view key = trim(line.substr(0, eq == std::string_view::npos ? 0 : eq));
+      const bool header_line = eq != std::string_view::npos && !key.empty() && key.find(' ') == std::string_view::npos &&
+                               std::all_of(key.begin(), key.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)); });
+      require_exact_size(available, data_bytes, path,
+                         "expected " + std::to_string(data_bytes) + " bytes of LOCAL data (" + std::to_string(dims[0]) + " x " +
+                             std::to_string(dims[1]) + " x " + std::to_string(dims[2]) + " " + type->name + ") after line " +
+                             std::to_string(data_field.line) + " (ElementDataFile), found " + std::to_string(available) +
+                             (header_line ? "; it starts with a header line after ElementDataFile, which must be the last: " +
+                                                shown(line)
+                                          : ""));
+    }
     if (available < data_bytes) {
       fail(path, what + "expected " + std::to_string(data_bytes) + " bytes of data (" + std::to_string(dims[0]) + " x " +
                      std::to_string(dims[1]) + " x " + std::to_string(dims[2]) + " " + type->name + "), found " +

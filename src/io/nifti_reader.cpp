@@ -13,6 +13,7 @@
 // (xyzt_units: metres and micrometres are converted).
 #include "volume_formats.h"
 
+#include "header_checks.h"
 #include "index_axes.h"
 #include "volume_file.h"
 #include "vtk_reading.h"
@@ -36,6 +37,7 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr std::size_t kHeaderBytes = 348;
+constexpr std::uint64_t kDataStart = 352;  // header + extension flag: where a single file's data may start
 
 class HeaderView {
  public:
@@ -166,10 +168,16 @@ DenseVolume read_nifti(const fs::path& path, VolumeInfo& info) {
   const std::uint64_t data_bytes = samples * type->bytes;
 
   const float vox_offset = h.f32(108);
-  if (!std::isfinite(vox_offset) || vox_offset < 348.0f || vox_offset != std::floor(vox_offset) || vox_offset > 1e15f) {
-    fail(path, "vox_offset " + number(vox_offset) + " (the data must start at a whole byte at or after 348)");
+  // The 348-byte header and the 4-byte extension flag come first in a
+  // single file (magic n+1): data before byte 352 would be header bytes.
+  if (!std::isfinite(vox_offset) || vox_offset < float(kDataStart) || vox_offset != std::floor(vox_offset) || vox_offset > 1e15f) {
+    fail(path, "vox_offset " + number(vox_offset) + " (a single-file NIfTI-1's data starts at a whole byte at or after " +
+                   std::to_string(kDataStart) + ", past the header and its extension flag)");
   }
   const auto offset = std::uint64_t(vox_offset);
+  // The standard asks for a multiple of 16, but the data's place is plain
+  // either way and nifti1_io reads such files: kept, with a note.
+  if (offset % 16 != 0) info.notes.push_back("vox_offset " + std::to_string(offset) + " is not a multiple of 16, as the standard asks");
   if (gzip) {
     const InflateResult r = inflate_count(path, 0, std::numeric_limits<std::uint64_t>::max(), offset + data_bytes + 1, path, "");
     if (r.bytes < offset + data_bytes) {
@@ -248,6 +256,8 @@ DenseVolume read_nifti(const fs::path& path, VolumeInfo& info) {
     g.spacing[a] = length * units;
   }
   g.origin = translation * units;
+  // A singular sform (colinear columns) makes a flat grid: refused.
+  require_regular_axes(columns, path, sform_code > 0 ? "the sform (srow)" : qform_code > 0 ? "the qform" : "pixdim");
   const IndexAxes axes = index_axes_from_directions(columns);
   if (axes.orthogonal) {
     g.axes = axes.axes;

@@ -6,6 +6,7 @@
 
 #include "volume_file.h"
 
+#include "header_checks.h"
 #include "index_axes.h"
 
 #include <zlib.h>
@@ -489,7 +490,10 @@ Layout interpret(const Header& h, const fs::path& source) {
     space_dim = int(*v);
   }
   bool have_directions = false;
+  const Field* directions_field = nullptr;  // where the axes came from, for the frame check
+  int given_directions = 0;                  // volume axes with a direction in the file (not 'none')
   if (const Field* f = h.find("space directions")) {
+    directions_field = f;
     const auto tokens = split_vectors(f->value);
     if (!tokens || int(tokens->size()) != dim) {
       fail(source, field_problem(*f, "space directions", "expected " + std::to_string(dim) + " vectors or 'none'"));
@@ -515,6 +519,7 @@ Layout interpret(const Header& h, const fs::path& source) {
       if (glm::length(d) == 0.0) fail(source, field_problem(*f, "space directions", "axis " + std::to_string(a) + " has a zero vector"));
       directions[std::size_t(i)] = d;
       have_directions = true;
+      ++given_directions;
     }
   }
   if (const Field* f = h.find("spacings"); f && !have_directions) {
@@ -560,6 +565,12 @@ Layout interpret(const Header& h, const fs::path& source) {
     }
   }
 
+  // Colinear or coplanar directions make a flat grid: refused, not meshed.
+  // (With a 'none' axis among the three, its stand-in direction is no
+  // statement of the file's.)
+  if (directions_field && given_directions == 3) {
+    detail::require_regular_axes(directions, source, "header line " + std::to_string(directions_field->line) + ": space directions");
+  }
   L.info.directions = directions;
   L.geometry.dims = L.dims;
   L.geometry.origin = origin;

@@ -5,6 +5,7 @@
 // scalars, or its first array).
 #include "volume_formats.h"
 
+#include "header_checks.h"
 #include "volume_file.h"
 #include "vtk_image_geometry.h"
 #include "vtk_reading.h"
@@ -79,6 +80,16 @@ std::vector<std::string> words_of(const std::string& s) {
   std::istringstream in(s);
   for (std::string w; in >> w;) out.push_back(w);
   return out;
+}
+
+TextSampleType text_type(const std::string& type) {
+  static const std::map<std::string, TextSampleType> types = {
+      {"Int8", TextSampleType::int8},       {"UInt8", TextSampleType::uint8},     {"Int16", TextSampleType::int16},
+      {"UInt16", TextSampleType::uint16},   {"Int32", TextSampleType::int32},     {"UInt32", TextSampleType::uint32},
+      {"Int64", TextSampleType::int64},     {"UInt64", TextSampleType::uint64},   {"Float32", TextSampleType::float32},
+      {"Float64", TextSampleType::float64},
+  };
+  return types.at(type);  // value_bytes has refused other types
 }
 
 std::size_t value_bytes(const std::string& type) {
@@ -165,6 +176,21 @@ Declared scan_header(const fs::path& path, std::uint64_t file_size) {
       d.dims[std::size_t(n)] = std::uint64_t(e[2 * n + 1] - e[2 * n] + 1);
     }
     d.samples = checked_sample_count(d.dims, path, "WholeExtent");
+  }
+  // The geometry: VTK's parser puts its defaults (spacing 1, origin 0, the
+  // identity) in place of a value it cannot read, without a word.
+  if (a.count("Spacing")) {
+    const auto s = finite_numbers(a["Spacing"], 3, path, "ImageData Spacing");
+    for (int n = 0; n < 3; ++n) {
+      if (s[std::size_t(n)] == 0.0) fail(path, "ImageData Spacing: axis " + std::to_string(n) + " has spacing 0");
+    }
+  }
+  if (a.count("Origin")) (void)finite_numbers(a["Origin"], 3, path, "ImageData Origin");
+  if (a.count("Direction")) {
+    const auto m = finite_numbers(a["Direction"], 9, path, "ImageData Direction");
+    std::array<Vec3, 3> columns;  // row-major: column c is index axis c's direction
+    for (std::size_t c = 0; c < 3; ++c) columns[c] = Vec3(m[c], m[3 + c], m[6 + c]);
+    require_regular_axes(columns, path, "ImageData Direction");
   }
   // One piece covering the whole extent: VTK leaves what pieces do not cover
   // unset, without a word.
@@ -407,6 +433,12 @@ DenseVolume read_vtk_xml_image(const fs::path& path, VolumeInfo& info) {
     region.available = count;
     region.read = [&](std::uint64_t at, std::size_t n) { return prefix.substr(std::size_t(at), n); };
     check_data(path, d, region, bytes, label);
+  } else if (d.format == "ascii") {
+    // VTK's text parser wraps values out of the type's range (-5 as UInt16
+    // is 65531) without a word.
+    std::ifstream in(path, std::ios::binary);
+    in.seekg(std::streamoff(d.inline_start));
+    require_text_samples(in, d.samples, text_type(d.array_type), d.array_type, '<', path, label + ": ");
   }
 
   VtkReadGuard guard(path);

@@ -4,6 +4,7 @@
 // the file, and lets VTK's vtkStructuredPointsReader read the samples.
 #include "volume_formats.h"
 
+#include "header_checks.h"
 #include "volume_file.h"
 #include "vtk_image_geometry.h"
 #include "vtk_reading.h"
@@ -81,6 +82,17 @@ class Lines {
   std::uint64_t offset_ = 0;
 };
 
+TextSampleType text_type(const std::string& type) {
+  if (type == "unsigned_char") return TextSampleType::uint8;
+  if (type == "char") return TextSampleType::int8;
+  if (type == "unsigned_short") return TextSampleType::uint16;
+  if (type == "short") return TextSampleType::int16;
+  if (type == "unsigned_int") return TextSampleType::uint32;
+  if (type == "int") return TextSampleType::int32;
+  if (type == "float") return TextSampleType::float32;
+  return TextSampleType::float64;  // "double": scalar_bytes has refused the rest
+}
+
 std::size_t scalar_bytes(const std::string& type) {
   if (type == "unsigned_char" || type == "char") return 1;
   if (type == "unsigned_short" || type == "short") return 2;
@@ -94,6 +106,7 @@ struct Declared {
   std::array<std::uint64_t, 3> dims{0, 0, 0};
   std::uint64_t samples = 0;
   std::string name, type;
+  bool color = false;  // COLOR_SCALARS
   std::uint64_t data_offset = 0;
 };
 
@@ -118,17 +131,11 @@ Declared scan_header(const fs::path& path) {
     fail(path, "a legacy VTK " + (w.size() < 2 ? std::string("dataset") : w[1]) + " file, not STRUCTURED_POINTS");
   }
 
-  auto three_numbers = [&](const std::vector<std::string>& v, const char* what) {
-    if (v.size() != 4) fail(path, "line " + std::to_string(lines.number()) + ": " + what + " needs 3 numbers");
-    std::array<double, 3> out{};
-    for (int a = 0; a < 3; ++a) {
-      const std::string& t = v[std::size_t(a) + 1];
-      const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), out[std::size_t(a)]);
-      if (ec != std::errc() || end != t.data() + t.size() || !std::isfinite(out[std::size_t(a)])) {
-        fail(path, "line " + std::to_string(lines.number()) + ": " + what + ": bad number " + shown(t));
-      }
-    }
-    return out;
+  // The numbers after the keyword on the current line.
+  auto three_numbers = [&](const std::string& text, const char* what) {
+    const auto v = words(text);
+    const std::size_t keyword_end = text.find(v[0]) + v[0].size();
+    return finite_numbers(std::string_view(text).substr(keyword_end), 3, path, "line " + std::to_string(lines.number()) + ": " + what);
   };
   auto integer = [&](const std::string& t, const char* what) {
     std::int64_t v = 0;
@@ -156,12 +163,12 @@ Declared scan_header(const fs::path& path) {
       d.samples = checked_sample_count(d.dims, path, "DIMENSIONS");
       have_dims = true;
     } else if (key == "spacing" || key == "aspect_ratio") {
-      const auto s = three_numbers(w, "SPACING");
+      const auto s = three_numbers(line, "SPACING");
       for (double x : s) {
         if (x == 0.0) fail(path, "line " + std::to_string(lines.number()) + ": SPACING: a spacing of 0");
       }
     } else if (key == "origin") {
-      (void)three_numbers(w, "ORIGIN");
+      (void)three_numbers(line, "ORIGIN");
     } else if (key == "point_data") {
       if (!have_dims) fail(path, "no DIMENSIONS before POINT_DATA");
       if (w.size() != 2) fail(path, "line " + std::to_string(lines.number()) + ": POINT_DATA needs a count");
@@ -188,6 +195,7 @@ Declared scan_header(const fs::path& path) {
     if (w.size() != 3) fail(path, at + "COLOR_SCALARS needs a name and a component count");
     d.name = w[1];
     d.type = "unsigned_char";
+    d.color = true;
     if (w[2] != "1") fail(path, at + "COLOR_SCALARS " + shown(d.name) + " has " + w[2] + " components (one expected)");
     d.data_offset = lines.offset();
     return d;
@@ -224,6 +232,14 @@ DenseVolume read_vtk_legacy_image(const fs::path& path, VolumeInfo& info) {
   }
   if (!d.binary && available < 2 * d.samples - 1) {
     fail(path, "the text data is " + std::to_string(available) + " bytes, too short for " + declared + " values");
+  }
+  if (!d.binary) {
+    // VTK's reader wraps text values out of the type's range (300 as
+    // unsigned_char is 44) without a word.
+    std::ifstream in(path, std::ios::binary);
+    in.seekg(std::streamoff(d.data_offset));
+    require_text_samples(in, d.samples, d.color ? TextSampleType::unit_interval : text_type(d.type),
+                         d.color ? std::string("COLOR_SCALARS") : d.type, '\0', path, "");
   }
 
   VtkReadGuard guard(path);

@@ -2,9 +2,13 @@
 // the format can have (missing, empty, truncated, header and data sizes
 // that disagree, unknown sample type, zero or overflowing dims, a wrong
 // byte-order tag, corrupt compressed data; for DICOM also two series and a
-// missing slice) makes `isomesh extract` exit with code 2 within a time
-// limit, print one line naming the file and the problem, and write neither
-// the mesh nor the stats nor a temporary file. Every file is made here.
+// missing slice; and the damage that once read as if valid: geometry that
+// is not finite or has the wrong count, singular axes, text samples out of
+// their type's range, data that starts inside the header or does not fill
+// it exactly, a damaged count) makes `isomesh extract` exit with code 2
+// within a time limit, print one line naming the file and the problem, and
+// write neither the mesh nor the stats nor a temporary file. Every file is
+// made here.
 // (The readers' own tests check more messages per format; this table checks
 // that each reaches the user as the conventions say.)
 #include "../io/dicom_test_writer.h"
@@ -24,6 +28,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdint>
 #include <cstdlib>
@@ -264,6 +269,13 @@ TEST_F(BadFiles, EveryReaderExitsWithCode2AndOneLineAndWritesNothing) {
   add("NRRD", "wrong endian tag", "endian.nrrd", "unknown endian 'middle'");
   add("NRRD", "corrupt compressed data", "corrupt.nrrd", "corrupt gzip data");
   add("NRRD", "corrupt compressed data", "corrupt.nhdr", "corrupt gzip data");
+  const Text nrrd_float8 = bytes_of(std::vector<float>(8, 1.0f));
+  file("colinear.nrrd", "NRRD0004\ntype: float\ndimension: 3\nsizes: 2 2 2\nspace dimension: 3\n"
+                        "space directions: (1,0,0) (2,0,0) (0,0,1)\nendian: little\nencoding: raw\n\n" + nrrd_float8);
+  file("coplanar.nrrd", "NRRD0004\ntype: float\ndimension: 3\nsizes: 2 2 2\nspace dimension: 3\n"
+                        "space directions: (1,0,0) (0,1,0) (1,1,0)\nendian: little\nencoding: raw\n\n" + nrrd_float8);
+  add("NRRD", "singular axes", "colinear.nrrd", "space directions: singular axes (axes 0 and 1 are (nearly) parallel)");
+  add("NRRD", "singular axes", "coplanar.nrrd", "space directions: singular axes (the three axes are (nearly) coplanar)");
 
   // MetaImage (.mha, .mhd)
   const Text twelve = bytes_of(std::vector<std::int16_t>(12, 7));
@@ -286,6 +298,15 @@ TEST_F(BadFiles, EveryReaderExitsWithCode2AndOneLineAndWritesNothing) {
   add("MetaImage", "overflowing dims", "huge.mha", "is more than 2^36 samples");
   add("MetaImage", "wrong endian tag", "endian.mha", "BinaryDataByteOrderMSB: expected True or False, found 'Maybe'");
   add("MetaImage", "corrupt compressed data", "corrupt.mha", "corrupt zlib data");
+  file("colinear.mha", metaimage("TransformMatrix = 1 0 0 1 0 0 0 0 1\n") + twelve);
+  file("zero-matrix.mha", metaimage("TransformMatrix = 0 0 0 0 0 0 0 0 0\n") + twelve);
+  file("after-local.mha", metaimage("") + "AnatomicalOrientation = RAI\n" + twelve);
+  file("spacing-nan.mha", metaimage("ElementSpacing = 1 nan 1\n") + twelve);
+  add("MetaImage", "singular axes", "colinear.mha", "TransformMatrix: singular axes (axes 0 and 1 are (nearly) parallel)");
+  add("MetaImage", "singular axes", "zero-matrix.mha", "TransformMatrix: the direction of axis 0 is zero");
+  add("MetaImage", "header line in the data", "after-local.mha",
+      "found 52; it starts with a header line after ElementDataFile, which must be the last: 'AnatomicalOrientation = RAI' (28 bytes too many)");
+  add("MetaImage", "bad geometry", "spacing-nan.mha", "ElementSpacing: 'nan' is not finite");
 
   // VTK image data (.vti)
   const Text raw_vti = vti(false, in("scratch.vti")), zlib_vti = vti(true, in("scratch.vti"));
@@ -309,6 +330,46 @@ TEST_F(BadFiles, EveryReaderExitsWithCode2AndOneLineAndWritesNothing) {
   add("VTK image data", "overflowing dims", "huge.vti", "is more than 2^36 samples");
   add("VTK image data", "wrong endian tag", "endian.vti", "unknown byte_order 'MiddleEndian'");
   add("VTK image data", "corrupt compressed data", "corrupt.vti", "Zlib error while uncompressing data");
+  // Geometry VTK's parser would replace by its defaults (1 1 1, 0 0 0, the identity).
+  ASSERT_NE(raw_vti.find("Spacing=\"1 1 1\""), Text::npos);
+  ASSERT_NE(raw_vti.find("Origin=\"0 0 0\""), Text::npos);
+  ASSERT_NE(raw_vti.find("Direction=\"1 0 0 0 1 0 0 0 1\""), Text::npos);
+  const std::vector<std::array<std::string, 3>> vti_geometry = {
+      // attribute = value, file, problem
+      {"Spacing=\"nan 1 1\"", "spacing-nan.vti", "ImageData Spacing: 'nan' is not finite"},
+      {"Spacing=\"1 inf 1\"", "spacing-inf.vti", "ImageData Spacing: 'inf' is not finite"},
+      {"Spacing=\"1 1\"", "spacing-two.vti", "ImageData Spacing: expected 3 numbers, found 2"},
+      {"Spacing=\"\"", "spacing-empty.vti", "ImageData Spacing: expected 3 numbers, found none"},
+      {"Origin=\"0 0 nan\"", "origin-nan.vti", "ImageData Origin: 'nan' is not finite"},
+      {"Origin=\"-inf 0 0\"", "origin-inf.vti", "ImageData Origin: '-inf' is not finite"},
+      {"Origin=\"0 0\"", "origin-two.vti", "ImageData Origin: expected 3 numbers, found 2"},
+      {"Origin=\"\"", "origin-empty.vti", "ImageData Origin: expected 3 numbers, found none"},
+      {"Direction=\"1 0 0 0 nan 0 0 0 1\"", "direction-nan.vti", "ImageData Direction: 'nan' is not finite"},
+      {"Direction=\"1 0 0 0 1 0\"", "direction-six.vti", "ImageData Direction: expected 9 numbers, found 6"},
+      {"Direction=\"0 0 0 0 0 0 0 0 0\"", "direction-zero.vti", "ImageData Direction: the direction of axis 0 is zero"},
+      {"Direction=\"1 1 0 0 0 0 0 0 1\"", "direction-colinear.vti",
+       "ImageData Direction: singular axes (axes 0 and 1 are (nearly) parallel)"},
+  };
+  for (const auto& [attribute, name, problem] : vti_geometry) {
+    const std::string key = attribute.substr(0, attribute.find('='));
+    const std::string original = key == "Spacing" ? "Spacing=\"1 1 1\"" : key == "Origin" ? "Origin=\"0 0 0\"" : "Direction=\"1 0 0 0 1 0 0 0 1\"";
+    file(name, replaced(raw_vti, original, attribute));
+    add("VTK image data", key == "Direction" && name != "direction-nan.vti" && name != "direction-six.vti" ? "singular axes"
+                                                                                                         : "bad geometry",
+        name, problem);
+  }
+  auto ascii_vti = [](const std::string& type, const std::string& values) {
+    return "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"1.0\" byte_order=\"LittleEndian\" "
+           "header_type=\"UInt32\">\n  <ImageData WholeExtent=\"0 1 0 1 0 1\" Origin=\"0 0 0\" Spacing=\"1 1 1\">\n"
+           "    <Piece Extent=\"0 1 0 1 0 1\">\n      <PointData Scalars=\"s\">\n        <DataArray type=\"" +
+           type + "\" Name=\"s\" format=\"ascii\">\n          " + values +
+           "\n        </DataArray>\n      </PointData>\n    </Piece>\n  </ImageData>\n</VTKFile>\n";
+  };
+  file("negative-uint16.vti", ascii_vti("UInt16", "0 1 2 -5 4 5 6 7"));
+  file("big-uint8.vti", ascii_vti("UInt8", "0 1 2 3 4 300 6 7"));
+  add("VTK image data", "sample out of range", "negative-uint16.vti",
+      "point data array 's': value 3 '-5' is out of range for UInt16 (0 to 65535)");
+  add("VTK image data", "sample out of range", "big-uint8.vti", "point data array 's': value 5 '300' is out of range for UInt8 (0 to 255)");
 
   // Legacy VTK (.vtk). Its binary data is big-endian by definition (no tag)
   // and never compressed.
@@ -326,6 +387,16 @@ TEST_F(BadFiles, EveryReaderExitsWithCode2AndOneLineAndWritesNothing) {
   add("VTK legacy", "unknown type", "type.vtk", "SCALARS type 'bit' is not supported");
   add("VTK legacy", "zero dims", "zero.vtk", "DIMENSIONS: axis 1 has size 0");
   add("VTK legacy", "overflowing dims", "huge.vtk", "is more than 2^36 samples");
+  auto ascii_legacy = [](const std::string& type, const std::string& values) {
+    return "# vtk DataFile Version 3.0\nmade by hand\nASCII\nDATASET STRUCTURED_POINTS\nDIMENSIONS 2 2 2\nSPACING 1 1 1\n"
+           "ORIGIN 0 0 0\nPOINT_DATA 8\nSCALARS s " + type + "\nLOOKUP_TABLE default\n" + values + "\n";
+  };
+  file("big-uchar.vtk", ascii_legacy("unsigned_char", "0 1 2 300 4 5 6 7"));
+  file("negative-ushort.vtk", ascii_legacy("unsigned_short", "0 1 2 3 4 5 6 -5"));
+  file("spacing-two.vtk", kLegacyHead + "DIMENSIONS 2 2 2\nSPACING 1 1\nORIGIN 0 0 0\nPOINT_DATA 8\nSCALARS s float\nLOOKUP_TABLE default\n" + eight);
+  add("VTK legacy", "sample out of range", "big-uchar.vtk", "value 3 '300' is out of range for unsigned_char (0 to 255)");
+  add("VTK legacy", "sample out of range", "negative-ushort.vtk", "value 7 '-5' is out of range for unsigned_short (0 to 65535)");
+  add("VTK legacy", "bad geometry", "spacing-two.vtk", "line 6: SPACING: expected 3 numbers, found 2");
 
   // NIfTI-1 (.nii, .nii.gz)
   const Nifti ok;
@@ -354,6 +425,14 @@ TEST_F(BadFiles, EveryReaderExitsWithCode2AndOneLineAndWritesNothing) {
   add("NIfTI-1", "overflowing dims", "huge.nii", "is more than 2^36 samples");
   add("NIfTI-1", "wrong endian tag", "endian.nii", "(a wrong byte order?)");
   add("NIfTI-1", "corrupt compressed data", "corrupt.nii.gz", "corrupt gzip data");
+  for (const float offset : {348.0f, 351.0f}) {
+    Text inside = ok.bytes();
+    inside.replace(108, 4, bytes_of(std::vector<float>{offset}));
+    const std::string name = "offset-" + std::to_string(int(offset)) + ".nii";
+    file(name, inside + kNiftiData);
+    add("NIfTI-1", "data offset in the header", name,
+        "vox_offset " + std::to_string(int(offset)) + " (a single-file NIfTI-1's data starts at a whole byte at or after 352");
+  }
 
   // DICOM series (a folder). Rows and Columns are 16-bit: they cannot
   // overflow; the byte order is the transfer syntax.
@@ -394,6 +473,19 @@ TEST_F(BadFiles, EveryReaderExitsWithCode2AndOneLineAndWritesNothing) {
   add("DICOM", "wrong endian tag", "dicom-syntax", "unsupported transfer syntax '1.9.9.9'", "", "dicom-syntax/s0");
   add("DICOM", "corrupt compressed data", "dicom-deflate", "unsupported transfer syntax Deflated Explicit VR Little Endian", "",
       "dicom-deflate/s0");
+  isomesh::test::TestSlice fewer_rows = dicom_slice(0);
+  fewer_rows.rows = 2;  // the pixel data still holds 3 rows
+  dicom("dicom-fewer-rows/s0", encode_slice(fewer_rows));
+  isomesh::test::TestSlice no_bits = dicom_slice(0);
+  no_bits.bits_stored = 0;
+  dicom("dicom-no-bits/s0", encode_slice(no_bits));
+  isomesh::test::TestSlice many_bits = dicom_slice(0);
+  many_bits.bits_stored = 17;
+  dicom("dicom-many-bits/s0", encode_slice(many_bits));
+  add("DICOM", "sizes disagree", "dicom-fewer-rows", "pixel data holds 24 bytes; 2 x 4 samples of 16 bits need 16 (8 bytes too many)",
+      "", "dicom-fewer-rows/s0");
+  add("DICOM", "bad sample layout", "dicom-no-bits", "bits stored is 0", "", "dicom-no-bits/s0");
+  add("DICOM", "bad sample layout", "dicom-many-bits", "bits stored 17 exceeds bits allocated 16", "", "dicom-many-bits/s0");
   add("DICOM", "two series", "dicom-two", "2 series in one folder: 1.2.3.100 (2 files");
   add("DICOM", "missing slice", "dicom-gap", "missing slice: a gap of 4 mm between s2 and s4 where the spacing is 2 mm");
 

@@ -2,7 +2,8 @@
 // libFuzzer drives (fuzz/fuzz_targets.h), in the normal build and under the
 // sanitizers (scripts/sanitize.sh): the seeds must parse, and every input a
 // fuzz run once found crashing (tests/io/fuzz_regressions/<target>/) must
-// now return or throw InputError.
+// now return or throw InputError; the inputs named reject-* there are
+// damaged files that were once read as if valid, and must throw InputError.
 #include "fuzz/fuzz_targets.h"
 
 #include <gtest/gtest.h>
@@ -57,11 +58,16 @@ TEST(FuzzInputs, EverySeedParses) {
   }
 }
 
+bool is_reject(const fs::path& input) { return input.filename().string().rfind("reject-", 0) == 0; }
+
 TEST(FuzzInputs, EveryKeptCrashNowReturnsOrThrowsInputError) {
   std::size_t kept = 0;
   for (const fuzz::Target& target : fuzz::targets()) {
     for (const fs::path& input : files_in(kInputs / "fuzz_regressions" / target.name)) {
-      (void)replay(target, input);
+      const bool parsed = replay(target, input);
+      if (is_reject(input)) {
+        EXPECT_FALSE(parsed) << target.name << ": " << input << " was read as if valid";
+      }
       ++kept;
     }
   }

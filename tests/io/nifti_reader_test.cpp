@@ -299,6 +299,21 @@ TEST_F(Nifti, NoTransformScalingByteOrderUnitsAndGzip) {
   EXPECT_EQ(t.at(3, 2, 0), stored_value(11));
 }
 
+// The standard asks for a vox_offset that is a multiple of 16; one that is
+// not still says plainly where the data starts (nifti1_io reads it too), so
+// it is read, with a note.
+TEST_F(Nifti, AnOffsetNotAMultipleOf16IsReadWithANote) {
+  Header h;
+  h.vox_offset = 357;
+  const Bytes data = int16_data(h);
+  VolumeInfo info;
+  const DenseVolume v = read_volume(file("odd.nii", h.bytes() + Bytes(5, '\x7f') + data), {}, &info);
+  for (std::size_t n = 0; n < v.size(); ++n) ASSERT_EQ(v.data()[n], stored_value(n)) << n;
+  bool noted = false;
+  for (const std::string& n : info.notes) noted |= n == "vox_offset 357 is not a multiple of 16, as the standard asks";
+  EXPECT_TRUE(noted);
+}
+
 TEST_F(Nifti, ShearedSformDropsTheOrientation) {
   Header h;
   h.sform_code = 1;
@@ -346,6 +361,17 @@ TEST_F(Nifti, BadFiles) {
   expect_error(file("offset.nii", with([](Header& h) { h.vox_offset = 100; })), "vox_offset 100");
   expect_error(file("offnan.nii", with([](Header& h) { h.vox_offset = std::nanf(""); })), "vox_offset nan");
   expect_error(file("offfrac.nii", with([](Header& h) { h.vox_offset = 352.5f; })), "vox_offset 352.5");
+  // Inside the header or its extension flag (bytes 348..351).
+  for (float inside : {348.0f, 349.0f, 351.0f}) {
+    expect_error(file("inside.nii", with([&](Header& h) { h.vox_offset = inside; })),
+                 "vox_offset " + std::to_string(int(inside)) + " (a single-file NIfTI-1's data starts at a whole byte at or after 352");
+  }
+  expect_error(file("scolinear.nii", with([](Header& h) {
+                 h.sform_code = 1;
+                 h.srow[0][0] = h.srow[0][1] = 1;  // columns 0 and 1 both along x
+                 h.srow[2][2] = 1;
+               })),
+               "the sform (srow): singular axes (axes 0 and 1 are (nearly) parallel)");
   expect_error(file("trunc.nii", ok.bytes() + data.substr(0, 30)), "expected 48 bytes of data after offset 352, found 30");
   expect_error(file("pixdim.nii", with([](Header& h) { h.pixdim[2] = 0; })), "pixdim[2] = 0 (voxel sizes must be positive)");
   expect_error(file("qnan.nii", with([](Header& h) { h.qform_code = 1; h.qoffset[1] = std::nanf(""); })), "the qform is not finite");

@@ -225,7 +225,7 @@ TEST_F(Vti, InlineDataThatDisagreesWithTheExtent) {
   const std::size_t last = ascii.rfind("127");
   ASSERT_NE(last, Bytes::npos);
   ascii.erase(last, 3);
-  expect_error(file("ascii-short.vti", ascii), "Error reading extent 0 4 0 3 0 2 from piece 0 (VTK's vtkXMLImageDataReader)");
+  expect_error(file("ascii-short.vti", ascii), "point data array 'ImageScalars': the text data holds 59 values, expected 60");
   Bytes binary = read_bytes(path("binary.vti"));
   const std::size_t end = binary.find("</DataArray>");
   ASSERT_NE(end, Bytes::npos);

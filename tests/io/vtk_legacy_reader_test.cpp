@@ -104,10 +104,9 @@ TEST_F(VtkLegacy, BadFiles) {
   const std::string ascii_head = "# vtk DataFile Version 3.0\nx\nASCII\nDATASET STRUCTURED_POINTS\nDIMENSIONS 2 2 2\n"
                                  "SPACING 1 1 1\nORIGIN 0 0 0\nPOINT_DATA 8\nSCALARS s float\nLOOKUP_TABLE default\n";
   expect_error(file("few.vtk", ascii_head + "1 2 3\n"), "too short for 2 x 2 x 2 float values");
-  // Long enough, but seven values: VTK only warns and fills in zeros.
-  expect_error(file("seven.vtk", ascii_head + "1 2 3 4 5 6 7" + std::string(20, ' ') + "\n"),
-               "Error reading ascii data. Possible mismatch of datasize with declaration. (VTK's vtkStructuredPointsReader)");
-  expect_error(file("words.vtk", ascii_head + "1 2 3 4 five six seven eight\n"), "Unsupported point attribute type: five");
+  // Long enough, but seven values (VTK only warns and fills in zeros), or words.
+  expect_error(file("seven.vtk", ascii_head + "1 2 3 4 5 6 7" + std::string(20, ' ') + "\n"), "the text data holds 7 values, expected 8");
+  expect_error(file("words.vtk", ascii_head + "1 2 3 4 five six seven eight\n"), "value 4 'five' is not a number (float)");
 }
 
 TEST_F(VtkLegacy, DamagedFilesOnlyEverThrowInputError) {
