@@ -25,5 +25,5 @@ target_link_libraries(isomesh_io PUBLIC isomesh_core isomesh_field isomesh_volum
 
 # INRIMAGE through CGAL's ImageIO (header-only here; zlib inside for .inr.gz)
 # and OpenVDB files through OpenVDB's own IO.
-target_sources(isomesh_io PRIVATE inrimage_header.cpp inrimage_reader.cpp openvdb_reader.cpp)
+target_sources(isomesh_io PRIVATE inrimage_header.cpp inrimage_reader.cpp openvdb_reader.cpp reading_child.cpp)
 target_link_libraries(isomesh_io PRIVATE CGAL::CGAL_ImageIO OpenVDB::openvdb)

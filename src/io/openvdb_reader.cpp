@@ -1,38 +1,33 @@
-// OpenVDB reader and writer: OpenVDB's io::File, densified with
+// OpenVDB reader and writer: OpenVDB's io::Stream (reading) and io::File, densified with
 // tools::copyToDense into the project's x-fastest DenseVolume.
 //
 // OpenVDB trusts its input: a damaged or truncated file makes it read
 // lengths and counts from garbage, allocate gigabytes, loop for minutes or
 // crash. So the file is read in a child process (fork) with bounded memory
-// and CPU time, which sends the dense box back through a pipe; whatever goes
+// and CPU time (detail::ReadingChild), which sends the dense box back through a pipe; whatever goes
 // wrong there ends as one InputError line here.
 #include "isomesh/io/openvdb_volume.h"
 
 #include "isomesh/core/error.h"
 #include "isomesh/io/atomic_output.h"
 
+#include "reading_child.h"
+
 #include <openvdb/io/File.h>
+#include <openvdb/io/Stream.h>
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/Count.h>
 #include <openvdb/tools/Dense.h>
 
-#include <fcntl.h>
-#include <poll.h>
-#include <signal.h>
 #include <sys/resource.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
-#include <chrono>
 #include <cmath>
-#include <cstring>
 #include <fstream>
 #include <limits>
 #include <stdexcept>
 #include <string>
-#include <system_error>
 #include <vector>
 
 #if defined(__SANITIZE_ADDRESS__)
@@ -80,8 +75,7 @@ std::string quoted(const std::string& name) { return "'" + one_line(name, 60) + 
 
 // "density (float), v (vec3s)", at most ten.
 std::string grid_list(const openvdb::GridPtrVec& grids) {
-  // (OpenVDB reads a file cut short in its header as one without grids.)
-  if (grids.empty()) return "the file holds no grids (or it is cut short)";
+  if (grids.empty()) return "the file holds no grids";
   std::string out = "the file holds ";
   for (std::size_t i = 0; i < grids.size() && i < 10; ++i) {
     if (i) out += ", ";
@@ -133,24 +127,8 @@ float to_float(double v) {
 // the geometry, the sample type, the notes, then the samples slab by slab.
 enum : unsigned char { kOk = 0, kFailed = 1 };
 
-void write_all(int fd, const void* data, std::size_t n) {
-  const auto* p = static_cast<const char*>(data);
-  while (n > 0) {
-    const ssize_t w = ::write(fd, p, n);
-    if (w < 0 && errno == EINTR) continue;
-    if (w <= 0) ::_exit(3);  // the parent is gone
-    p += w;
-    n -= std::size_t(w);
-  }
-}
-template <class T>
-void send(int fd, const T& v) {
-  write_all(fd, &v, sizeof v);
-}
-void send_string(int fd, const std::string& s) {
-  send(fd, std::uint32_t(s.size()));
-  write_all(fd, s.data(), s.size());
-}
+using detail::child_send;
+using detail::child_write;
 
 // Densifies z-slabs of at most 2^24 samples and sends each.
 template <class GridT>
@@ -174,7 +152,7 @@ void send_samples(int fd, const GridT& grid, const openvdb::CoordBBox& bbox, con
       const float f = to_float(double(in[i]));
       out[i] = negate ? -f : f;
     }
-    write_all(fd, out.data(), n * sizeof(float));
+    child_write(fd, out.data(), n * sizeof(float));
   }
 }
 
@@ -200,44 +178,53 @@ void send_grid(int fd, const fs::path& path, const GridT& grid) {
                   std::to_string(hi.z()) + "], densified");
   if (level_set) notes.push_back("level set: values negated (positive inside)");
 
-  send(fd, kOk);
-  send(fd, g.dims);
-  send(fd, g.spacing);
-  send(fd, g.origin);
-  send(fd, g.axes);
-  send(fd, (unsigned char)(std::is_same_v<GridT, openvdb::DoubleGrid>));
-  send(fd, (unsigned char)(level_set));
-  send(fd, std::uint32_t(notes.size()));
-  for (const std::string& note : notes) send_string(fd, note);
+  child_send(fd, kOk);
+  child_send(fd, g.dims);
+  child_send(fd, g.spacing);
+  child_send(fd, g.origin);
+  child_send(fd, g.axes);
+  child_send(fd, (unsigned char)(std::is_same_v<GridT, openvdb::DoubleGrid>));
+  child_send(fd, (unsigned char)(level_set));
+  child_send(fd, std::uint32_t(notes.size()));
+  for (const std::string& note : notes) detail::child_send_string(fd, note);
   send_samples(fd, grid, bbox, g.dims, level_set);
 }
 
 void read_in_child(int fd, const fs::path& path, const std::string& grid_name) {
   openvdb::GridBase::Ptr grid;
   try {
-    openvdb::io::File file(path.string());
+    // OpenVDB reads its counts (of metadata, grids, tiles, children) from
+    // the file and loops over them without looking at the stream's state: a
+    // damaged count (a root with 0xFFFFFFFF tiles) is minutes of reads that
+    // fail. Every read consumes bytes, so a stream that throws at its end
+    // bounds every such loop by the file's size.
+    std::ifstream in(path, std::ios::binary);
+    in.exceptions(std::ios::badbit | std::ios::failbit | std::ios::eofbit);
     // No delayed loading: the file is read now, not mapped for later.
-    file.open(false);
-    const openvdb::GridPtrVecPtr metas = file.readAllGridMetadata();
-    openvdb::GridBase::Ptr chosen;
+    openvdb::io::Stream stream(in, /*delayLoad=*/false);
+    const openvdb::GridPtrVecPtr grids = stream.getGrids();
+    if (!grids) fail(path, "OpenVDB cannot read it");
+    // By name, as io::File lists them: "the first float grid" does not
+    // depend on the order the grids were written in.
+    std::stable_sort(grids->begin(), grids->end(), [](const auto& a, const auto& b) { return a->getName() < b->getName(); });
     if (grid_name.empty()) {
-      for (const auto& g : *metas)
-        if (!chosen && g->isType<openvdb::FloatGrid>()) chosen = g;
-      for (const auto& g : *metas)
-        if (!chosen && g->isType<openvdb::DoubleGrid>()) chosen = g;
-      if (!chosen) fail(path, "no float or double grid; " + grid_list(*metas));
+      for (const auto& g : *grids)
+        if (!grid && g->isType<openvdb::FloatGrid>()) grid = g;
+      for (const auto& g : *grids)
+        if (!grid && g->isType<openvdb::DoubleGrid>()) grid = g;
+      if (!grid) fail(path, "no float or double grid; " + grid_list(*grids));
     } else {
-      for (const auto& g : *metas)
-        if (!chosen && g->getName() == grid_name) chosen = g;
-      if (!chosen) fail(path, "no grid named " + quoted(grid_name) + "; " + grid_list(*metas));
-      if (!is_float_grid(*chosen))
-        fail(path, "grid " + quoted(grid_name) + " holds " + one_line(chosen->valueType(), 40) +
-                       " values, not float or double; " + grid_list(*metas));
+      for (const auto& g : *grids)
+        if (!grid && g->getName() == grid_name) grid = g;
+      if (!grid) fail(path, "no grid named " + quoted(grid_name) + "; " + grid_list(*grids));
+      if (!is_float_grid(*grid))
+        fail(path, "grid " + quoted(grid_name) + " holds " + one_line(grid->valueType(), 40) +
+                       " values, not float or double; " + grid_list(*grids));
     }
-    grid = file.readGrid(chosen->getName());
-    file.close();
   } catch (const InputError&) {
     throw;
+  } catch (const std::ios_base::failure&) {
+    fail(path, "OpenVDB cannot read it (a count or size in the file reaches past its end: a damaged or truncated file)");
   } catch (const std::exception& e) {
     fail(path, "OpenVDB cannot read it (" + one_line(e.what()) + ")");
   }
@@ -263,84 +250,6 @@ void limit_child(std::uint64_t file_size, int cpu_seconds) {
   ::setrlimit(RLIMIT_CPU, &cpu);
 }
 
-// ---- the parent: receives it ----------------------------------------------
-
-class ChildPipe {
- public:
-  ChildPipe(const fs::path& path, pid_t pid, int fd, int seconds) : path_(path), pid_(pid), fd_(fd), seconds_(seconds) {}
-  ~ChildPipe() {
-    ::close(fd_);
-    if (pid_ > 0) {
-      ::kill(pid_, SIGKILL);
-      int status = 0;
-      while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
-      }
-    }
-  }
-  ChildPipe(const ChildPipe&) = delete;
-  ChildPipe& operator=(const ChildPipe&) = delete;
-
-  // Exactly n bytes, or the reason there are none: the child's failure.
-  void read(void* data, std::size_t n) {
-    auto* p = static_cast<char*>(data);
-    while (n > 0) {
-      pollfd pfd{fd_, POLLIN, 0};
-      const int ready = ::poll(&pfd, 1, seconds_ * 1000);
-      if (ready < 0 && errno == EINTR) continue;
-      if (ready == 0) {
-        ::kill(pid_, SIGKILL);
-        fail(path_, "OpenVDB did not finish reading it in " + std::to_string(seconds_) + " s (a damaged file?)");
-      }
-      const ssize_t r = ::read(fd_, p, n);
-      if (r < 0 && errno == EINTR) continue;
-      if (r <= 0) child_ended();
-      p += r;
-      n -= std::size_t(r);
-    }
-  }
-  template <class T>
-  T get() {
-    T v;
-    read(&v, sizeof v);
-    return v;
-  }
-  std::string get_string(std::size_t max) {
-    const auto n = get<std::uint32_t>();
-    if (n > max) fail(path_, "OpenVDB reader: bad message from the reading process");
-    std::string s(n, '\0');
-    read(s.data(), n);
-    return s;
-  }
-  // The child's exit, after everything was received.
-  void finish() {
-    int status = 0;
-    while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
-    }
-    pid_ = -1;
-  }
-
- private:
-  [[noreturn]] void child_ended() {
-    int status = 0;
-    while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
-    }
-    pid_ = -1;
-    if (WIFSIGNALED(status)) {
-      const int sig = WTERMSIG(status);
-      if (sig == SIGXCPU || sig == SIGKILL)
-        fail(path_, "OpenVDB did not finish reading it in " + std::to_string(seconds_) + " s of CPU time (a damaged file?)");
-      fail(path_, std::string("OpenVDB crashed reading it (") + strsignal(sig) + "; a damaged file?)");
-    }
-    fail(path_, "OpenVDB cannot read it (its reading process ended early, exit code " +
-                    std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + "; a damaged file?)");
-  }
-
-  const fs::path& path_;
-  pid_t pid_;
-  int fd_;
-  int seconds_;
-};
-
 }  // namespace
 
 DenseVolume read_openvdb(const fs::path& path, const std::string& grid_name, VolumeInfo* info) {
@@ -351,37 +260,18 @@ DenseVolume read_openvdb(const fs::path& path, const std::string& grid_name, Vol
   // Time to read a sound file: generous (the machine may be busy).
   const int seconds = int(std::min<std::uint64_t>(3600, 60 + file_size / (4u << 20)));
 
-  int fds[2];
-  if (::pipe2(fds, O_CLOEXEC) != 0) throw std::system_error(errno, std::generic_category(), "pipe");
-  const pid_t pid = ::fork();
-  if (pid < 0) {
-    ::close(fds[0]);
-    ::close(fds[1]);
-    throw std::system_error(errno, std::generic_category(), "fork");
-  }
-  if (pid == 0) {
-    ::close(fds[0]);
-    // What the child has to say goes through the pipe; whatever a damaged
-    // file makes OpenVDB (or a sanitizer's abort) print would break the
-    // one-line error the parent gives.
-    if (const int null = ::open("/dev/null", O_WRONLY); null >= 0) {
-      ::dup2(null, STDERR_FILENO);
-      ::close(null);
-    }
+  detail::ReadingChild child(path, "OpenVDB", seconds, [&](int fd) {
     limit_child(file_size, seconds);
     try {
-      read_in_child(fds[1], path, grid_name);
+      read_in_child(fd, path, grid_name);
     } catch (const InputError& e) {
-      send(fds[1], kFailed);
-      send_string(fds[1], one_line(e.what(), 1 << 15));
+      child_send(fd, kFailed);
+      detail::child_send_string(fd, one_line(e.what(), 1 << 15));
     } catch (const std::exception& e) {
-      send(fds[1], kFailed);
-      send_string(fds[1], path.string() + ": OpenVDB cannot read it (" + one_line(e.what()) + "; a damaged file?)");
+      child_send(fd, kFailed);
+      detail::child_send_string(fd, path.string() + ": OpenVDB cannot read it (" + one_line(e.what()) + "; a damaged file?)");
     }
-    ::_exit(0);  // no atexit handlers, no TBB teardown: only this thread exists here
-  }
-  ::close(fds[1]);
-  ChildPipe child(path, pid, fds[0], seconds);
+  });
 
   if (child.get<unsigned char>() != kOk) throw InputError(child.get_string(1 << 16));
   GridGeometry g;

@@ -541,6 +541,22 @@ TEST_F(BadFiles, EveryReaderExitsWithCode2AndOneLineAndWritesNothing) {
   add("OpenVDB", "unknown type", "good.vdb", "no grid named 'pressure'; the file holds 'density' (float)", "--grid pressure");
   add("OpenVDB", "zero dims", "inactive.vdb", "grid 'none' has no active voxels");
   add("OpenVDB", "overflowing dims", "wide.vdb", "span 4097 x 4096 x 1025 = 17200844800 samples, more than 2^33");
+  // The root's tile count set to 0xFFFFFFFF (OpenVDB once read such a file
+  // for a minute). The root's topology is its background value, its tile
+  // count and its child count: a background that occurs nowhere else finds it.
+  auto tiles = openvdb::FloatGrid::create(1234.5f);
+  tiles->setName("tiles");
+  tiles->tree().setValueOn(openvdb::Coord(0), 1.0f);
+  vdb("tiles.vdb", {tiles});
+  std::ifstream tiles_in(in("tiles.vdb"), std::ios::binary);
+  Text damaged_tiles((std::istreambuf_iterator<char>(tiles_in)), {});
+  const Text root = bytes_of(std::vector<float>{1234.5f}) + bytes_of(std::vector<std::uint32_t>{0, 1});
+  const std::size_t root_at = damaged_tiles.find(root);
+  ASSERT_NE(root_at, Text::npos) << "no root topology (background, 0 tiles, 1 child) in the file";
+  ASSERT_EQ(damaged_tiles.find(root, root_at + 1), Text::npos);
+  damaged_tiles.replace(root_at + 4, 4, bytes_of(std::vector<std::uint32_t>{0xFFFFFFFFu}));
+  file("tiles.vdb", damaged_tiles);
+  add("OpenVDB", "sizes disagree", "tiles.vdb", "OpenVDB cannot read it (a count or size in the file reaches past its end");
 
   // Raw: the layout is given by options, so a bad type, dims or byte
   // order is an option's error (the line names the option).
@@ -560,7 +576,7 @@ TEST_F(BadFiles, EveryReaderExitsWithCode2AndOneLineAndWritesNothing) {
   // Which kinds each format can have: all of them except these.
   const std::map<std::string, std::set<std::string>> not_applicable = {
       {"VTK legacy", {"wrong endian tag", "corrupt compressed data"}},
-      {"OpenVDB", {"sizes disagree", "wrong endian tag", "corrupt compressed data"}},
+      {"OpenVDB", {"wrong endian tag", "corrupt compressed data"}},
       {"DICOM", {"overflowing dims"}},
       {"raw", {"corrupt compressed data"}},
   };

@@ -267,7 +267,37 @@ TEST_F(OpenVdb, FileErrors) {
   write_openvdb(good, sample_volume(g));
   const Bytes bytes = test::read_bytes(good);
   expect_error(dir_.file("cut.vdb", bytes.substr(0, bytes.size() * 3 / 4)), "OpenVDB cannot read it");
-  expect_error(dir_.file("cut-header.vdb", bytes.substr(0, 40)), "no float or double grid; the file holds no grids (or it is cut short)");
+  expect_error(dir_.file("cut-header.vdb", bytes.substr(0, 40)),
+               "OpenVDB cannot read it (a count or size in the file reaches past its end: a damaged or truncated file)");
+}
+
+// A root whose tile count says 0xFFFFFFFF: OpenVDB loops over the count
+// without looking at the stream, which took a minute of failed reads before
+// the time limit. Reads past the end now fail, so the count ends at the
+// file's end. (The error is asserted, not the time: the machine is shared.)
+TEST_F(OpenVdb, ADamagedCountFailsAtTheEndOfTheFile) {
+  auto grid = openvdb::FloatGrid::create(1234.5f);  // a background found nowhere else
+  grid->setName("tiles");
+  grid->tree().setValueOn(openvdb::Coord(3, 4, 5), 2.0f);
+  const fs::path good = write("good.vdb", {grid});
+  EXPECT_EQ(read_openvdb(good).at(0, 0, 0), 2.0f);
+  Bytes bytes = test::read_bytes(good);
+  // The root's topology: background, tile count, child count.
+  Bytes root(12, '\0');
+  const float background = 1234.5f;
+  const std::uint32_t no_tiles = 0, one_child = 1, all_ones = 0xFFFFFFFFu;
+  std::memcpy(root.data(), &background, 4);
+  std::memcpy(root.data() + 4, &no_tiles, 4);
+  std::memcpy(root.data() + 8, &one_child, 4);
+  const std::size_t at = bytes.find(root);
+  ASSERT_NE(at, Bytes::npos);
+  ASSERT_EQ(bytes.find(root, at + 1), Bytes::npos);
+  for (std::size_t field : {std::size_t(4), std::size_t(8)}) {  // the tile count, then the child count
+    Bytes damaged = bytes;
+    std::memcpy(damaged.data() + at + field, &all_ones, 4);
+    SCOPED_TRACE(field);
+    expect_error(dir_.file("damaged.vdb", damaged), "OpenVDB cannot read it (a count or size in the file reaches past its end");
+  }
 }
 
 // Cut short at every length and with bytes changed: a volume or one
