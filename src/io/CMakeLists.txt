@@ -12,6 +12,7 @@ add_library(isomesh_io
   volume_file.cpp
   vtk_reading.cpp
   vtk_image_geometry.cpp
+  header_checks.cpp
   raw_reader.cpp
   metaimage_reader.cpp
   vti_reader.cpp
@@ -26,5 +27,5 @@ target_link_libraries(isomesh_io PUBLIC isomesh_core isomesh_field isomesh_volum
 
 # INRIMAGE through CGAL's ImageIO (header-only here; zlib inside for .inr.gz)
 # and OpenVDB files through OpenVDB's own IO.
-target_sources(isomesh_io PRIVATE inrimage_header.cpp inrimage_reader.cpp openvdb_reader.cpp openvdb_writer.cpp)
+target_sources(isomesh_io PRIVATE inrimage_header.cpp inrimage_reader.cpp openvdb_reader.cpp openvdb_writer.cpp reading_child.cpp)
 target_link_libraries(isomesh_io PRIVATE CGAL::CGAL_ImageIO OpenVDB::openvdb)
