@@ -15,6 +15,7 @@
 #include <cmath>
 #include <fstream>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 namespace isomesh {
@@ -24,6 +25,10 @@ namespace {
 using json = nlohmann::json;
 
 constexpr int kMaxDepth = 100;
+// Arrays and objects nested in the text. nlohmann's parser recurses once per
+// level, and 87 000 levels overflow the stack; a valid scene (fields nested
+// kMaxDepth deep, two or three levels each) stays far below this.
+constexpr std::size_t kMaxJsonNesting = 512;
 
 // A short, one-line rendering of a JSON value for messages.
 std::string show(const json& j) {
@@ -442,9 +447,38 @@ std::pair<std::size_t, std::size_t> line_column(const std::string& text, std::si
   return {line, column};
 }
 
+// The offset of the first '[' or '{' that opens level kMaxJsonNesting + 1
+// (outside strings), if any: checked before nlohmann's recursive parser sees
+// the text. Malformed text is left for the parser to report.
+std::optional<std::size_t> too_deep(const std::string& text) {
+  std::size_t depth = 0;
+  bool in_string = false, escaped = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (escaped) escaped = false;
+      else if (c == '\\') escaped = true;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxJsonNesting) return i;
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 Scene parse_scene_json(const std::string& text, const std::string& source_name) {
+  if (const auto at = too_deep(text)) {
+    const auto [line, column] = line_column(text, *at);
+    throw InputError(source_name + ": line " + std::to_string(line) + ", column " + std::to_string(column) +
+                     ": arrays and objects nested deeper than " + std::to_string(kMaxJsonNesting) +
+                     " levels (the limit for scene files)");
+  }
   json root;
   try {
     root = json::parse(text);

@@ -10,5 +10,6 @@ isomesh_add_test(test_field field
     gradient_test.cpp
     scene_test.cpp
     lipschitz_test.cpp
+    scene_nesting_test.cpp
   LIBS isomesh_field)
 target_compile_definitions(test_field PRIVATE ISOMESH_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
