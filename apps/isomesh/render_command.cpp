@@ -5,6 +5,7 @@
 
 #include "grid_options.h"
 #include "image_size_option.h"
+#include "progress.h"
 #include "report.h"
 #include "threshold_choice.h"
 #include "volume_options.h"
@@ -324,9 +325,10 @@ void run_render(const RenderArgs& args) {
   const auto start = std::chrono::steady_clock::now();
   auto last = start;
   bool printed = false;
+  const bool show = progress_wanted(args.quiet);
   o.progress = [&](double fraction) {
     const auto now = std::chrono::steady_clock::now();
-    if (args.quiet || fraction >= 1.0 || now - start < std::chrono::seconds(1) || now - last < std::chrono::seconds(1)) return;
+    if (!show || fraction >= 1.0 || now - start < std::chrono::seconds(1) || now - last < std::chrono::seconds(1)) return;
     last = now;
     printed = true;
     std::cerr << "isomesh render: " << int(100.0 * fraction) << "% of " << width << "x" << height << " pixels, "
@@ -397,7 +399,7 @@ void add_render_command(CLI::App& app) {
       "Empty-space skipping steps over blocks whose values give no density (exact for volumes;\n"
       "for scenes from a 64^3 sampling with a safety margin); --no-skip marches everything.\n"
       "The image does not depend on --threads. Progress goes to stderr once a render lasts a\n"
-      "second. Exit codes: 0 ok, 2 bad input or option or unwritable output, 1 internal failure.\n") +
+      "second, when stderr is a terminal. Exit codes: 0 ok, 2 bad input or option or unwritable output, 1 internal failure.\n") +
       volume_help);
   cmd->add_option("input", args->input, "Scene name, scene file (.json) or volume file")->required();
   cmd->add_option("-o,--output", args->output, "Output image (.png, 8-bit sRGB)")->required();

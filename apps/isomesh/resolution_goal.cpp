@@ -1,5 +1,7 @@
 #include "resolution_goal.h"
 
+#include "progress.h"
+
 #include "isomesh/core/error.h"
 
 #include <iostream>
@@ -29,8 +31,9 @@ ResolutionChoice mesh_to_goal(const ResolutionGoalArgs& args, const Scene& scene
   ResolutionGoal goal;
   goal.tolerance = args.tolerance;
   goal.max_triangles = args.max_triangles;
+  const bool show = progress_wanted(quiet);
   auto progress = [&](const ResolutionTrial& t) {
-    if (quiet) return;
+    if (!show) return;
     std::cerr << "isomesh: resolution " << t.resolution << ": " << t.triangles << " triangles";
     if (args.tolerance > 0.0) std::cerr << ", largest distance " << format_number(t.error.max_distance, 4);
     std::cerr << (t.meets ? " (meets the goal)" : "") << "\n";

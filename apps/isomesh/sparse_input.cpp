@@ -1,5 +1,7 @@
 #include "sparse_input.h"
 
+#include "progress.h"
+
 #include "isomesh/core/error.h"
 
 #include <chrono>
@@ -26,9 +28,10 @@ SparseInput load_sparse_input(const std::string& input, const VoxelizeOptions& v
   auto last = start;
   bool printed = false;
   SparseVoxelizeOptions options;
+  const bool show = progress_wanted(quiet);
   options.progress = [&](double fraction) {
     const auto now = std::chrono::steady_clock::now();
-    if (quiet || fraction >= 1.0 || now - start < std::chrono::seconds(1) || now - last < std::chrono::seconds(1)) return;
+    if (!show || fraction >= 1.0 || now - start < std::chrono::seconds(1) || now - last < std::chrono::seconds(1)) return;
     last = now;
     printed = true;
     std::cerr << "isomesh extract: sparse voxelizing, " << int(100.0 * fraction) << "%, "

@@ -10,6 +10,7 @@
 #include "chart.h"
 #include "non_finite_options.h"
 #include "grid_options.h"
+#include "progress.h"
 #include "volume_options.h"
 #include "report.h"
 
@@ -174,6 +175,7 @@ void run_sweep(const SweepArgs& args) {
   std::optional<BlockRange> blocks;
   if (!non_finite.rule) options.blocks = &blocks.emplace(in.volume, 16);
 
+  const bool show_progress = progress_wanted(args.quiet);
   const auto start = std::chrono::steady_clock::now();
   auto last_progress = start;
   const std::size_t total = isos.size() * methods.size();
@@ -197,7 +199,7 @@ void run_sweep(const SweepArgs& args) {
       rows.push_back(std::move(row));
       // Progress once a second, once the run has lasted a second.
       const auto now = std::chrono::steady_clock::now();
-      if (!args.quiet && rows.size() < total && now - start >= std::chrono::seconds(1) &&
+      if (show_progress && rows.size() < total && now - start >= std::chrono::seconds(1) &&
           now - last_progress >= std::chrono::seconds(1)) {
         last_progress = now;
         std::cerr << "isomesh sweep: " << rows.size() << " of " << total << " meshes (iso " << format_number(iso) << ", "
@@ -265,7 +267,8 @@ void add_sweep_command(CLI::App& app) {
       "method, prints one row: iso, method, vertices, triangles, area, volume, components,\n"
       "euler (Euler characteristic), boundary_loops, non_manifold_edges, degenerate_triangles,\n"
       "seconds (extraction only). The figures are those `isomesh extract --iso V --stats` gives.\n"
-      "Lines before the table start with '#'. Progress goes to stderr once a run lasts a second.\n"
+      "Lines before the table start with '#'. Progress goes to stderr (a terminal)\n"
+      "once a run lasts a second.\n"
       "--csv writes the rows with exact numbers (the iso column can be passed to --iso).\n"
       "--chart draws area, components and Euler characteristic against the threshold, one\n"
       "line per method, with gnuplot (Debian's gnuplot-nox; $ISOMESH_GNUPLOT overrides).\n"
