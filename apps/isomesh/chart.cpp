@@ -11,11 +11,14 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 extern char** environ;
 
@@ -65,9 +68,26 @@ std::string first_error_line(const fs::path& log) {
   return first;
 }
 
+// How long gnuplot may take: a chart takes it well under a second, and one
+// that never returns must not hold the command (and its temporary files)
+// forever. $ISOMESH_GNUPLOT_TIMEOUT (seconds) overrides.
+constexpr double kDefaultTimeoutSeconds = 120.0;
+
+double timeout_seconds() {
+  const char* env = std::getenv("ISOMESH_GNUPLOT_TIMEOUT");
+  if (!env || !*env) return kDefaultTimeoutSeconds;
+  char* end = nullptr;
+  const double t = std::strtod(env, &end);
+  if (*end != '\0' || !(t > 0.0 && t <= 86400.0))
+    throw InputError(std::string("ISOMESH_GNUPLOT_TIMEOUT='") + env + "': expected seconds in (0, 86400]");
+  return t;
+}
+
 // Runs `program script` with stdin from /dev/null and stdout and stderr into
-// `log`; returns the exit status (-1 if it did not exit normally).
+// `log`; returns the exit status (-1 if it did not exit normally). Kills it
+// and throws if it runs longer than timeout_seconds().
 int run(const fs::path& program, const fs::path& script, const fs::path& log) {
+  const double timeout = timeout_seconds();
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
@@ -80,8 +100,19 @@ int run(const fs::path& program, const fs::path& script, const fs::path& log) {
   posix_spawn_file_actions_destroy(&actions);
   if (rc != 0) throw std::runtime_error("cannot run " + prog + ": " + std::strerror(rc));
   int status = 0;
-  while (::waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) throw std::runtime_error("waiting for " + prog + ": " + std::strerror(errno));
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout);
+  for (;;) {
+    const pid_t done = ::waitpid(pid, &status, WNOHANG);
+    if (done == pid) break;
+    if (done < 0 && errno != EINTR) throw std::runtime_error("waiting for " + prog + ": " + std::strerror(errno));
+    if (std::chrono::steady_clock::now() >= deadline) {
+      ::kill(pid, SIGKILL);
+      while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+      }
+      throw std::runtime_error("gnuplot (" + prog + ") did not finish within " + format_number(timeout) +
+                               " s (ISOMESH_GNUPLOT_TIMEOUT); stopped it, no chart written");
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
@@ -115,6 +146,7 @@ bool executable(const fs::path& p) {
 }  // namespace
 
 fs::path find_gnuplot(const std::string& option_name) {
+  (void)timeout_seconds();  // a bad $ISOMESH_GNUPLOT_TIMEOUT is an error before the work, not after
   const std::string hint = "install Debian's gnuplot-nox (apt-get install gnuplot-nox) or drop " + option_name;
   if (const char* env = std::getenv("ISOMESH_GNUPLOT"); env && *env) {
     if (executable(env)) return env;
