@@ -12,6 +12,7 @@
 #include "bench_raymarch.h"
 #include "chart.h"
 #include "image_size_option.h"
+#include "option_checks.h"
 #include "progress.h"
 #include "peak_memory.h"
 #include "report.h"
@@ -252,19 +253,15 @@ Row raymarch_row(Row r, const RaymarchBench& rays, const DenseVolume& volume, do
 }
 
 void run_bench(const BenchArgs& args) {
-  for (const std::string& s : args.scenes)
-    if (!is_builtin_scene(s)) throw InputError("--scene: unknown scene '" + s + "' (built-in scenes: " + join_names(builtin_scene_names()) + ")");
-  for (Index r : args.resolutions)
-    if (r < 4 || r > 2048) throw InputError("--resolutions: " + std::to_string(r) + " is outside 4..2048");
-  for (const std::string& m : args.methods)
-    if (std::find(bench_method_names().begin(), bench_method_names().end(), m) == bench_method_names().end())
-      throw InputError("--methods: unknown method '" + m + "' (known: " + join_names(bench_method_names()) + ")");
-  if (args.repeats < 1) throw InputError("--repeats: at least 1");
+  // Each value was judged by its option's validator; what is left is the work they add up to.
+  if (!args.resolutions.empty()) {
+    const double r = double(*std::max_element(args.resolutions.begin(), args.resolutions.end())) + 3.0;
+    check_memory(2.0 * r * r * r * double(sizeof(float)),
+                 "--resolutions " + format_number(r - 3.0) + " (the volume and a peer's copy of it, as floats)");
+  }
   const bool raymarch = std::any_of(args.methods.begin(), args.methods.end(), renders_rays);
   const ImageSize image = parse_image_size(args.raymarch_size, "--raymarch-size");
   if (raymarch && args.raymarch_steps.empty()) throw InputError("--raymarch-steps: give at least one step");
-  for (double step : args.raymarch_steps)
-    if (!(step >= 0.01 && step <= 100.0)) throw InputError("--raymarch-steps: " + format_number(step) + " is outside 0.01..100 voxels");
   if (!args.csv.empty()) check_writable(args.csv);
   std::filesystem::path gnuplot;
   if (!args.chart.empty()) {
@@ -374,20 +371,28 @@ void add_bench_command(CLI::App& app) {
       "columns (step_voxels, image_pixels, hit_pixels, hit_miss_disagreement) in the meshers'.\n"
       "Methods: " + join_names(bench_method_names()) + ".\n"
       "Exit codes: 0 ok, 2 bad option or unwritable output, 1 internal failure.");
-  cmd->add_option("--scene", args->scenes, "Built-in scenes (repeatable)")->capture_default_str();
-  cmd->add_option("--resolutions", args->resolutions, "Voxels across each scene's longest side")->delimiter(',')->capture_default_str();
-  cmd->add_option("--methods", args->methods, "Methods to compare")->delimiter(',')->capture_default_str();
-  cmd->add_option("--repeats", args->repeats, "Timed runs per measurement (after one warm-up)")->capture_default_str();
-  cmd->add_option("--threads", args->threads, "Threads for every method (0: all cores)")->capture_default_str();
-  cmd->add_option("--error-triangles", args->error_triangles, "Measure the error on at most this many triangles")->capture_default_str();
+  cmd->add_option("--scene", args->scenes, "Built-in scenes (repeatable)")
+      ->capture_default_str()
+      ->check(one_of(builtin_scene_names(), "scene"));
+  add_list_option(*cmd, "--resolutions", args->resolutions, "Voxels across each scene's longest side (4..2048)", whole_in(4, 2048));
+  add_list_option(*cmd, "--methods", args->methods, "Methods to compare", one_of(bench_method_names(), "method"));
+  cmd->add_option("--repeats", args->repeats, "Timed runs per measurement (after one warm-up)")
+      ->capture_default_str()
+      ->check(whole_in(1, 1000));
+  cmd->add_option("--threads", args->threads, "Threads for every method (0: all cores; at most 4 x the cores)")
+      ->capture_default_str()
+      ->check(thread_count());
+  cmd->add_option("--error-triangles", args->error_triangles, "Measure the error on at most this many triangles")
+      ->capture_default_str()
+      ->check(whole_in(1, 1000000000));
   cmd->add_option("--cgal-max-resolution", args->cgal_max_resolution, "Run CGAL's Surface_mesher only up to this resolution")
-      ->capture_default_str();
-  cmd->add_option("--raymarch-steps", args->raymarch_steps, "raymarch-iso's march steps, in voxels (a row each)")
-      ->delimiter(',')
-      ->capture_default_str();
-  cmd->add_option("--raymarch-size", args->raymarch_size, "raymarch-iso's image, WxH")->capture_default_str();
-  cmd->add_option("--csv", args->csv, "Write every row as CSV");
-  cmd->add_option("--chart", args->chart, "Draw the charts (gnuplot) into this PNG");
+      ->capture_default_str()
+      ->check(whole_in(0, 2048));
+  add_list_option(*cmd, "--raymarch-steps", args->raymarch_steps, "raymarch-iso's march steps, in voxels (a row each, 0.01..100)",
+                  real_in(0.01, 100.0));
+  cmd->add_option("--raymarch-size", args->raymarch_size, "raymarch-iso's image, WxH")->capture_default_str()->check(non_empty());
+  cmd->add_option("--csv", args->csv, "Write every row as CSV")->check(non_empty());
+  cmd->add_option("--chart", args->chart, "Draw the charts (gnuplot) into this PNG")->check(non_empty());
   cmd->callback([args] { run_bench(*args); });
 }
 

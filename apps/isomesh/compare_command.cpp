@@ -10,6 +10,7 @@
 #include "grid_options.h"
 #include "image_size_option.h"
 #include "non_finite_options.h"
+#include "option_checks.h"
 #include "report.h"
 #include "threshold_choice.h"
 #include "volume_options.h"
@@ -71,15 +72,15 @@ void run_compare(const CompareArgs& args) {
   // Everything that can be checked before the long work.
   if (std::filesystem::path(args.output).extension() != ".png")
     throw InputError(args.output + ": compare writes PNG; give the output a .png extension");
-  const ImageSize size = parse_image_size(args.size);
-  if (!(args.step >= 0.01 && args.step <= 100.0))
-    throw InputError("--step: the step must lie in 0.01..100 voxels, got " + format_number(args.step));
+  // Per pixel: the two surface images (colour, depth, normal), the heat map and the three panels of the output.
+  const ImageSize size = parse_image_size(args.size, "--size", 160.0);
   if (args.iso && !std::isfinite(*args.iso)) throw InputError("--iso: the threshold must be a finite number");
   check_writable(args.output);
   if (!args.stats.empty()) check_writable(args.stats);
   const MeshMethod method = mesh_method_from_name(args.method);
   ThreadLimit limit(args.grid.threads);
 
+  args.grid.check_scene_grid(args.input, args.volume.read_options());
   LoadedInput in = load_input(args.input, args.grid.voxelize(), args.volume.read_options());
   args.volume.reduce(in);
   const GridGeometry& g = in.volume.geometry();
@@ -175,20 +176,21 @@ void add_compare_command(CLI::App& app) {
       "extract reads it.\n") + volume_help + non_finite_help +
       "\nExit codes: 0 ok, 2 bad input or option, no surface at the threshold, or unwritable\n"
       "output (nothing is written then), 1 internal failure.");
-  cmd->add_option("input", args->input, "Scene name, scene file (.json) or volume file")->required();
-  cmd->add_option("--iso", args->iso, "Threshold (default: the scene's, or the middle of a volume's value range)");
+  cmd->add_option("input", args->input, "Scene name, scene file (.json) or volume file")->required()->check(non_empty());
+  cmd->add_option("--iso", args->iso, "Threshold (default: the scene's, or the middle of a volume's value range)")->check(finite_real());
   cmd->add_option("--method", args->method, "Meshing method: " + join_names(mesh_method_names()))
       ->check(CLI::IsMember(mesh_method_names()))
       ->capture_default_str();
-  cmd->add_option("--size", args->size, "Size of each panel in pixels, WIDTHxHEIGHT")->capture_default_str();
+  cmd->add_option("--size", args->size, "Size of each panel in pixels, WIDTHxHEIGHT")->capture_default_str()->check(non_empty());
   cmd->add_option("--step", args->step, "Ray-marching step in voxels (the smallest spacing); the crossing is then refined "
-                                        "to 1e-4 voxel")
-      ->capture_default_str();
+                                        "to 1e-4 voxel (0.01..100)")
+      ->capture_default_str()
+      ->check(real_in(0.01, 100.0));
   add_grid_options(*cmd, args->grid);
   add_volume_options(*cmd, args->volume);
   add_non_finite_options(*cmd, args->non_finite);
-  cmd->add_option("-o,--output", args->output, "Output image (.png): mesh, ray-marched and difference panels")->required();
-  cmd->add_option("--stats", args->stats, "Also write the printed figures as JSON to this file");
+  cmd->add_option("-o,--output", args->output, "Output image (.png): mesh, ray-marched and difference panels")->required()->check(non_empty());
+  cmd->add_option("--stats", args->stats, "Also write the printed figures as JSON to this file")->check(non_empty());
   cmd->add_flag("--quiet,-q", args->quiet, "Do not print the summary");
   cmd->callback([args] { run_compare(*args); });
 }

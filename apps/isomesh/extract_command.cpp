@@ -5,6 +5,7 @@
 
 #include "non_finite_options.h"
 #include "grid_options.h"
+#include "option_checks.h"
 #include "volume_options.h"
 #include "report.h"
 #include "resolution_goal.h"
@@ -87,6 +88,8 @@ void run_extract(const ExtractArgs& args) {
   if (args.sparse && (!args.volume.roi.empty() || args.volume.downsample != 1 || !args.volume.raw_dims.empty() ||
                       !args.volume.grid.empty() || !args.non_finite.nan_as.empty() || !args.non_finite.inf_as.empty()))
     throw InputError("--sparse: takes no volume-file options (--roi, --downsample, --raw-dims, --grid, --nan-as, --inf-as)");
+  // The dense grid must fit before a sample is made (the search and --sparse size their own).
+  if (!goal && !args.sparse) args.grid.check_scene_grid(args.input, args.volume.read_options());
   std::optional<SparseInput> sparse;
   if (args.sparse) sparse.emplace(load_sparse_input(args.input, args.grid.voxelize(), args.iso, args.quiet));
   LoadedInput in = sparse ? std::move(sparse->input)
@@ -247,25 +250,28 @@ void add_extract_command(CLI::App& app) {
       "\nOutput formats by extension: .ply and .stl binary (text with --ascii), .obj and .off\n"
       "text, .vtp VTK XML polydata (binary, text with --ascii).\n"
       "Exit codes: 0 ok, 2 bad input or option or unwritable output, 1 internal failure.");
-  cmd->add_option("input", args->input, "Scene name, scene file (.json) or volume file")->required();
-  cmd->add_option("--iso", args->iso, "Threshold (default: the scene's, or the middle of a volume's value range)");
+  cmd->add_option("input", args->input, "Scene name, scene file (.json) or volume file")->required()->check(non_empty());
+  cmd->add_option("--iso", args->iso, "Threshold (default: the scene's, or the middle of a volume's value range)")->check(finite_real());
   cmd->add_option("--method", args->method, "Meshing method: " + join_names(mesh_method_names()))
       ->check(CLI::IsMember(mesh_method_names()))
       ->capture_default_str();
   add_grid_options(*cmd, args->grid);
   add_resolution_goal_options(*cmd, args->goal);
   add_volume_options(*cmd, args->volume);
-  cmd->add_option("-o,--output", args->output, "Output mesh file (.ply, .obj, .stl, .off, .vtp)")->required();
-  cmd->add_option("--stats", args->stats, "Also write the printed figures as JSON to this file");
+  cmd->add_option("-o,--output", args->output, "Output mesh file (.ply, .obj, .stl, .off, .vtp)")->required()->check(non_empty());
+  cmd->add_option("--stats", args->stats, "Also write the printed figures as JSON to this file")->check(non_empty());
   add_non_finite_options(*cmd, args->non_finite);
   cmd->add_flag("--refine", args->refine,
                 "Scenes only: move every vertex onto the field's exact surface (Newton steps along the gradient; "
                 "topology and orientation kept)");
-  cmd->add_option("--smooth", args->smooth, "Taubin smoothing iterations (lambda 0.5, mu -0.53; the enclosed volume is restored)");
+  cmd->add_option("--smooth", args->smooth, "Taubin smoothing iterations (lambda 0.5, mu -0.53; the enclosed volume is restored)")
+      ->check(whole_in(0, 10000));
   cmd->add_option("--max-error", args->max_error,
                   "Decimate (OpenMesh's quadric decimater) keeping the original vertices within this many voxels of the result; "
-                  "closed manifold meshes stay so");
-  cmd->add_option("--save-volume", args->save_volume, "Also write the meshed samples as an OpenVDB file (.vdb, one FloatGrid)");
+                  "closed manifold meshes stay so")
+      ->check(real_in(0.0, 1e6));
+  cmd->add_option("--save-volume", args->save_volume, "Also write the meshed samples as an OpenVDB file (.vdb, one FloatGrid)")
+      ->check(non_empty());
   cmd->add_flag("--sparse", args->sparse,
                 "Scenes only: voxelize only the blocks of 8^3 samples where the surface can be (proven from the field's "
                 "bounds, its Lipschitz bound or the block's samples) into an OpenVDB grid and mesh those; the same mesh as "

@@ -2,10 +2,13 @@
 // --resolution / --voxel-size, --threads and --raw, shared by the commands
 // that voxelize an input and mesh it.
 #include "isomesh/core/grid_geometry.h"
+#include "isomesh/io/volume_reader.h"
 #include "isomesh/mesher/method.h"
 #include "isomesh/volume/voxelizer.h"
 
 #include <CLI/CLI.hpp>
+
+#include <string>
 
 namespace isomesh::cli {
 
@@ -16,6 +19,14 @@ struct GridArgs {
   bool raw = false;
 
   VoxelizeOptions voxelize() const { return {resolution, voxel_size}; }
+  // "--resolution 128" or "--voxel-size 0.01", for messages.
+  std::string option_text() const;
+  // The grid voxelize() makes over `bounds`; its errors name the option.
+  GridGeometry grid_for(const Box3& bounds) const;
+  // For a scene INPUT (not a volume file): throws InputError naming the
+  // option when the grid is impossible or would not fit in memory, before
+  // any sample is made.
+  void check_scene_grid(const std::string& input, const ReadOptions& read) const;
   // The mesher options these arguments ask for (min_edge_fraction 0 with --raw).
   MeshOptions mesh_options() const {
     MeshOptions o;

@@ -1,5 +1,8 @@
 #include "image_size_option.h"
 
+#include "option_checks.h"
+#include "report.h"
+
 #include "isomesh/core/error.h"
 
 #include <charconv>
@@ -15,7 +18,7 @@ bool parse_side(const std::string& text, int& value) {
 
 }  // namespace
 
-ImageSize parse_image_size(const std::string& text, const std::string& option) {
+ImageSize parse_image_size(const std::string& text, const std::string& option, double bytes_per_pixel) {
   constexpr int kLargest = 16384;
   const std::size_t x = text.find_first_of("xX");
   ImageSize s;
@@ -23,6 +26,8 @@ ImageSize parse_image_size(const std::string& text, const std::string& option) {
     throw InputError(option + ": expected WIDTHxHEIGHT in pixels (e.g. 512x384), got '" + text + "'");
   if (s.width < 1 || s.height < 1 || s.width > kLargest || s.height > kLargest)
     throw InputError(option + ": each side must lie in 1.." + std::to_string(kLargest) + " pixels, got '" + text + "'");
+  check_memory(double(s.width) * double(s.height) * bytes_per_pixel,
+               option + " " + text + " (images of " + format_number(bytes_per_pixel) + " bytes a pixel)");
   return s;
 }
 

@@ -9,7 +9,8 @@ struct ImageSize {
 };
 
 // "640x480" (or "640X480"): both positive and at most 16384. Throws
-// InputError "<option>: ..." naming what is wrong.
-ImageSize parse_image_size(const std::string& text, const std::string& option = "--size");
+// InputError "<option>: ..." naming what is wrong, also when the images the
+// command keeps (`bytes_per_pixel` in all) would not fit in memory.
+ImageSize parse_image_size(const std::string& text, const std::string& option = "--size", double bytes_per_pixel = 64.0);
 
 }  // namespace isomesh::cli

@@ -3,6 +3,7 @@
 #include "info_command.h"
 
 #include "grid_options.h"
+#include "option_checks.h"
 #include "volume_options.h"
 #include "report.h"
 
@@ -45,9 +46,9 @@ std::string histogram_lines(const ValueHistogram& h) {
 }
 
 void run_info(const InfoArgs& args) {
-  if (args.bins < 1 || args.bins > 4096) throw InputError("--bins: " + std::to_string(args.bins) + " is not in 1..4096");
   if (!args.stats.empty()) check_writable(args.stats);
   ThreadLimit limit(args.grid.threads);
+  args.grid.check_scene_grid(args.input, args.volume.read_options());
   LoadedInput in = load_input(args.input, args.grid.voxelize(), args.volume.read_options());
   args.volume.reduce(in);
   const GridGeometry& g = in.volume.geometry();
@@ -97,11 +98,11 @@ void add_info_command(CLI::App& app) {
       "INPUT is anything extract takes; scenes are voxelized first (--resolution).\n"
       "Suggested thresholds: Otsu's two-class threshold; for CT numbers in Hounsfield\n"
       "units also skin (-500) and bone (300). Percentiles and Otsu use 1024 bins.\n") + volume_help);
-  cmd->add_option("input", args->input, "Scene name, scene file or volume file")->required();
+  cmd->add_option("input", args->input, "Scene name, scene file or volume file")->required()->check(non_empty());
   add_grid_options(*cmd, args->grid);
   add_volume_options(*cmd, args->volume);
-  cmd->add_option("--bins", args->bins, "Bins of the printed histogram")->capture_default_str();
-  cmd->add_option("--stats", args->stats, "Also write the printed figures as JSON to this file");
+  cmd->add_option("--bins", args->bins, "Bins of the printed histogram")->capture_default_str()->check(whole_in(1, 4096));
+  cmd->add_option("--stats", args->stats, "Also write the printed figures as JSON to this file")->check(non_empty());
   cmd->callback([args] { run_info(*args); });
 }
 

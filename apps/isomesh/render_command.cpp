@@ -5,6 +5,7 @@
 
 #include "grid_options.h"
 #include "image_size_option.h"
+#include "option_checks.h"
 #include "progress.h"
 #include "report.h"
 #include "threshold_choice.h"
@@ -36,6 +37,10 @@
 
 namespace isomesh::cli {
 namespace {
+
+// Samples along one ray across the bounds: a million keeps a 512x512 render
+// within hours on one core at worst (render --step 1e-9 never ended).
+constexpr double kMostSamplesPerRay = 1e6;
 
 struct RenderArgs {
   std::string input;
@@ -88,10 +93,25 @@ std::optional<Vec3> parse_vec3(std::string_view s) {
   return v;
 }
 
+// Coordinates and directions within +-1e30: their squares (lengths, dot
+// products) stay finite, so the camera and the lights cannot turn to NaN.
+constexpr double kLargestCoordinate = 1e30;
+
 Vec3 vec3_option(const std::string& option, const std::string& text, const char* what) {
   const auto v = parse_vec3(text);
   if (!v) throw InputError(option + " " + text + ": expected " + what + " as three numbers X,Y,Z");
+  for (int a = 0; a < 3; ++a)
+    if (std::abs((*v)[a]) > kLargestCoordinate) throw InputError(option + " " + text + ": each number must lie within +-1e30");
   return *v;
+}
+
+// A direction scaled to a largest component of 1 (1e-300,0,0 is a direction
+// too, though its length underflows); throws if it is zero.
+Vec3 direction_option(const std::string& option, const std::string& text) {
+  const Vec3 d = vec3_option(option, text, "a direction");
+  const double largest = std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)});
+  if (largest == 0.0) throw InputError(option + " " + text + ": the direction must not be zero");
+  return d / largest;
 }
 
 Vec3 color_option(const std::string& option, const std::string& text) {
@@ -106,12 +126,15 @@ Light parse_light(const std::string& text) {
   const std::string kind = text.substr(0, colon);
   if (colon == std::string::npos || (kind != "dir" && kind != "point"))
     throw InputError("--light " + text + ": expected dir:X,Y,Z (direction the light travels) or point:X,Y,Z (position)");
-  const auto p = parse_vec3(std::string_view(text).substr(colon + 1));
+  auto p = parse_vec3(std::string_view(text).substr(colon + 1));
   if (!p) throw InputError("--light " + text + ": expected three numbers X,Y,Z after '" + kind + ":'");
+  for (int a = 0; a < 3; ++a)
+    if (std::abs((*p)[a]) > kLargestCoordinate) throw InputError("--light " + text + ": each number must lie within +-1e30");
   if (kind == "dir") {
-    if (glm::length(*p) == 0.0) throw InputError("--light " + text + ": the direction must not be zero");
+    const double largest = std::max({std::abs(p->x), std::abs(p->y), std::abs(p->z)});
+    if (largest == 0.0) throw InputError("--light " + text + ": the direction must not be zero");
     l.kind = Light::Kind::directional;
-    l.direction = *p;
+    l.direction = *p / largest;
   } else {
     l.kind = Light::Kind::point;
     l.position = *p;
@@ -207,9 +230,6 @@ void run_render(const RenderArgs& args) {
   if (!args.pfm.empty() && lower_extension(args.pfm) != ".pfm") throw InputError(args.pfm + ": --pfm must name a .pfm file");
   const ImageSize size = parse_image_size(args.size);
   const int width = size.width, height = size.height;
-  if (!(args.step > 0.0) || !std::isfinite(args.step)) throw InputError("--step " + format_number(args.step) + ": must be a positive number of voxels");
-  if (!(args.shadow_step > 0.0) || !std::isfinite(args.shadow_step))
-    throw InputError("--shadow-step " + format_number(args.shadow_step) + ": must be a positive number of voxels");
   const PhaseFunction phase = parse_phase(args.phase);
   std::optional<TransferFunction> chosen;
   if (!args.transfer.empty()) chosen = parse_transfer(args.transfer);
@@ -226,13 +246,12 @@ void run_render(const RenderArgs& args) {
   std::vector<Light> lights;
   for (const std::string& l : args.lights) lights.push_back(parse_light(l));
   if (lights.empty()) lights = default_lights();
-  const Vec3 from = vec3_option("--camera-from", args.camera_from, "a view direction");
-  if (glm::length(from) == 0.0) throw InputError("--camera-from " + args.camera_from + ": the direction must not be zero");
+  const Vec3 from = direction_option("--camera-from", args.camera_from);
   if (!(args.fov > 0.0 && args.fov < 180.0)) throw InputError("--fov " + format_number(args.fov) + ": must lie in (0, 180) degrees");
   if (args.eye.empty() && (!args.target.empty() || !args.up.empty())) throw InputError("--target and --up need --eye");
   const Vec3 eye = args.eye.empty() ? Vec3(0.0) : vec3_option("--eye", args.eye, "a point");
   const Vec3 target = args.target.empty() ? Vec3(0.0) : vec3_option("--target", args.target, "a point");
-  const Vec3 up = args.up.empty() ? Vec3(0.0, 1.0, 0.0) : vec3_option("--up", args.up, "a direction");
+  const Vec3 up = args.up.empty() ? Vec3(0.0, 1.0, 0.0) : direction_option("--up", args.up);
   const Vec3 background = color_option("--background", args.background);
   if (!(args.ambient >= 0.0 && std::isfinite(args.ambient))) throw InputError("--ambient: must be a number >= 0");
   check_writable(args.output);
@@ -255,6 +274,7 @@ void run_render(const RenderArgs& args) {
   double voxel = 0.0;
   std::string description;
   if (as_volume) {
+    args.grid.check_scene_grid(args.input, read);
     loaded = load_input(args.input, args.grid.voxelize(), read);
     args.volume.reduce(*loaded);
     if (loaded->volume.geometry().empty()) throw InputError(args.input + ": the volume is empty");
@@ -273,6 +293,15 @@ void run_render(const RenderArgs& args) {
     const Vec3 s = bounds.size();
     voxel = args.grid.voxel_size > 0.0 ? args.grid.voxel_size : std::max({s.x, s.y, s.z}) / double(args.grid.resolution);
     description = scene->description;
+  }
+  // The work of a ray: its samples across the bounds, bounded before marching.
+  const double diagonal = glm::length(bounds.size());
+  for (const auto& [option, step] : {std::pair{"--step", args.step}, std::pair{"--shadow-step", args.shadow_step}}) {
+    const double samples = diagonal / (step * voxel);
+    if (!(samples <= kMostSamplesPerRay))
+      throw InputError(std::string(option) + " " + format_number(step) + " with " + args.grid.option_text() + ": " +
+                       format_number(samples, 3) + " samples along a ray across the bounds, more than " +
+                       format_number(kMostSamplesPerRay) + " (take a larger step or a coarser grid)");
   }
   // --mode iso: the threshold given, else the scene's, else the middle of the volume's range.
   double iso = 0.0;
@@ -399,39 +428,50 @@ void add_render_command(CLI::App& app) {
       "Empty-space skipping steps over blocks whose values give no density (exact for volumes;\n"
       "for scenes from a 64^3 sampling with a safety margin); --no-skip marches everything.\n"
       "The image does not depend on --threads. Progress goes to stderr once a render lasts a\n"
-      "second, when stderr is a terminal. Exit codes: 0 ok, 2 bad input or option or unwritable output, 1 internal failure.\n") +
+      "second, when stderr is a terminal.\n"
+      "Exit codes: 0 ok, 2 bad input or option or unwritable output, 1 internal failure.\n") +
       volume_help);
-  cmd->add_option("input", args->input, "Scene name, scene file (.json) or volume file")->required();
-  cmd->add_option("-o,--output", args->output, "Output image (.png, 8-bit sRGB)")->required();
-  cmd->add_option("--mode", args->mode, "What to render: volume, fog or iso")->capture_default_str();
-  cmd->add_option("--iso", args->iso, "--mode iso: the threshold (default: the scene's, or the middle of a volume's range)");
-  cmd->add_option("--depth", args->depth, "--mode iso: also write the depth along each ray (world units) as PFM");
-  cmd->add_option("--normals", args->normals, "--mode iso: also write the unit normals (RGB = XYZ) as PFM");
-  cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT in pixels")->capture_default_str();
-  cmd->add_option("--step", args->step, "Step along camera rays in voxels")->capture_default_str();
-  cmd->add_option("--shadow-step", args->shadow_step, "Step along shadow rays (towards the lights) in voxels")->capture_default_str();
+  cmd->add_option("input", args->input, "Scene name, scene file (.json) or volume file")->required()->check(non_empty());
+  cmd->add_option("-o,--output", args->output, "Output image (.png, 8-bit sRGB)")->required()->check(non_empty());
+  cmd->add_option("--mode", args->mode, "What to render: volume, fog or iso")->capture_default_str()->check(non_empty());
+  cmd->add_option("--iso", args->iso, "--mode iso: the threshold (default: the scene's, or the middle of a volume's range)")
+      ->check(finite_real());
+  cmd->add_option("--depth", args->depth, "--mode iso: also write the depth along each ray (world units) as PFM")->check(non_empty());
+  cmd->add_option("--normals", args->normals, "--mode iso: also write the unit normals (RGB = XYZ) as PFM")->check(non_empty());
+  cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT in pixels")->capture_default_str()->check(non_empty());
+  cmd->add_option("--step", args->step, "Step along camera rays in voxels (0.01..100)")->capture_default_str()->check(real_in(0.01, 100.0));
+  cmd->add_option("--shadow-step", args->shadow_step, "Step along shadow rays (towards the lights) in voxels (0.01..100)")
+      ->capture_default_str()
+      ->check(real_in(0.01, 100.0));
   cmd->add_option("--phase", args->phase,
                   "Phase function: isotropic, rayleigh, mie-hazy, mie-murky, hg:G (Henyey-Greenstein), "
                   "cornette-shanks:G, G in (-1, 1)")
-      ->capture_default_str();
-  cmd->add_option("--transfer", args->transfer, "Transfer function: bone, skin, fire, cloud or ramp:LO:HI (default: by input)");
+      ->capture_default_str()
+      ->check(non_empty());
+  cmd->add_option("--transfer", args->transfer, "Transfer function: bone, skin, fire, cloud or ramp:LO:HI (default: by input)")
+      ->check(non_empty());
   cmd->add_option("--optical-depth", args->optical_depth,
-                  "Optical depth of density 1 across the bounds' diagonal (default: the transfer function's)");
-  cmd->add_option("--fog", args->fog, "--mode fog: fog density H in [0, 1), the fraction of light lost per world unit (default 0.3)");
-  cmd->add_option("--fog-color", args->fog_color, "--mode fog: linear colour of the fog R,G,B")->capture_default_str();
+                  "Optical depth of density 1 across the bounds' diagonal (default: the transfer function's)")
+      ->check(real_in(0.0, 1e12));
+  cmd->add_option("--fog", args->fog, "--mode fog: fog density H in [0, 1), the fraction of light lost per world unit (default 0.3)")
+      ->check(real_in(0.0, 1.0));
+  cmd->add_option("--fog-color", args->fog_color, "--mode fog: linear colour of the fog R,G,B")->capture_default_str()->check(non_empty());
   cmd->add_option("--light", args->lights,
                   "A light (repeatable): dir:X,Y,Z (directional, the way it travels) or point:X,Y,Z (position, "
-                  "world coordinates); default one directional light from above, dir:-0.4,-1,-0.6");
-  cmd->add_option("--eye", args->eye, "Look-at camera: its position X,Y,Z (default: framed from --camera-from)");
-  cmd->add_option("--target", args->target, "Look-at camera: the point it looks at (default: the bounds' centre)");
-  cmd->add_option("--up", args->up, "Look-at camera: the up direction (default 0,1,0)");
-  cmd->add_option("--fov", args->fov, "Vertical field of view in degrees")->capture_default_str();
+                  "world coordinates); default one directional light from above, dir:-0.4,-1,-0.6")
+      ->check(non_empty());
+  cmd->add_option("--eye", args->eye, "Look-at camera: its position X,Y,Z (default: framed from --camera-from)")->check(non_empty());
+  cmd->add_option("--target", args->target, "Look-at camera: the point it looks at (default: the bounds' centre)")->check(non_empty());
+  cmd->add_option("--up", args->up, "Look-at camera: the up direction (default 0,1,0)")->check(non_empty());
+  cmd->add_option("--fov", args->fov, "Vertical field of view in degrees, in (0, 180)")->capture_default_str()->check(finite_real());
   cmd->add_option("--camera-from", args->camera_from, "Direction from the bounds' centre to the camera; the view frames the bounds")
-      ->capture_default_str();
-  cmd->add_option("--background", args->background, "Linear background colour R,G,B")->capture_default_str();
+      ->capture_default_str()
+      ->check(non_empty());
+  cmd->add_option("--background", args->background, "Linear background colour R,G,B")->capture_default_str()->check(non_empty());
   cmd->add_option("--ambient", args->ambient, "Unshadowed grey light scattered by the medium (stands in for multiple scattering)")
-      ->capture_default_str();
-  cmd->add_option("--pfm", args->pfm, "Also write the linear float image (RGB PFM)");
+      ->capture_default_str()
+      ->check(real_in(0.0, 1e6));
+  cmd->add_option("--pfm", args->pfm, "Also write the linear float image (RGB PFM)")->check(non_empty());
   cmd->add_flag("--no-skip", args->no_skip, "March empty space too (no empty-space skipping; the same image, slower)");
   cmd->add_flag("--quiet,-q", args->quiet, "Print no summary and no progress");
   add_grid_options(*cmd, args->grid);

@@ -1,5 +1,6 @@
 #include "resolution_goal.h"
 
+#include "option_checks.h"
 #include "progress.h"
 
 #include "isomesh/core/error.h"
@@ -14,11 +15,11 @@ void add_resolution_goal_options(CLI::App& cmd, ResolutionGoalArgs& args) {
       cmd.add_option("--tolerance", args.tolerance,
                      "Scenes only: choose the coarsest resolution whose mesh lies within this distance of the true "
                      "surface (world units; largest distance at points inside every triangle, measured on the fly)")
-          ->check(CLI::PositiveNumber);
+          ->check(positive_real());
   CLI::Option* budget = cmd.add_option("--max-triangles", args.max_triangles,
                                        "Scenes only: choose the finest resolution whose mesh has at most this many triangles "
                                        "(with --tolerance: fail if the tolerance needs more)")
-                            ->check(CLI::PositiveNumber);
+                            ->check(whole_in(1, 4000000000));  // 32-bit vertex indices
   for (const char* name : {"--resolution", "--voxel-size"})
     if (CLI::Option* o = cmd.get_option_no_throw(name)) {
       tolerance->excludes(o);

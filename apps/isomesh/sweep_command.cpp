@@ -10,6 +10,7 @@
 #include "chart.h"
 #include "non_finite_options.h"
 #include "grid_options.h"
+#include "option_checks.h"
 #include "progress.h"
 #include "volume_options.h"
 #include "report.h"
@@ -135,7 +136,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 void run_sweep(const SweepArgs& args) {
   // Everything that can be checked is checked before the long work starts.
-  const std::vector<MeshMethod> methods = parse_methods(args.methods);
+  const std::vector<MeshMethod> methods = parse_methods(split_list(args.methods));
   if (args.from && !std::isfinite(*args.from)) throw InputError("--from: the threshold must be a finite number");
   if (args.to && !std::isfinite(*args.to)) throw InputError("--to: the threshold must be a finite number");
   if (!args.csv.empty()) check_writable(args.csv);
@@ -147,6 +148,7 @@ void run_sweep(const SweepArgs& args) {
     gnuplot = find_gnuplot("--chart");
   }
   ThreadLimit limit(args.grid.threads);
+  args.grid.check_scene_grid(args.input, args.volume.read_options());
 
   LoadedInput in = load_input(args.input, args.grid.voxelize(), args.volume.read_options());
 
@@ -277,14 +279,16 @@ void add_sweep_command(CLI::App& app) {
       volume_help + non_finite_help +
       "\nExit codes: 0 ok, 2 bad input or option or unwritable output (no file is written),\n"
       "1 internal failure (including gnuplot failing).");
-  cmd->add_option("input", args->input, "Scene name, scene file (.json) or volume file")->required();
-  cmd->add_option("--from", args->from, "First threshold (default: the smallest finite sample)");
-  cmd->add_option("--to", args->to, "Last threshold (default: the largest finite sample)");
-  cmd->add_option("--count,-n", args->count, "Number of thresholds")->check(CLI::Range(Index(1), Index(100000)))->capture_default_str();
+  cmd->add_option("input", args->input, "Scene name, scene file (.json) or volume file")->required()->check(non_empty());
+  cmd->add_option("--from", args->from, "First threshold (default: the smallest finite sample)")->check(finite_real());
+  cmd->add_option("--to", args->to, "Last threshold (default: the largest finite sample)")->check(finite_real());
+  cmd->add_option("--count,-n", args->count, "Number of thresholds")->check(whole_in(1, 100000))->capture_default_str();
+  // Split by split_list(), not CLI11's delimiter, which drops empty items ("mc,,mc33").
   cmd->add_option("--method", args->methods, "Methods, comma separated (default: all: " + join_names(mesh_method_names(), ",") + ")")
-      ->delimiter(',');
-  cmd->add_option("--csv", args->csv, "Also write the rows as CSV to this file");
-  cmd->add_option("--chart", args->chart, "Also draw area, components and Euler characteristic against threshold (PNG)");
+      ->check(list_of(one_of(mesh_method_names(), "method")));
+  cmd->add_option("--csv", args->csv, "Also write the rows as CSV to this file")->check(non_empty());
+  cmd->add_option("--chart", args->chart, "Also draw area, components and Euler characteristic against threshold (PNG)")
+      ->check(non_empty());
   add_grid_options(*cmd, args->grid);
   add_volume_options(*cmd, args->volume);
   add_non_finite_options(*cmd, args->non_finite);

@@ -5,6 +5,7 @@
 #include "grid_options.h"
 #include "image_size_option.h"
 #include "non_finite_options.h"
+#include "option_checks.h"
 #include "threshold_choice.h"
 #include "volume_options.h"
 
@@ -54,6 +55,7 @@ void run_view(const ViewArgs& args) {
   if (!display || !*display)
     throw InputError("view: no X display (DISPLAY is not set); on a headless machine run it as xvfb-run -a isomesh view ...");
   ThreadLimit limit(args.grid.threads);
+  args.grid.check_scene_grid(args.input, args.volume.read_options());
 
   LoadedInput in = load_input(args.input, args.grid.voxelize(), args.volume.read_options());
   args.volume.reduce(in);
@@ -96,17 +98,18 @@ void add_view_command(CLI::App& app) {
               "\nWith --screenshot the view is rendered once off-screen, written as PNG, and the command\n"
               "exits (for scripts; an X server is still needed: use xvfb-run -a on a headless machine).\n"
               "Exit codes: 0 ok, 2 bad input or option or unwritable output, 1 internal failure.");
-  cmd->add_option("input", args->input, "Scene name, scene file (.json) or volume file")->required();
-  cmd->add_option("--iso", args->iso, "Starting threshold (default: the scene's, or the middle of a volume's value range)");
+  cmd->add_option("input", args->input, "Scene name, scene file (.json) or volume file")->required()->check(non_empty());
+  cmd->add_option("--iso", args->iso, "Starting threshold (default: the scene's, or the middle of a volume's value range)")
+      ->check(finite_real());
   cmd->add_option("--method", args->method, "Starting method: " + join_names(mesh_method_names()))
       ->check(CLI::IsMember(mesh_method_names()))
       ->capture_default_str();
   add_grid_options(*cmd, args->grid);
   add_volume_options(*cmd, args->volume);
   add_non_finite_options(*cmd, args->non_finite);
-  cmd->add_option("--size", args->size, "Window (or screenshot) size WxH")->capture_default_str();
+  cmd->add_option("--size", args->size, "Window (or screenshot) size WxH")->capture_default_str()->check(non_empty());
   cmd->add_flag("--no-volume", args->no_volume, "Start with the volume viewport hidden (key v shows it)");
-  cmd->add_option("--screenshot", args->screenshot, "Render once off-screen to this PNG and exit");
+  cmd->add_option("--screenshot", args->screenshot, "Render once off-screen to this PNG and exit")->check(non_empty());
   cmd->callback([args] { run_view(*args); });
 }
 

@@ -1,5 +1,8 @@
 #include "volume_options.h"
 
+#include "option_checks.h"
+
+#include "isomesh/core/error.h"
 #include "isomesh/volume/resample.h"
 
 #include <charconv>
@@ -28,7 +31,8 @@ std::optional<Index3> parse_dims(std::string_view s) {
   for (std::size_t a = 0; a < 3; ++a) {
     const std::string_view p = parts[a];
     const auto [end, ec] = std::from_chars(p.data(), p.data() + p.size(), dims[a]);
-    if (ec != std::errc() || end != p.data() + p.size() || p.empty() || dims[a] < 1) return std::nullopt;
+    // 10^7 per axis, as the voxelizer: beyond it the sample count nears Index's range.
+    if (ec != std::errc() || end != p.data() + p.size() || p.empty() || dims[a] < 1 || dims[a] > 10000000) return std::nullopt;
   }
   return dims;
 }
@@ -90,6 +94,8 @@ ReadOptions VolumeArgs::read_options() const {
   if (raw_dims.empty()) return o;
   RawLayout l;
   l.dims = *parse_dims(raw_dims);  // checked by the option's validator
+  check_memory(double(l.dims[0]) * double(l.dims[1]) * double(l.dims[2]) * double(sizeof(float)),
+               "--raw-dims " + raw_dims + " (" + dims_text(l.dims) + " samples as floats)");
   l.type = *raw_sample_type_from_name(raw_type);
   l.byte_order = raw_endian == "big" ? ByteOrder::big : ByteOrder::little;
   if (!spacing.empty()) l.spacing = *parse_spacing(spacing);
@@ -102,10 +108,23 @@ void VolumeArgs::reduce(LoadedInput& in) const {
   const Index3 before = in.volume.dims();
   std::string note;
   if (!roi.empty()) {
-    in.volume = crop(in.volume, *parse_roi(roi));  // parsed by the option's validator; crop checks the dims
+    const SampleBox box = *parse_roi(roi);  // parsed by the option's validator
+    for (int a = 0; a < 3; ++a)
+      if (box.hi[a] >= before[a])
+        throw InputError("--roi " + roi + ": not inside " + in.input + "'s samples (dims " + dims_text(before) + ", indices 0.." +
+                         std::to_string(before[0] - 1) + ", 0.." + std::to_string(before[1] - 1) + ", 0.." +
+                         std::to_string(before[2] - 1) + ")");
+    in.volume = crop(in.volume, box);
     note += "cropped to samples " + roi;
   }
   if (downsample > 1) {
+    // A block must fit on every axis: partial blocks are dropped, so a
+    // shorter axis would keep nothing.
+    const Index3 d = in.volume.dims();
+    if (d[0] < downsample || d[1] < downsample || d[2] < downsample)
+      throw InputError("--downsample " + std::to_string(downsample) + ": larger than " + in.input + "'s volume" +
+                       (roi.empty() ? "" : " after --roi") + " (dims " + dims_text(d) + "): no whole block of " +
+                       std::to_string(downsample) + "^3 samples fits");
     in.volume = isomesh::downsample(in.volume, downsample);
     note += std::string(note.empty() ? "" : ", then ") + "averaged in blocks of " + std::to_string(downsample) + "^3";
   }
@@ -115,7 +134,7 @@ void VolumeArgs::reduce(LoadedInput& in) const {
 void add_volume_options(CLI::App& cmd, VolumeArgs& args) {
   const CLI::Validator dims_check(
       [](std::string& s) -> std::string {
-        return parse_dims(s) ? std::string() : "expected three sizes of at least 1, X,Y,Z, got " + shown(s);
+        return parse_dims(s) ? std::string() : "expected three sizes in 1..10000000, X,Y,Z, got " + shown(s);
       },
       "X,Y,Z");
   const CLI::Validator spacing_check(
@@ -157,7 +176,7 @@ void add_volume_options(CLI::App& cmd, VolumeArgs& args) {
   endian->needs(dims);
   spacing->needs(dims);
   header->needs(dims);
-  cmd.add_option("--grid", args.grid, "OpenVDB input (.vdb): the grid to read (default: the first float grid)");
+  cmd.add_option("--grid", args.grid, "OpenVDB input (.vdb): the grid to read (default: the first float grid)")->check(non_empty());
   const CLI::Validator roi_check(
       [](std::string& s) -> std::string {
         return parse_roi(s) ? std::string() : "expected sample indices X0,Y0,Z0,X1,Y1,Z1 (0 or more, X0 <= X1 ...), got " + shown(s);
@@ -165,7 +184,7 @@ void add_volume_options(CLI::App& cmd, VolumeArgs& args) {
       "X0,Y0,Z0,X1,Y1,Z1");
   cmd.add_option("--roi", args.roi, "Keep only the samples in this index box (both corners kept)")->check(roi_check);
   cmd.add_option("--downsample", args.downsample, "Average K x K x K blocks of samples into one")
-      ->check(CLI::Range(1, 1024))
+      ->check(whole_in(1, 1024))
       ->capture_default_str();
 }
 

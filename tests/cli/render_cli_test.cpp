@@ -153,7 +153,7 @@ TEST_F(RenderCli, BadOptionsExitTwoWithOneLineAndWriteNothing) {
   const std::string out = " -o " + path("x.png");
   expect_bad_input(run("render fire --size 0x5" + out), "--size");
   expect_bad_input(run("render fire --phase fuzzy" + out), "unknown phase function 'fuzzy'");
-  expect_bad_input(run("render fire --step 0" + out), "--step 0");
+  expect_bad_input(run("render fire --step 0" + out), "--step: must lie in 0.01..100");
   expect_bad_input(run("render fire --transfer smoke" + out), "unknown transfer function");
   expect_bad_input(run("render fire --mode iso-surface" + out), "unknown mode");
   expect_bad_input(run("render fire --fog 0.5" + out), "--mode fog only");
