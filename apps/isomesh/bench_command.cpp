@@ -270,6 +270,7 @@ void run_bench(const BenchArgs& args) {
     check_writable(args.chart);
     gnuplot = find_gnuplot("--chart");
   }
+  check_distinct_outputs({{"--csv", args.csv}, {"--chart", args.chart}});
   ThreadLimit limit(args.threads);
 
   std::vector<Row> rows;

@@ -77,6 +77,7 @@ void run_compare(const CompareArgs& args) {
   if (args.iso && !std::isfinite(*args.iso)) throw InputError("--iso: the threshold must be a finite number");
   check_writable(args.output);
   if (!args.stats.empty()) check_writable(args.stats);
+  check_distinct_outputs({{"-o", args.output}, {"--stats", args.stats}});
   const MeshMethod method = mesh_method_from_name(args.method);
   ThreadLimit limit(args.grid.threads);
 

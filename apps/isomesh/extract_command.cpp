@@ -76,6 +76,7 @@ void run_extract(const ExtractArgs& args) {
   if (args.smooth < 0 || args.smooth > 10000) throw InputError("--smooth: the number of iterations must lie in 0..10000");
   if (!(args.max_error >= 0.0) || !std::isfinite(args.max_error)) throw InputError("--max-error: must be a number of voxels >= 0");
   if (args.iso && !std::isfinite(*args.iso)) throw InputError("--iso: the threshold must be a finite number");
+  check_distinct_outputs({{"-o", args.output}, {"--stats", args.stats}, {"--save-volume", args.save_volume}});
   const MeshMethod method = mesh_method_from_name(args.method);
   ThreadLimit limit(args.grid.threads);
 

@@ -258,6 +258,7 @@ void run_render(const RenderArgs& args) {
   if (!args.pfm.empty()) check_writable(args.pfm);
   if (!args.depth.empty()) check_writable(args.depth);
   if (!args.normals.empty()) check_writable(args.normals);
+  check_distinct_outputs({{"-o", args.output}, {"--pfm", args.pfm}, {"--depth", args.depth}, {"--normals", args.normals}});
   ThreadLimit limit(args.grid.threads);
 
   // Procedural inputs are marched directly; volume files (and scenes cropped or

@@ -147,6 +147,7 @@ void run_sweep(const SweepArgs& args) {
     check_writable(args.chart);
     gnuplot = find_gnuplot("--chart");
   }
+  check_distinct_outputs({{"--csv", args.csv}, {"--chart", args.chart}});
   ThreadLimit limit(args.grid.threads);
   args.grid.check_scene_grid(args.input, args.volume.read_options());
 
