@@ -31,8 +31,7 @@ std::optional<Index3> parse_dims(std::string_view s) {
   for (std::size_t a = 0; a < 3; ++a) {
     const std::string_view p = parts[a];
     const auto [end, ec] = std::from_chars(p.data(), p.data() + p.size(), dims[a]);
-    // 10^7 per axis, as the voxelizer: beyond it the sample count nears Index's range.
-    if (ec != std::errc() || end != p.data() + p.size() || p.empty() || dims[a] < 1 || dims[a] > 10000000) return std::nullopt;
+    if (ec != std::errc() || end != p.data() + p.size() || p.empty() || dims[a] < 1) return std::nullopt;
   }
   return dims;
 }
@@ -94,8 +93,6 @@ ReadOptions VolumeArgs::read_options() const {
   if (raw_dims.empty()) return o;
   RawLayout l;
   l.dims = *parse_dims(raw_dims);  // checked by the option's validator
-  check_memory(double(l.dims[0]) * double(l.dims[1]) * double(l.dims[2]) * double(sizeof(float)),
-               "--raw-dims " + raw_dims + " (" + dims_text(l.dims) + " samples as floats)");
   l.type = *raw_sample_type_from_name(raw_type);
   l.byte_order = raw_endian == "big" ? ByteOrder::big : ByteOrder::little;
   if (!spacing.empty()) l.spacing = *parse_spacing(spacing);
@@ -134,7 +131,7 @@ void VolumeArgs::reduce(LoadedInput& in) const {
 void add_volume_options(CLI::App& cmd, VolumeArgs& args) {
   const CLI::Validator dims_check(
       [](std::string& s) -> std::string {
-        return parse_dims(s) ? std::string() : "expected three sizes in 1..10000000, X,Y,Z, got " + shown(s);
+        return parse_dims(s) ? std::string() : "expected three sizes of at least 1, X,Y,Z, got " + shown(s);
       },
       "X,Y,Z");
   const CLI::Validator spacing_check(
