@@ -67,7 +67,7 @@ CLI::Validator finite_real() {
         double v = 0.0;
         return real_error(s, v);
       },
-      "NUMBER");
+      "");
 }
 
 CLI::Validator real_in(double lo, double hi) {
@@ -79,7 +79,7 @@ CLI::Validator real_in(double lo, double hi) {
         if (e.empty() && !(v >= lo && v <= hi)) e = "must lie in " + range + ", got " + shown(s);
         return e;
       },
-      "NUMBER in " + range);
+      "in " + range);
 }
 
 CLI::Validator positive_real(double hi) {
@@ -91,7 +91,7 @@ CLI::Validator positive_real(double hi) {
         if (e.empty() && v > hi) e = "must be at most " + number_text(hi) + ", got " + shown(s);
         return e;
       },
-      "POSITIVE");
+      "positive");
 }
 
 CLI::Validator whole_in(std::int64_t lo, std::int64_t hi) {
@@ -107,12 +107,12 @@ CLI::Validator whole_in(std::int64_t lo, std::int64_t hi) {
         if (ec != std::errc()) return "expected a whole number in " + range + ", got " + shown(s);
         return "";
       },
-      "INT in " + range);
+      "in " + range);
 }
 
 CLI::Validator non_empty() {
   return CLI::Validator([](std::string& s) { return s.empty() ? std::string("expected a value, got an empty string") : std::string(); },
-                        "TEXT");
+                        "");
 }
 
 CLI::Validator one_of(std::vector<std::string> names, const std::string& what) {
@@ -163,7 +163,7 @@ CLI::Validator list_of(const CLI::Validator& item) {
         }
         return "";
       },
-      "LIST");
+      "comma list");
 }
 
 double physical_memory() {

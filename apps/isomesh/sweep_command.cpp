@@ -274,7 +274,8 @@ void add_sweep_command(CLI::App& app) {
       "once a run lasts a second.\n"
       "--csv writes the rows with exact numbers (the iso column can be passed to --iso).\n"
       "--chart draws area, components and Euler characteristic against the threshold, one\n"
-      "line per method, with gnuplot (Debian's gnuplot-nox; $ISOMESH_GNUPLOT overrides).\n"
+      "line per method, with gnuplot (Debian's gnuplot-nox; $ISOMESH_GNUPLOT overrides), stopped\n"
+      "after 120 s ($ISOMESH_GNUPLOT_TIMEOUT seconds).\n"
       "Inside is where the value is at or above the threshold; samples equal to it are inside\n"
       "(vertices kept 1e-6 of an edge from them unless --raw).\n") +
       volume_help + non_finite_help +
