@@ -50,7 +50,7 @@ std::string first_error_line(const std::string& log) {
   return first;
 }
 
-// How long gnuplot may take ($ISOMESH_GNUPLOT_TIMEOUT seconds, default 60):
+// How long gnuplot may take ($ISOMESH_GNUPLOT_TIMEOUT seconds, default 120):
 // a chart takes well under a second; a gnuplot that hangs must not hold the run.
 double gnuplot_timeout_seconds() {
   if (const char* env = std::getenv("ISOMESH_GNUPLOT_TIMEOUT"); env && *env) {
@@ -59,7 +59,7 @@ double gnuplot_timeout_seconds() {
     if (end && *end == '\0' && t > 0.0 && t <= 86400.0) return t;
     throw InputError("ISOMESH_GNUPLOT_TIMEOUT='" + std::string(env) + "': must be a number of seconds in (0, 86400]");
   }
-  return 60.0;
+  return 120.0;
 }
 
 struct GnuplotRun {
@@ -187,6 +187,7 @@ bool executable(const fs::path& p) {
 }  // namespace
 
 fs::path find_gnuplot(const std::string& option_name) {
+  (void)gnuplot_timeout_seconds();  // a bad $ISOMESH_GNUPLOT_TIMEOUT is an error before the work, not after
   const std::string hint = "install Debian's gnuplot-nox (apt-get install gnuplot-nox) or drop " + option_name;
   if (const char* env = std::getenv("ISOMESH_GNUPLOT"); env && *env) {
     if (executable(env)) return env;

@@ -2,7 +2,7 @@
 // Line charts rendered to PNG by gnuplot (Debian's gnuplot-nox), run as a
 // subprocess: the script and its data (datablocks) on its stdin, the image
 // from its stdout, no temporary files; stopped after $ISOMESH_GNUPLOT_TIMEOUT
-// seconds (default 60). VTK's charts need an X server here; gnuplot's png and
+// seconds (default 120). VTK's charts need an X server here; gnuplot's png and
 // pngcairo terminals do not.
 #include "isomesh/io/output_file.h"
 

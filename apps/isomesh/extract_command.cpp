@@ -5,6 +5,7 @@
 
 #include "non_finite_options.h"
 #include "grid_options.h"
+#include "option_checks.h"
 #include "volume_options.h"
 #include "report.h"
 #include "resolution_goal.h"
@@ -82,6 +83,7 @@ void run_extract(const ExtractArgs& args) {
   if (args.smooth < 0 || args.smooth > 10000) throw InputError("--smooth: the number of iterations must lie in 0..10000");
   if (!(args.max_error >= 0.0) || !std::isfinite(args.max_error)) throw InputError("--max-error: must be a number of voxels >= 0");
   if (args.iso && !std::isfinite(*args.iso)) throw InputError("--iso: the threshold must be a finite number");
+  check_distinct_outputs({{"-o", args.output}, {"--stats", args.stats}, {"--save-volume", args.save_volume}});
   const MeshMethod method = mesh_method_from_name(args.method);
   ThreadLimit limit(args.grid.threads);
 
@@ -94,6 +96,8 @@ void run_extract(const ExtractArgs& args) {
   if (args.sparse && (!args.volume.roi.empty() || args.volume.downsample != 1 || !args.volume.raw_dims.empty() ||
                       !args.volume.grid.empty() || !args.non_finite.nan_as.empty() || !args.non_finite.inf_as.empty()))
     throw InputError("--sparse: takes no volume-file options (--roi, --downsample, --raw-dims, --grid, --nan-as, --inf-as)");
+  // The dense grid must fit before a sample is made (the search and --sparse size their own).
+  if (!goal && !args.sparse) args.grid.check_scene_grid(args.input, args.volume.read_options());
   std::optional<SparseInput> sparse;
   if (args.sparse) sparse.emplace(load_sparse_input(args.input, args.grid.voxelize(), args.iso, args.quiet));
   LoadedInput in = sparse ? std::move(sparse->input)
@@ -261,8 +265,8 @@ void add_extract_command(CLI::App& app) {
       "and an existing one untouched. Devices, FIFOs and '-' are written directly.\n"
       "Exit codes: 0 ok, 2 bad input or option or unwritable output, 1 failed write (disk full)\n"
       "or internal failure, 128 + N when stopped by signal N (130 SIGINT, 143 SIGTERM).");
-  cmd->add_option("input", args->input, "Scene name, scene file (.json) or volume file")->required();
-  cmd->add_option("--iso", args->iso, "Threshold (default: the scene's, or the middle of a volume's value range)");
+  cmd->add_option("input", args->input, "Scene name, scene file (.json) or volume file")->required()->check(non_empty());
+  cmd->add_option("--iso", args->iso, "Threshold (default: the scene's, or the middle of a volume's value range)")->check(finite_real());
   cmd->add_option("--method", args->method, "Meshing method: " + join_names(mesh_method_names()))
       ->check(CLI::IsMember(mesh_method_names()))
       ->capture_default_str();
@@ -272,18 +276,22 @@ void add_extract_command(CLI::App& app) {
   cmd->add_option("-o,--output", args->output,
                   "Output mesh file (.ply, .obj, .stl, .off, .vtp); '-' is standard output (with --format; the summary then "
                   "goes to stderr)")
-      ->required();
+      ->required()
+      ->check(non_empty());
   cmd->add_option("--format", args->format, "Mesh format when the output's name does not say it: " + mesh_format_list());
-  cmd->add_option("--stats", args->stats, "Also write the printed figures as JSON to this file");
+  cmd->add_option("--stats", args->stats, "Also write the printed figures as JSON to this file")->check(non_empty());
   add_non_finite_options(*cmd, args->non_finite);
   cmd->add_flag("--refine", args->refine,
                 "Scenes only: move every vertex onto the field's exact surface (Newton steps along the gradient; "
                 "topology and orientation kept)");
-  cmd->add_option("--smooth", args->smooth, "Taubin smoothing iterations (lambda 0.5, mu -0.53; the enclosed volume is restored)");
+  cmd->add_option("--smooth", args->smooth, "Taubin smoothing iterations (lambda 0.5, mu -0.53; the enclosed volume is restored)")
+      ->check(whole_in(0, 10000));
   cmd->add_option("--max-error", args->max_error,
                   "Decimate (OpenMesh's quadric decimater) keeping the original vertices within this many voxels of the result; "
-                  "closed manifold meshes stay so");
-  cmd->add_option("--save-volume", args->save_volume, "Also write the meshed samples as an OpenVDB file (.vdb, one FloatGrid)");
+                  "closed manifold meshes stay so")
+      ->check(real_in(0.0, 1e6));
+  cmd->add_option("--save-volume", args->save_volume, "Also write the meshed samples as an OpenVDB file (.vdb, one FloatGrid)")
+      ->check(non_empty());
   cmd->add_flag("--sparse", args->sparse,
                 "Scenes only: voxelize only the blocks of 8^3 samples where the surface can be (proven from the field's "
                 "bounds, its Lipschitz bound or the block's samples) into an OpenVDB grid and mesh those; the same mesh as "

@@ -1,5 +1,8 @@
 #include "resolution_goal.h"
 
+#include "option_checks.h"
+#include "progress.h"
+
 #include "isomesh/core/error.h"
 
 #include <iostream>
@@ -12,11 +15,11 @@ void add_resolution_goal_options(CLI::App& cmd, ResolutionGoalArgs& args) {
       cmd.add_option("--tolerance", args.tolerance,
                      "Scenes only: choose the coarsest resolution whose mesh lies within this distance of the true "
                      "surface (world units; largest distance at points inside every triangle, measured on the fly)")
-          ->check(CLI::PositiveNumber);
+          ->check(positive_real());
   CLI::Option* budget = cmd.add_option("--max-triangles", args.max_triangles,
                                        "Scenes only: choose the finest resolution whose mesh has at most this many triangles "
                                        "(with --tolerance: fail if the tolerance needs more)")
-                            ->check(CLI::PositiveNumber);
+                            ->check(whole_in(1, 4000000000));  // 32-bit vertex indices
   for (const char* name : {"--resolution", "--voxel-size"})
     if (CLI::Option* o = cmd.get_option_no_throw(name)) {
       tolerance->excludes(o);
@@ -29,8 +32,9 @@ ResolutionChoice mesh_to_goal(const ResolutionGoalArgs& args, const Scene& scene
   ResolutionGoal goal;
   goal.tolerance = args.tolerance;
   goal.max_triangles = args.max_triangles;
+  const bool show = progress_wanted(quiet);
   auto progress = [&](const ResolutionTrial& t) {
-    if (quiet) return;
+    if (!show) return;
     std::cerr << "isomesh: resolution " << t.resolution << ": " << t.triangles << " triangles";
     if (args.tolerance > 0.0) std::cerr << ", largest distance " << format_number(t.error.max_distance, 4);
     std::cerr << (t.meets ? " (meets the goal)" : "") << "\n";

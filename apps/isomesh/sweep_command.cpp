@@ -10,6 +10,8 @@
 #include "chart.h"
 #include "non_finite_options.h"
 #include "grid_options.h"
+#include "option_checks.h"
+#include "progress.h"
 #include "volume_options.h"
 #include "report.h"
 
@@ -133,7 +135,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 void run_sweep(const SweepArgs& args) {
   // Everything that can be checked is checked before the long work starts.
-  const std::vector<MeshMethod> methods = parse_methods(args.methods);
+  const std::vector<MeshMethod> methods = parse_methods(split_list(args.methods));
   if (args.from && !std::isfinite(*args.from)) throw InputError("--from: the threshold must be a finite number");
   if (args.to && !std::isfinite(*args.to)) throw InputError("--to: the threshold must be a finite number");
   note_input_file(args.input);
@@ -145,7 +147,9 @@ void run_sweep(const SweepArgs& args) {
     check_output(args.chart);
     gnuplot = find_gnuplot("--chart");
   }
+  check_distinct_outputs({{"--csv", args.csv}, {"--chart", args.chart}});
   ThreadLimit limit(args.grid.threads);
+  args.grid.check_scene_grid(args.input, args.volume.read_options());
 
   LoadedInput in = load_input(args.input, args.grid.voxelize(), args.volume.read_options());
 
@@ -174,6 +178,7 @@ void run_sweep(const SweepArgs& args) {
   std::optional<BlockRange> blocks;
   if (!non_finite.rule) options.blocks = &blocks.emplace(in.volume, 16);
 
+  const bool show_progress = progress_wanted(args.quiet);
   const auto start = std::chrono::steady_clock::now();
   auto last_progress = start;
   const std::size_t total = isos.size() * methods.size();
@@ -197,7 +202,7 @@ void run_sweep(const SweepArgs& args) {
       rows.push_back(std::move(row));
       // Progress once a second, once the run has lasted a second.
       const auto now = std::chrono::steady_clock::now();
-      if (!args.quiet && rows.size() < total && now - start >= std::chrono::seconds(1) &&
+      if (show_progress && rows.size() < total && now - start >= std::chrono::seconds(1) &&
           now - last_progress >= std::chrono::seconds(1)) {
         last_progress = now;
         std::cerr << "isomesh sweep: " << rows.size() << " of " << total << " meshes (iso " << format_number(iso) << ", "
@@ -265,23 +270,27 @@ void add_sweep_command(CLI::App& app) {
       "method, prints one row: iso, method, vertices, triangles, area, volume, components,\n"
       "euler (Euler characteristic), boundary_loops, non_manifold_edges, degenerate_triangles,\n"
       "seconds (extraction only). The figures are those `isomesh extract --iso V --stats` gives.\n"
-      "Lines before the table start with '#'. Progress goes to stderr once a run lasts a second.\n"
+      "Lines before the table start with '#'. Progress goes to stderr (a terminal)\n"
+      "once a run lasts a second.\n"
       "--csv writes the rows with exact numbers (the iso column can be passed to --iso).\n"
       "--chart draws area, components and Euler characteristic against the threshold, one\n"
-      "line per method, with gnuplot (Debian's gnuplot-nox; $ISOMESH_GNUPLOT overrides).\n"
+      "line per method, with gnuplot (Debian's gnuplot-nox; $ISOMESH_GNUPLOT overrides), stopped\n"
+      "after 120 s ($ISOMESH_GNUPLOT_TIMEOUT seconds).\n"
       "Inside is where the value is at or above the threshold; samples equal to it are inside\n"
       "(vertices kept 1e-6 of an edge from them unless --raw).\n") +
       volume_help + non_finite_help +
       "\nExit codes: 0 ok, 2 bad input or option or unwritable output (no file is written),\n"
       "1 internal failure (including gnuplot failing).");
-  cmd->add_option("input", args->input, "Scene name, scene file (.json) or volume file")->required();
-  cmd->add_option("--from", args->from, "First threshold (default: the smallest finite sample)");
-  cmd->add_option("--to", args->to, "Last threshold (default: the largest finite sample)");
-  cmd->add_option("--count,-n", args->count, "Number of thresholds")->check(CLI::Range(Index(1), Index(100000)))->capture_default_str();
+  cmd->add_option("input", args->input, "Scene name, scene file (.json) or volume file")->required()->check(non_empty());
+  cmd->add_option("--from", args->from, "First threshold (default: the smallest finite sample)")->check(finite_real());
+  cmd->add_option("--to", args->to, "Last threshold (default: the largest finite sample)")->check(finite_real());
+  cmd->add_option("--count,-n", args->count, "Number of thresholds")->check(whole_in(1, 100000))->capture_default_str();
+  // Split by split_list(), not CLI11's delimiter, which drops empty items ("mc,,mc33").
   cmd->add_option("--method", args->methods, "Methods, comma separated (default: all: " + join_names(mesh_method_names(), ",") + ")")
-      ->delimiter(',');
-  cmd->add_option("--csv", args->csv, "Also write the rows as CSV to this file");
-  cmd->add_option("--chart", args->chart, "Also draw area, components and Euler characteristic against threshold (PNG)");
+      ->check(list_of(one_of(mesh_method_names(), "method")));
+  cmd->add_option("--csv", args->csv, "Also write the rows as CSV to this file")->check(non_empty());
+  cmd->add_option("--chart", args->chart, "Also draw area, components and Euler characteristic against threshold (PNG)")
+      ->check(non_empty());
   add_grid_options(*cmd, args->grid);
   add_volume_options(*cmd, args->volume);
   add_non_finite_options(*cmd, args->non_finite);

@@ -1,5 +1,8 @@
 #include "volume_options.h"
 
+#include "option_checks.h"
+
+#include "isomesh/core/error.h"
 #include "isomesh/volume/resample.h"
 
 #include <charconv>
@@ -102,10 +105,23 @@ void VolumeArgs::reduce(LoadedInput& in) const {
   const Index3 before = in.volume.dims();
   std::string note;
   if (!roi.empty()) {
-    in.volume = crop(in.volume, *parse_roi(roi));  // parsed by the option's validator; crop checks the dims
+    const SampleBox box = *parse_roi(roi);  // parsed by the option's validator
+    for (int a = 0; a < 3; ++a)
+      if (box.hi[a] >= before[a])
+        throw InputError("--roi " + roi + ": not inside " + in.input + "'s samples (dims " + dims_text(before) + ", indices 0.." +
+                         std::to_string(before[0] - 1) + ", 0.." + std::to_string(before[1] - 1) + ", 0.." +
+                         std::to_string(before[2] - 1) + ")");
+    in.volume = crop(in.volume, box);
     note += "cropped to samples " + roi;
   }
   if (downsample > 1) {
+    // A block must fit on every axis: partial blocks are dropped, so a
+    // shorter axis would keep nothing.
+    const Index3 d = in.volume.dims();
+    if (d[0] < downsample || d[1] < downsample || d[2] < downsample)
+      throw InputError("--downsample " + std::to_string(downsample) + ": larger than " + in.input + "'s volume" +
+                       (roi.empty() ? "" : " after --roi") + " (dims " + dims_text(d) + "): no whole block of " +
+                       std::to_string(downsample) + "^3 samples fits");
     in.volume = isomesh::downsample(in.volume, downsample);
     note += std::string(note.empty() ? "" : ", then ") + "averaged in blocks of " + std::to_string(downsample) + "^3";
   }
@@ -157,7 +173,7 @@ void add_volume_options(CLI::App& cmd, VolumeArgs& args) {
   endian->needs(dims);
   spacing->needs(dims);
   header->needs(dims);
-  cmd.add_option("--grid", args.grid, "OpenVDB input (.vdb): the grid to read (default: the first float grid)");
+  cmd.add_option("--grid", args.grid, "OpenVDB input (.vdb): the grid to read (default: the first float grid)")->check(non_empty());
   const CLI::Validator roi_check(
       [](std::string& s) -> std::string {
         return parse_roi(s) ? std::string() : "expected sample indices X0,Y0,Z0,X1,Y1,Z1 (0 or more, X0 <= X1 ...), got " + shown(s);
@@ -165,7 +181,7 @@ void add_volume_options(CLI::App& cmd, VolumeArgs& args) {
       "X0,Y0,Z0,X1,Y1,Z1");
   cmd.add_option("--roi", args.roi, "Keep only the samples in this index box (both corners kept)")->check(roi_check);
   cmd.add_option("--downsample", args.downsample, "Average K x K x K blocks of samples into one")
-      ->check(CLI::Range(1, 1024))
+      ->check(whole_in(1, 1024))
       ->capture_default_str();
 }
 
