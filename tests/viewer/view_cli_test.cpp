@@ -30,6 +30,24 @@ TEST_F(ViewCli, BadOptionsExitWith2AndWriteNothing) {
   EXPECT_EQ(file_count(), 0u);
 }
 
+// A screenshot that cannot be written (a file size limit on isomesh alone,
+// its stderr through a pipe that the limit does not touch): exit code 1, one
+// line naming the screenshot and the reason, the old file kept, no temporary.
+TEST_F(ViewCli, AScreenshotThatCannotBeWrittenIsOneLineAndLeavesTheOldFile) {
+  { std::ofstream(path("t.png")) << "old"; }
+  const std::string cmd = "bash -c 'set -o pipefail; prlimit --fsize=3 -- " + std::string(ISOMESH_EXE) +
+                          " view torus -r 16 --size 64x48 --screenshot " + path("t.png") + " 2>&1 >/dev/null | cat > " +
+                          path("err.txt") + "'";
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 1);
+  const std::string err = slurp(path("err.txt"));
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_NE(err.find(path("t.png") + ": cannot write (File too large)"), std::string::npos) << err;
+  EXPECT_EQ(slurp(path("t.png")), "old");
+  EXPECT_EQ(file_count(), 2u);  // t.png and err.txt, no temporary
+}
+
 TEST_F(ViewCli, WithoutAnXServerItSaysSoInsteadOfCrashing) {
   expect_bad_input(run("view torus --screenshot " + path("a.png"), "-u DISPLAY"), "no X display");
   EXPECT_EQ(file_count(), 0u);
