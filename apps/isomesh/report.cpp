@@ -30,7 +30,7 @@ void Report::save(const std::filesystem::path& path) const { write_output(path, 
 
 std::ostream& summary_stream(std::initializer_list<std::string> outputs) {
   for (const std::string& o : outputs)
-    if (is_standard_output(o)) return std::cerr;
+    if (reaches_standard_output(o)) return std::cerr;
   return std::cout;
 }
 

@@ -63,12 +63,8 @@ Plan plan_output(const fs::path& target) {
   const std::string name = target.string();
   plan.final_path = target;
   struct stat st {};
-  if (::lstat(target.c_str(), &st) == 0 && S_ISLNK(st.st_mode)) {
-    std::error_code ec;
-    plan.final_path = fs::weakly_canonical(target, ec);
-    if (ec) throw OutputError(name + ": cannot follow the symbolic link (" + ec.message() + ")");
-  }
-  if (::stat(plan.final_path.c_str(), &st) == 0) {
+  const bool link = ::lstat(target.c_str(), &st) == 0 && S_ISLNK(st.st_mode);
+  if (::stat(target.c_str(), &st) == 0) {
     plan.exists = true;
     if (S_ISDIR(st.st_mode)) throw OutputError(name + ": is a folder, not a file");
     const std::string input = input_named_by(st);
@@ -76,12 +72,19 @@ Plan plan_output(const fs::path& target) {
       throw OutputError(name + ": is " + (input == name ? "the input" : "the same file as the input " + input) +
                         "; refusing to overwrite it (choose another output name)");
     if (!S_ISREG(st.st_mode)) {
-      // A device, FIFO or socket: written in place, never replaced by a file.
-      if (::access(plan.final_path.c_str(), W_OK) != 0) throw OutputError(name + ": not writable (" + reason(errno) + ")");
+      // A device, FIFO or socket (or a link to one, such as /dev/stdout):
+      // written in place, through the name given, never replaced by a file.
+      if (::access(target.c_str(), W_OK) != 0) throw OutputError(name + ": not writable (" + reason(errno) + ")");
       plan.in_place = true;
       return plan;
     }
     plan.mode = st.st_mode & 07777;
+  }
+  if (link) {
+    // The file the link names is replaced; the link stays.
+    std::error_code ec;
+    plan.final_path = fs::weakly_canonical(target, ec);
+    if (ec) throw OutputError(name + ": cannot follow the symbolic link (" + ec.message() + ")");
   }
   const fs::path dir = plan.final_path.has_parent_path() ? plan.final_path.parent_path() : fs::path(".");
   std::error_code ec;
@@ -155,6 +158,13 @@ void check_output(const fs::path& target) { plan_output(target); }
 std::string output_name(const fs::path& target) { return is_stdout(target) ? "standard output" : target.string(); }
 
 bool is_standard_output(const fs::path& target) { return is_stdout(target); }
+
+bool reaches_standard_output(const fs::path& target) {
+  if (is_stdout(target)) return true;
+  struct stat out {}, st {};
+  return !target.empty() && ::fstat(STDOUT_FILENO, &out) == 0 && ::stat(target.c_str(), &st) == 0 && out.st_dev == st.st_dev &&
+         out.st_ino == st.st_ino;
+}
 
 bool written_in_place(const fs::path& target) {
   struct stat st {};

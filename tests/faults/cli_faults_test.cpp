@@ -343,6 +343,11 @@ TEST_F(Faults, DevicesStandardOutputAndLongNames) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out, file);
   EXPECT_NE(r.err.find("triangles"), std::string::npos);  // the summary went to stderr
+  // /dev/stdout (a link to the pipe here) is written in place, the summary again on stderr.
+  const Result dev = run("extract torus -r 24 -o /dev/stdout --format ply");
+  EXPECT_EQ(dev.exit_code, 0) << dev.err;
+  EXPECT_TRUE(dev.out == file);
+  EXPECT_NE(dev.err.find("triangles"), std::string::npos);
   EXPECT_EQ(run("extract torus -r 24 -o /dev/null --format stl --stats /dev/null -q").exit_code, 0);
   struct stat st {};
   ASSERT_EQ(::stat("/dev/null", &st), 0);

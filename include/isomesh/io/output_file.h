@@ -37,6 +37,8 @@ void check_output(const std::filesystem::path& target);
 // The name messages use for `target` ("standard output" for "-").
 std::string output_name(const std::filesystem::path& target);
 bool is_standard_output(const std::filesystem::path& target);  // "-"
+// "-", or a name of what standard output is (/dev/stdout, the terminal, the pipe).
+bool reaches_standard_output(const std::filesystem::path& target);
 // "-" or an existing device, FIFO or socket: written in place, whatever its
 // name says (commands then take the format from an option, not the extension).
 bool written_in_place(const std::filesystem::path& target);
