@@ -4,6 +4,8 @@
 // writing one output, an input truncated while it is read, outputs that name
 // the inputs. Each checks the exit code, the one line, that nothing is left
 // under a temporary name, and that an existing target is unchanged.
+#include "file_bytes.h"
+
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
@@ -26,20 +28,10 @@
 #include <vector>
 
 namespace fs = std::filesystem;
+using isomesh::test::put_file;
+using isomesh::test::slurp;
 
 namespace {
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::ostringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-void put_file(const fs::path& p, const std::string& bytes) {
-  std::ofstream f(p, std::ios::binary);
-  f << bytes;
-}
 
 std::vector<std::string> split(const std::string& args) {
   std::vector<std::string> out;

@@ -14,6 +14,7 @@
 #include "isomesh/mesher/method.h"
 #include "isomesh/volume/voxelizer.h"
 #include "../io/scratch_folder.h"
+#include "file_bytes.h"
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <gtest/gtest.h>
@@ -31,24 +32,14 @@
 using namespace isomesh;
 using isomesh::test::ScratchFolder;
 namespace fs = std::filesystem;
+using isomesh::test::put_file;
+using isomesh::test::slurp;
 
 namespace {
 
 IndexedMesh sphere_mesh() {
   const Scene s = builtin_scene("sphere");
   return extract_isosurface(voxelize(*s.field, s.bounds, {20, 0.0}), s.iso, MeshMethod::mc);
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::ostringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-void put_file(const fs::path& p, const std::string& bytes) {
-  std::ofstream f(p, std::ios::binary);
-  f << bytes;
 }
 
 std::vector<std::string> names_in(const fs::path& dir) {
