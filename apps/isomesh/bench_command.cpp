@@ -366,7 +366,8 @@ void add_bench_command(CLI::App& app) {
       "field in steps of 1/4096 of its size). Mesh columns are empty in its CSV rows, and its\n"
       "columns (step_voxels, image_pixels, hit_pixels, hit_miss_disagreement) in the meshers'.\n"
       "Methods: " + join_names(bench_method_names()) + ".\n"
-      "Exit codes: 0 ok, 2 bad option or unwritable output, 1 internal failure.");
+      "Exit codes: 0 ok, 2 bad option or unwritable output, 1 failed write (disk full) or internal\n"
+      "failure, 128 + N when stopped by signal N.");
   cmd->add_option("--scene", args->scenes, "Built-in scenes (repeatable)")
       ->capture_default_str()
       ->check(one_of(builtin_scene_names(), "scene"));

@@ -177,7 +177,8 @@ void add_compare_command(CLI::App& app) {
       "INPUT is a built-in scene name, a scene file (.json) or a volume file, read as\n"
       "extract reads it.\n") + volume_help + non_finite_help +
       "\nExit codes: 0 ok, 2 bad input or option, no surface at the threshold, or unwritable\n"
-      "output (nothing is written then), 1 internal failure.");
+      "output (nothing is written then), 1 failed write (disk full) or internal failure,\n"
+      "128 + N when stopped by signal N.");
   cmd->add_option("input", args->input, "Scene name, scene file (.json) or volume file")->required()->check(non_empty());
   cmd->add_option("--iso", args->iso, "Threshold (default: the scene's, or the middle of a volume's value range)")->check(finite_real());
   cmd->add_option("--method", args->method, "Meshing method: " + join_names(mesh_method_names()))

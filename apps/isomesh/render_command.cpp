@@ -431,7 +431,8 @@ void add_render_command(CLI::App& app) {
       "for scenes from a 64^3 sampling with a safety margin); --no-skip marches everything.\n"
       "The image does not depend on --threads. Progress goes to stderr once a render lasts a\n"
       "second, when stderr is a terminal.\n"
-      "Exit codes: 0 ok, 2 bad input or option or unwritable output, 1 internal failure.\n") +
+      "Exit codes: 0 ok, 2 bad input or option or unwritable output, 1 failed write (disk full)\n"
+      "or internal failure, 128 + N when stopped by signal N.\n") +
       volume_help);
   cmd->add_option("input", args->input, "Scene name, scene file (.json) or volume file")->required()->check(non_empty());
   cmd->add_option("-o,--output", args->output, "Output image (.png, 8-bit sRGB)")->required()->check(non_empty());

@@ -280,7 +280,8 @@ void add_sweep_command(CLI::App& app) {
       "(vertices kept 1e-6 of an edge from them unless --raw).\n") +
       volume_help + non_finite_help +
       "\nExit codes: 0 ok, 2 bad input or option or unwritable output (no file is written),\n"
-      "1 internal failure (including gnuplot failing).");
+      "1 failed write (disk full) or internal failure (including gnuplot failing), 128 + N when\n"
+      "stopped by signal N.");
   cmd->add_option("input", args->input, "Scene name, scene file (.json) or volume file")->required()->check(non_empty());
   cmd->add_option("--from", args->from, "First threshold (default: the smallest finite sample)")->check(finite_real());
   cmd->add_option("--to", args->to, "Last threshold (default: the largest finite sample)")->check(finite_real());

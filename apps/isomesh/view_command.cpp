@@ -98,7 +98,8 @@ void add_view_command(CLI::App& app) {
               viewer::Viewer::key_help() +
               "\nWith --screenshot the view is rendered once off-screen, written as PNG, and the command\n"
               "exits (for scripts; an X server is still needed: use xvfb-run -a on a headless machine).\n"
-              "Exit codes: 0 ok, 2 bad input or option or unwritable output, 1 internal failure.");
+              "Exit codes: 0 ok, 2 bad input or option or unwritable output, 1 failed write (disk\n"
+              "full) or internal failure, 128 + N when stopped by signal N.");
   cmd->add_option("input", args->input, "Scene name, scene file (.json) or volume file")->required()->check(non_empty());
   cmd->add_option("--iso", args->iso, "Starting threshold (default: the scene's, or the middle of a volume's value range)")
       ->check(finite_real());
