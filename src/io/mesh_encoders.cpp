@@ -61,6 +61,16 @@ void put3(std::string& s, const T& v) {
   put(s, v.z);
 }
 
+// "3 a b c\n": a triangle as PLY's and OFF's text faces write it.
+void put_face(std::string& s, const Triangle& t) {
+  s += '3';
+  for (VertexId v : t) {
+    s += ' ';
+    put(s, std::uint64_t(v));
+  }
+  s += '\n';
+}
+
 template <typename T>
 void put_binary(std::string& s, T v) {
   char b[sizeof(T)];
@@ -116,12 +126,7 @@ void encode_ply(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e) 
     for (std::size_t f = b; f < end; ++f) {
       const Triangle& t = mesh.triangles[f];
       if (e.ascii) {
-        s += '3';
-        for (VertexId v : t) {
-          s += ' ';
-          put(s, std::uint64_t(v));
-        }
-        s += '\n';
+        put_face(s, t);
       } else {
         put_binary(s, std::uint8_t(3));
         for (VertexId v : t) put_binary(s, std::int32_t(v));
@@ -208,12 +213,7 @@ void encode_off(ByteSink& sink, const IndexedMesh& mesh) {
   });
   encode_chunks(sink, mesh.triangles.size(), [&](std::size_t b, std::size_t end, std::string& s) {
     for (std::size_t f = b; f < end; ++f) {
-      s += '3';
-      for (VertexId v : mesh.triangles[f]) {
-        s += ' ';
-        put(s, std::uint64_t(v));
-      }
-      s += '\n';
+      put_face(s, mesh.triangles[f]);
     }
   });
 }

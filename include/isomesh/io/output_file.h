@@ -62,7 +62,6 @@ class OutputFile final : public ByteSink {
   void commit();
 
   const std::filesystem::path& target() const { return target_; }
-  bool in_place() const { return in_place_; }
 
  private:
   class StreamBuffer;
