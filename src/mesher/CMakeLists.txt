@@ -4,8 +4,10 @@ add_library(isomesh_mesher
   inside_mask.cpp
   method.cpp
   marching_cubes.cpp
+  loop_table.cpp
+  cell_topology.cpp
   marching_cubes_33.cpp
   resolution_search.cpp
   sparse_marching_cubes.cpp
 )
-target_link_libraries(isomesh_mesher PUBLIC isomesh_core isomesh_volume isomesh_mesh PRIVATE TBB::tbb VTK::CommonDataModel isomesh_build_options)
+target_link_libraries(isomesh_mesher PUBLIC isomesh_core isomesh_volume isomesh_mesh PRIVATE TBB::tbb VTK::CommonDataModel CGAL::CGAL isomesh_build_options)

@@ -1,26 +1,17 @@
 // Topology-correct marching cubes: per cell, the mesh is topologically
 // equivalent to the isosurface of the trilinear interpolant of its samples.
 //
-// Faces: an ambiguous face (corners alternate inside/outside) joins its inside
-// corners exactly when the bilinear interpolant's saddle value is inside
-// (the asymptotic decider, Nielson & Hamann 1991). Both cells sharing a face
-// compute the same value from the same samples in the same order, so the mesh
-// stays crack-free.
-//
-// Interior: the boundary loops fixed by the faces bound either disks or, in a
-// cell with two or more loops, possibly a tube joining two of them (the
-// tunnels of Chernyaev's cases 4, 6, 7, 10, 12 and 13). A tube needs an interior
-// critical point of the trilinear interpolant. The cell is split at the
-// coordinates of its interior critical points (at most two); every sub-block then
-// holds no critical point inside, so its surface is disks bounded by its
-// face-decided loops (Carr, "(No) More Marching Cubes", splits cells the same
-// way). Gluing the sub-blocks' loops tells which of the cell's loops belong to
-// one surface component: a component with two loops is a tube, meshed as two
+// The decisions (cell_topology.h, exact, one rule for ties): which ambiguous
+// faces join their inside corners (the asymptotic decider, Nielson & Hamann
+// 1991; both cells sharing a face decide alike, so the mesh stays
+// crack-free), and which of the cell's face-decided loops belong to one
+// surface component. A component with two loops is a tube, meshed here as two
 // cuffs that join each loop to a waist ring of vertices inside the cell
 // (tube_cuffs); all other loops are meshed as disks.
 #include "isomesh/mesher/marching_cubes_33.h"
 
 #include "cell_extractor.h"
+#include "cell_topology.h"
 #include "isomesh/mesher/mc_table.h"
 
 #include <glm/geometric.hpp>
@@ -35,259 +26,19 @@
 namespace isomesh {
 namespace {
 
-constexpr int kMaxLoops = 4;
+using detail::kMaxLoops;
+using detail::LoopSet;
+using detail::LoopTable;
+using detail::Trilinear;
 
-// The loops of one (case, joined faces) pair, with a disk triangulation of each.
-struct LoopSet {
-  std::uint8_t loop_count = 0;
-  std::array<std::uint8_t, kMaxLoops + 1> loop_begin{};  // into loop_edges
-  std::array<std::int8_t, 12> loop_edges{};
-  std::array<std::uint8_t, kMaxLoops + 1> tri_begin{};  // triangles, into tri_edges / 3
-  std::array<std::int8_t, 3 * 12> tri_edges{};
-  // Loops whose triangulation would need a diagonal lying in a cube face (a
-  // joined face can leave no other choice): meshed as a fan around a vertex
-  // inside the cell instead, so that the neighbour cannot share that edge.
-  std::uint8_t needs_centre = 0;
-};
-
-class LoopTable {
- public:
-  LoopTable() : sets_(256 * 64) {
-    for (int cs = 0; cs < 256; ++cs) {
-      ambiguous_[std::size_t(cs)] = std::uint8_t(mc::ambiguous_faces(cs));
-      // Every subset of the ambiguous faces may be joined.
-      const unsigned amb = ambiguous_[std::size_t(cs)];
-      for (unsigned sub = amb;; sub = (sub - 1) & amb) {
-        build(cs, sub);
-        if (sub == 0) break;
-      }
-      const LoopSet& plain = get(cs, 0);
-      needs_values_[std::size_t(cs)] = std::uint8_t(amb != 0 || plain.loop_count >= 2 || plain.needs_centre != 0);
-      plain_triangles_[std::size_t(cs)] = plain.tri_begin[plain.loop_count];
-      if (!needs_values_[std::size_t(cs)]) {
-        const int n = 3 * plain.tri_begin[plain.loop_count];
-        if (n > int(plain_edges_[0].size())) throw std::logic_error("mc33: a plain case with more triangles than expected");
-        std::copy_n(plain.tri_edges.begin(), n, plain_edges_[std::size_t(cs)].begin());
-      }
-    }
-  }
-  unsigned ambiguous(int cs) const { return ambiguous_[std::size_t(cs)]; }
-  const LoopSet& get(int cs, unsigned joined) const { return sets_[std::size_t(cs * 64) + joined]; }
-  // Per case, in 256-byte arrays that stay in cache (the loop sets take 1.5 MB,
-  // and every active cell asks): does it look at its samples (an ambiguous
-  // face, or several loops that a tube might join), and its triangle count
-  // when it does not.
-  bool needs_values(int cs) const { return needs_values_[std::size_t(cs)] != 0; }
-  std::uint32_t plain_triangle_count(int cs) const { return plain_triangles_[std::size_t(cs)]; }
-  // The triangles of a case that does not look at its samples.
-  const std::int8_t* plain_edges(int cs) const { return plain_edges_[std::size_t(cs)].data(); }
-
- private:
-  void build(int cs, unsigned joined) {
-    LoopSet& s = sets_[std::size_t(cs * 64) + joined];
-    const auto loops = mc::trace_loops(cs, joined);
-    if (loops.size() > kMaxLoops) throw std::logic_error("mc33: more than 4 loops in a cell");
-    int e = 0, t = 0;
-    for (std::size_t l = 0; l < loops.size(); ++l) {
-      s.loop_begin[l] = std::uint8_t(e);
-      s.tri_begin[l] = std::uint8_t(t);
-      for (int edge : loops[l]) s.loop_edges[std::size_t(e++)] = std::int8_t(edge);
-      const auto& loop = loops[l];
-      for (const auto& tri : mc::triangulate_case_loop(cs, loop)) {
-        for (int k = 0; k < 3; ++k) {
-          s.tri_edges[std::size_t(3 * t + k)] = std::int8_t(tri[std::size_t(k)]);
-          // A triangle side that is not a loop side is a diagonal.
-          const int p = tri[std::size_t(k)], q = tri[std::size_t((k + 1) % 3)];
-          const auto pi = std::find(loop.begin(), loop.end(), p) - loop.begin();
-          const auto qi = std::find(loop.begin(), loop.end(), q) - loop.begin();
-          const auto n = std::ptrdiff_t(loop.size());
-          const bool side = (pi + 1) % n == qi || (qi + 1) % n == pi;
-          if (!side && (mc::edge_faces(p) & mc::edge_faces(q)) != 0) s.needs_centre = std::uint8_t(s.needs_centre | (1u << l));
-        }
-        ++t;
-      }
-    }
-    s.loop_count = std::uint8_t(loops.size());
-    s.loop_begin[loops.size()] = std::uint8_t(e);
-    s.tri_begin[loops.size()] = std::uint8_t(t);
-  }
-
-  std::vector<LoopSet> sets_;
-  std::array<std::uint8_t, 256> ambiguous_{}, needs_values_{}, plain_triangles_{};
-  std::array<std::array<std::int8_t, 15>, 256> plain_edges_{};
-};
-
-const LoopTable& loop_table() {
-  static const LoopTable table;
-  return table;
-}
-
-// Faces that join their inside corners: the bilinear saddle value is inside.
-unsigned joined_faces(const double* g, unsigned ambiguous) {
-  unsigned joined = 0;
-  const auto& faces = mc::face_corners();
-  for (unsigned f = 0; f < 6; ++f) {
-    if (!((ambiguous >> f) & 1u)) continue;
-    const auto& c = faces[f];
-    const double a = g[c[0]], b = g[c[1]], cc = g[c[2]], d = g[c[3]];
-    // a, cc on one side and b, d on the other: the denominator is not zero.
-    const double saddle = (a * cc - b * d) / (a + cc - b - d);
-    if (saddle >= 0.0) joined |= 1u << f;
-  }
-  return joined;
-}
-
-int case_of(const double* g) {
-  int cs = 0;
-  for (int c = 0; c < 8; ++c)
-    if (g[c] >= 0.0) cs |= 1 << c;
-  return cs;
-}
-
-// Trilinear interpolant f(u,v,w) = k0 + k1 u + k2 v + k3 w + k4 uv + k5 uw + k6 vw + k7 uvw.
-struct Trilinear {
-  double k[8];
-  explicit Trilinear(const double* g) {
-    k[0] = g[0];
-    k[1] = g[1] - g[0];
-    k[2] = g[2] - g[0];
-    k[3] = g[4] - g[0];
-    k[4] = g[0] - g[1] - g[2] + g[3];
-    k[5] = g[0] - g[1] - g[4] + g[5];
-    k[6] = g[0] - g[2] - g[4] + g[6];
-    k[7] = -g[0] + g[1] + g[2] - g[3] + g[4] - g[5] - g[6] + g[7];
-  }
-  double operator()(double u, double v, double w) const {
-    return k[0] + k[1] * u + k[2] * v + k[3] * w + k[4] * u * v + k[5] * u * w + k[6] * v * w + k[7] * u * v * w;
-  }
-};
-
-// Interior critical points (gradient zero) of the trilinear interpolant inside
-// the open unit cube. From f_u = 0 and f_v = 0: v = -(k1 + k5 w)/D and
-// u = -(k2 + k6 w)/D with D = k4 + k7 w; f_w = 0 times D^2 is then a quadratic in w.
-int interior_critical_points(const Trilinear& f, std::array<glm::dvec3, 2>& out) {
-  const double* k = f.k;
-  // Polynomials in w as (c0, c1, c2).
-  const double d0 = k[4], d1 = k[7];
-  const double p0 = k[2], p1 = k[6];  // u = -(p0 + p1 w) / D
-  const double q0 = k[1], q1 = k[5];  // v = -(q0 + q1 w) / D
-  // k3 D^2 - k5 (p) D - k6 (q) D + k7 p q = 0
-  const double c2 = k[3] * d1 * d1 - k[5] * p1 * d1 - k[6] * q1 * d1 + k[7] * p1 * q1;
-  const double c1 = 2.0 * k[3] * d0 * d1 - k[5] * (p0 * d1 + p1 * d0) - k[6] * (q0 * d1 + q1 * d0) + k[7] * (p0 * q1 + p1 * q0);
-  const double c0 = k[3] * d0 * d0 - k[5] * p0 * d0 - k[6] * q0 * d0 + k[7] * p0 * q0;
-  double roots[2];
-  int nroots = 0;
-  const double scale = std::abs(c0) + std::abs(c1) + std::abs(c2);
-  if (scale == 0.0) return 0;
-  if (std::abs(c2) <= 1e-14 * scale) {
-    if (std::abs(c1) > 1e-14 * scale) roots[nroots++] = -c0 / c1;
-  } else {
-    const double disc = c1 * c1 - 4.0 * c2 * c0;
-    if (disc < 0.0) return 0;
-    const double sq = std::sqrt(disc);
-    // Numerically stable pair of roots.
-    const double qq = -0.5 * (c1 + std::copysign(sq, c1));
-    roots[nroots++] = qq / c2;
-    if (qq != 0.0) roots[nroots++] = c0 / qq;
-  }
-  int n = 0;
-  for (int r = 0; r < nroots; ++r) {
-    const double w = roots[r];
-    const double dd = d0 + d1 * w;
-    if (!(w > 0.0 && w < 1.0) || dd == 0.0) continue;
-    const double u = -(p0 + p1 * w) / dd, v = -(q0 + q1 * w) / dd;
-    if (u > 0.0 && u < 1.0 && v > 0.0 && v < 1.0) out[std::size_t(n++)] = glm::dvec3(u, v, w);
-  }
-  return n;
-}
-
-struct UnionFind {
-  std::array<std::uint8_t, 3 * 64> parent;
-  UnionFind() {
-    for (std::size_t n = 0; n < parent.size(); ++n) parent[n] = std::uint8_t(n);
-  }
-  int find(int x) {
-    while (parent[std::size_t(x)] != x) x = parent[std::size_t(x)] = parent[parent[std::size_t(x)]];
-    return x;
-  }
-  void join(int a, int b) { parent[std::size_t(find(a))] = std::uint8_t(find(b)); }
-};
-
-// Which surface component each of the cell's loops belongs to (component ids
-// are arbitrary but equal for loops of one component).
-void loop_components(const double* g, const LoopSet& loops, const std::array<glm::dvec3, 2>& crit, int ncrit,
-                     std::array<int, kMaxLoops>& component) {
-  const Trilinear f(g);
-  // Split coordinates per axis: 0, the critical points' coordinates, 1.
-  std::array<std::array<double, 4>, 3> cut{};
-  std::array<int, 3> ncut{};
-  for (int a = 0; a < 3; ++a) {
-    std::array<double, 4>& c = cut[std::size_t(a)];
-    int n = 0;
-    c[std::size_t(n++)] = 0.0;
-    for (int p = 0; p < ncrit; ++p) c[std::size_t(n++)] = crit[std::size_t(p)][a];
-    c[std::size_t(n++)] = 1.0;
-    std::sort(c.begin(), c.begin() + n);
-    n = int(std::unique(c.begin(), c.begin() + n) - c.begin());
-    ncut[std::size_t(a)] = n;
-  }
-  const int nx = ncut[0], ny = ncut[1], nz = ncut[2];
-  auto node = [&](int i, int j, int k) { return i + 4 * (j + 4 * k); };
-  std::array<double, 64> value{};
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) value[std::size_t(node(i, j, k))] = f(cut[0][std::size_t(i)], cut[1][std::size_t(j)], cut[2][std::size_t(k)]);
-  // Sub-edge id: axis * 64 + lower node.
-  auto edge_id = [&](int i, int j, int k, int local_edge) {
-    const auto ec = mc::edge_corners(local_edge);
-    const int c = ec[0];
-    return (local_edge / 4) * 64 + node(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1));
-  };
-  const LoopTable& table = loop_table();
-  UnionFind uf;
-  for (int k = 0; k + 1 < nz; ++k)
-    for (int j = 0; j + 1 < ny; ++j)
-      for (int i = 0; i + 1 < nx; ++i) {
-        double sub[8];
-        for (int c = 0; c < 8; ++c) sub[c] = value[std::size_t(node(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1)))];
-        const int cs = case_of(sub);
-        if (cs == 0 || cs == 255) continue;
-        const LoopSet& s = table.get(cs, joined_faces(sub, table.ambiguous(cs)));
-        for (int l = 0; l < s.loop_count; ++l) {
-          const int first = edge_id(i, j, k, s.loop_edges[s.loop_begin[std::size_t(l)]]);
-          for (int e = s.loop_begin[std::size_t(l)] + 1; e < s.loop_begin[std::size_t(l + 1)]; ++e)
-            uf.join(first, edge_id(i, j, k, s.loop_edges[std::size_t(e)]));
-        }
-      }
-  // A cell edge is one straight run of sub-edges on which f is linear: exactly
-  // one of them changes sign.
-  auto cell_edge_id = [&](int e) {
-    const auto ec = mc::edge_corners(e);
-    const int axis = e / 4;
-    int idx[3] = {(ec[0] & 1) ? nx - 1 : 0, ((ec[0] >> 1) & 1) ? ny - 1 : 0, ((ec[0] >> 2) & 1) ? nz - 1 : 0};
-    const int n = ncut[std::size_t(axis)];
-    for (int s = 0; s + 1 < n; ++s) {
-      idx[axis] = s;
-      const double v0 = value[std::size_t(node(idx[0], idx[1], idx[2]))];
-      idx[axis] = s + 1;
-      const double v1 = value[std::size_t(node(idx[0], idx[1], idx[2]))];
-      if ((v0 >= 0.0) != (v1 >= 0.0)) {
-        idx[axis] = s;
-        return axis * 64 + node(idx[0], idx[1], idx[2]);
-      }
-    }
-    return -1;
-  };
-  for (int l = 0; l < loops.loop_count; ++l) {
-    const int id = cell_edge_id(loops.loop_edges[loops.loop_begin[std::size_t(l)]]);
-    component[std::size_t(l)] = id < 0 ? -1 - l : uf.find(id);
-  }
-}
-
+// Where the extractor puts edge e's vertex: kept off a sample at iso by the
+// default minimum edge fraction, as there (distinct crossing points keep the
+// vertices made from them distinct).
 glm::dvec3 crossing_point(const double* g, int e) {
   const auto ec = mc::edge_corners(e);
   const glm::dvec3 a(ec[0] & 1, (ec[0] >> 1) & 1, (ec[0] >> 2) & 1), b(ec[1] & 1, (ec[1] >> 1) & 1, (ec[1] >> 2) & 1);
-  const double t = g[ec[0]] / (g[ec[0]] - g[ec[1]]);
+  const double fraction = MarchingCubesOptions{}.min_edge_fraction;
+  const double t = std::clamp(g[ec[0]] / (g[ec[0]] - g[ec[1]]), fraction, 1.0 - fraction);
   return a + t * (b - a);
 }
 
@@ -381,7 +132,6 @@ int tube_strip(const double* g, const std::int8_t* la, int na, const std::int8_t
   // triangle becomes three around it: the tube then has no edge between two points on the cell's faces, so
   // nothing it uses can be used by the neighbouring cell.
   const int chords = na + nb;
-  const Trilinear f(g);
   glm::dvec3 centre(0.0);
   for (int n = 0; n < na; ++n) centre += pa[std::size_t(n)];
   for (int n = 0; n < nb; ++n) centre += pb[std::size_t(n)];
@@ -453,7 +203,7 @@ bool neck_axis(const Trilinear& f, const glm::dvec3& c, glm::dvec3& axis) {
   const double a = k[4] + k[7] * c.z, b = k[5] + k[7] * c.y, d = k[6] + k[7] * c.x;  // f_uv, f_uw, f_vw
   const double fc = f(c.x, c.y, c.z);
   const double det = 2.0 * a * b * d, p = a * a + b * b + d * d;
-  if (!(p > 0.0) || det == 0.0 || (det > 0.0) != (fc > 0.0)) return false;
+  if (!(p > 0.0) || det == 0.0 || (det > 0.0) != (fc >= 0.0)) return false;
   // Roots of l^3 - p l - det = 0 (trigonometric form); the lone-sign one is
   // the largest in magnitude, with the sign of det.
   const double r = 2.0 * std::sqrt(p / 3.0);
@@ -534,7 +284,7 @@ int tube_cuffs(const double* g, const std::int8_t* la, int na, const std::int8_t
       for (int s2 = 1; s2 <= kSteps; ++s2) {
         const double t = exit * s2 / kSteps;
         const glm::dvec3 q = c + t * d;
-        if ((f(q.x, q.y, q.z) > 0.0) != (fc > 0.0)) {
+        if ((f(q.x, q.y, q.z) >= 0.0) != (fc >= 0.0)) {
           hi = t;
           break;
         }
@@ -550,7 +300,7 @@ int tube_cuffs(const double* g, const std::int8_t* la, int na, const std::int8_t
       for (int it = 0; it < 24; ++it) {
         const double mid = 0.5 * (lo + hi);
         const glm::dvec3 q = c + mid * d;
-        ((f(q.x, q.y, q.z) > 0.0) == (fc > 0.0) ? lo : hi) = mid;
+        ((f(q.x, q.y, q.z) >= 0.0) == (fc >= 0.0) ? lo : hi) = mid;
       }
       // Strictly inside the cell, so that no ring vertex lies on a face.
       ring[std::size_t(r)] = c + std::min(0.5 * (lo + hi), 0.98 * exit) * d;
@@ -630,35 +380,27 @@ int tube_cuffs(const double* g, const std::int8_t* la, int na, const std::int8_t
 }
 
 struct TopologyCells {
-  const LoopTable& table = loop_table();
+  const LoopTable& table = detail::loop_table();
 
   bool needs_values(int cs) const { return table.needs_values(cs); }
   std::uint32_t triangle_count(int cs) const { return table.plain_triangle_count(cs); }
   const std::int8_t* plain_edges(int cs) const { return table.plain_edges(cs); }
 
   // For the cases that need values only.
-  int triangles(int cs, const double* samples, std::int8_t* out, detail::CellExtras& extras) const {
-    // Samples exactly at iso count as inside; for the interpolant's topology
-    // they are raised by a hair, as if infinitesimally (the case index, and so
-    // the vertices on edges, are unchanged).
-    double g[8];
-    double scale = 0.0;
-    for (int c = 0; c < 8; ++c) scale = std::max(scale, std::abs(samples[c]));
-    for (int c = 0; c < 8; ++c) g[c] = samples[c] == 0.0 ? 1e-9 * scale : samples[c];
-    const unsigned amb = table.ambiguous(cs);
-    const LoopSet& s = table.get(cs, joined_faces(g, amb));
-    std::array<glm::dvec3, 2> crit{};
-    const int ncrit = s.loop_count >= 2 ? interior_critical_points(Trilinear(g), crit) : 0;
-    // Most cells: every loop a disk from the table (no tube is possible
-    // without an interior critical point).
+  int triangles(int cs, const double* g, std::int8_t* out, detail::CellExtras& extras) const {
+    const LoopSet& s = table.get(cs, detail::joined_faces(g, table.ambiguous(cs)));
+    // Most cells: every loop a disk from the table (no tube is possible with
+    // one loop, nor without an interior critical point).
+    detail::InteriorTopology interior;
+    if (s.loop_count >= 2) interior = detail::interior_topology(g, s);
+    const int ncrit = interior.critical_points;
     if (ncrit == 0 && s.needs_centre == 0) {
       const int ntri = s.tri_begin[s.loop_count];
       std::copy_n(s.tri_edges.begin(), 3 * ntri, out);
       return ntri;
     }
-    std::array<int, kMaxLoops> component{};
-    for (int l = 0; l < kMaxLoops; ++l) component[std::size_t(l)] = -1 - l;
-    if (ncrit > 0) loop_components(g, s, crit, ncrit, component);
+    const auto& component = interior.component;
+    const auto& crit = interior.critical;
     int t = 0;
     std::array<bool, kMaxLoops> done{};
     for (int l = 0; l < s.loop_count; ++l) {

@@ -13,6 +13,7 @@
 
 #include <array>
 #include <cstdint>
+#include <ostream>
 #include <random>
 #include <string>
 #include <vector>
@@ -29,6 +30,7 @@ struct Topology {
 Topology topology_of(const MeshMeasures& m);
 Topology topology_of(const TrilinearTopology& t);
 std::string to_string(const Topology& t);
+inline void PrintTo(const Topology& t, std::ostream* os) { *os << to_string(t); }
 
 // Same numbers on every platform: mt19937_64 is fully specified, and the
 // conversion to [0, 1) is done here (std distributions are not portable).

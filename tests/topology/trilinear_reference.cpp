@@ -214,8 +214,11 @@ void check_mc_face_rule() {
 
 }  // namespace
 
-TrilinearTopology trilinear_topology(const DenseVolume& samples, double iso, const TrilinearReferenceOptions& options) {
-  check_mc_face_rule();
+namespace {
+
+// The reference of the samples relative to iso, in units of the largest
+// |sample - iso|, every one raised by `raise` (the same for all).
+TrilinearTopology raised_topology(const DenseVolume& samples, double iso, double raise, const TrilinearReferenceOptions& options) {
   TrilinearTopology out;
   const Index3 n = samples.dims();
   if (n[0] < 2 || n[1] < 2 || n[2] < 2) {
@@ -231,10 +234,7 @@ TrilinearTopology trilinear_topology(const DenseVolume& samples, double iso, con
   }
   const GridGeometry& sg = samples.geometry();
   std::vector<double> g(samples.size());
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    const double d = (double(samples.data()[i]) - iso) / scale;
-    g[i] = d == 0.0 ? std::ldexp(1.0, -30) : d;
-  }
+  for (std::size_t i = 0; i < samples.size(); ++i) g[i] = (double(samples.data()[i]) - iso) / scale + raise;
 
   // Per coarse cell: corner values, interior critical points, critical gap.
   const Index cx = n[0] - 1, cy = n[1] - 1, cz = n[2] - 1;
@@ -387,6 +387,43 @@ TrilinearTopology trilinear_topology(const DenseVolume& samples, double iso, con
     }
     u = std::move(next);
   }
+}
+
+// Ties: does any sample equal iso, or any critical value (computed in
+// double) lie within 1e-12 of the scale of it?
+bool has_ties(const DenseVolume& samples, double iso) {
+  const Index3 n = samples.dims();
+  double scale = 0.0;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const double d = double(samples.data()[i]) - iso;
+    if (d == 0.0) return true;
+    scale = std::max(scale, std::abs(d));
+  }
+  const GridGeometry& sg = samples.geometry();
+  for (Index k = 0; k + 1 < n[2]; ++k)
+    for (Index j = 0; j + 1 < n[1]; ++j)
+      for (Index i = 0; i + 1 < n[0]; ++i) {
+        std::array<double, 8> f{};
+        for (int q = 0; q < 8; ++q) f[std::size_t(q)] = (double(samples.data()[sg.linear(i + (q & 1), j + (q >> 1 & 1), k + (q >> 2 & 1))]) - iso) / scale;
+        if (critical_gap(f, 0.0) < 1e-12) return true;
+      }
+  return false;
+}
+
+}  // namespace
+
+TrilinearTopology trilinear_topology(const DenseVolume& samples, double iso, const TrilinearReferenceOptions& options) {
+  check_mc_face_rule();
+  const Index3 n = samples.dims();
+  if (n[0] < 2 || n[1] < 2 || n[2] < 2 || !has_ties(samples, iso)) return raised_topology(samples, iso, 0.0, options);
+  // The limit from below, as two raises that must agree.
+  const TrilinearTopology coarse = raised_topology(samples, iso, std::ldexp(1.0, -24), options);
+  TrilinearTopology fine = raised_topology(samples, iso, std::ldexp(1.0, -28), options);
+  const bool agree = coarse.components == fine.components && coarse.euler == fine.euler && coarse.boundary_loops == fine.boundary_loops;
+  fine.certified = fine.certified && coarse.certified && agree;
+  fine.tied = true;
+  fine.raises_agree = agree;
+  return fine;
 }
 
 }  // namespace isomesh::test

@@ -61,9 +61,16 @@
 // count it. Measured: none of the ~1.8 * 10^5 random cells and blocks of the
 // topology tests (magnitudes over two decades, up to 13^3 cells) is skipped.
 //
-// Samples equal to iso count as inside, as in the meshers: the reference is
-// then that of the interpolant of the samples raised by 2^-30 of the block's
-// value scale (the limit of iso approached from below).
+// Ties. Inside is value >= iso, and at a tie (a sample, face saddle or
+// interior critical value equal to iso) the topology is the limit from below:
+// that of every sample raised by the same infinitesimal, as in the meshers.
+// A block with a tie (a sample at iso, or a critical value within 1e-12 of the
+// value scale of it, rounding of a tie) is computed twice, with every sample
+// raised by 2^-24 and by 2^-28 of the scale (a uniform raise moves no
+// critical point and moves each critical value by the raise, above
+// `min_critical_gap`); it is certified only if both are and they agree
+// (`tied`, `raises_agree`). Blocks with a critical value nearer than
+// `min_critical_gap` to iso but not tied are still refused.
 #include "isomesh/volume/dense_volume.h"
 
 #include <array>
@@ -94,6 +101,8 @@ struct TrilinearTopology {
   std::size_t ambiguous_subcells = 0;   // sub-cells with an ambiguous sign pattern, last attempt
   std::size_t unresolved_subcells = 0;  // checks those failed, last attempt (0 when certified)
   double critical_gap = 0.0;            // min critical_gap() over the cells
+  bool tied = false;                    // the block has a tie (see above)
+  bool raises_agree = true;             // for a tied block: both raises gave the same topology
 };
 
 // The topology of {trilinear interpolant of `samples` = iso} inside the box of

@@ -350,26 +350,40 @@ TEST(TrilinearReference, AgreesWithTheDeciderAndTheInteriorTestOnRandomCells) {
   EXPECT_LT(tunnels, case4 - case4 / 50);
 }
 
-// Where a critical value equals iso the topology is not defined by the
-// samples; the reference must say so rather than answer. Case 3 with the face
-// saddle exactly at iso: ((1)(1) - (-1)(-1)) / 4 = 0.
-TEST(TrilinearReference, RefusesCellsWithACriticalValueAtIso) {
+// A critical value at iso is a tie: the topology is the limit from below,
+// certified when raising every sample by 2^-24 and by 2^-28 agree. Case 3
+// with the face saddle exactly at iso: ((1)(1) - (-1)(-1)) / 4 = 0, so the
+// face joins (a disk), as with every sample raised by 1%; lowered by 1% it
+// separates.
+TEST(TrilinearReference, CriticalValueAtIsoIsTheLimitFromBelow) {
   const CellValues f{1.0f, -1.0f, -1.0f, 1.0f, -2.0f, -2.0f, -2.0f, -2.0f};
   const auto s = face_saddle(1.0, -1.0, 1.0, -1.0);
   ASSERT_TRUE(s.has_value());
   EXPECT_EQ(s->value, 0.0);
   const TrilinearTopology t = trilinear_topology(f, 0.0);
-  EXPECT_FALSE(t.certified);
-  EXPECT_EQ(t.attempts, 1);  // refused at once: no resolution would help
-  EXPECT_LE(t.critical_gap, 1e-9);
-  // Moved off iso by 1% of the scale, it is certified again, both ways.
+  EXPECT_TRUE(t.certified);
+  EXPECT_TRUE(t.tied);
+  EXPECT_TRUE(t.raises_agree);
+  EXPECT_EQ(topology_of(t), kDisk);
   for (float shift : {0.01f, -0.01f}) {
     CellValues g = f;
     for (float& v : g) v += shift;
     const TrilinearTopology u = trilinear_topology(g, 0.0);
     EXPECT_TRUE(u.certified);
+    EXPECT_FALSE(u.tied);
     EXPECT_EQ(topology_of(u), shift > 0 ? kDisk : kTwoDisks);
   }
+}
+
+// Near iso but not at it (the saddle 2e-10 of the scale above iso): no nearby
+// threshold settles it in double, so the reference refuses at once.
+TEST(TrilinearReference, RefusesCellsWithACriticalValueNearIso) {
+  const CellValues f{1.0f, -1.0f, -1.0f, 1.0f, -2.0f, -2.0f, -2.0f, -2.0f};
+  const TrilinearTopology t = trilinear_topology(f, -4e-10);
+  EXPECT_FALSE(t.certified);
+  EXPECT_FALSE(t.tied);
+  EXPECT_EQ(t.attempts, 1);
+  EXPECT_LE(t.critical_gap, 1e-9);
 }
 
 // A sample equal to iso counts as inside, as in the meshers.
