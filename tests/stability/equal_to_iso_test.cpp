@@ -137,6 +137,7 @@ TEST_P(EqualToIso, ThreeValuePatternIsClosedAndFollowsTheRule) {
   EXPECT_TRUE(clean_closed(m));
   EXPECT_GT(m.triangles, 0u);
   expect_same_topology(m, measure(raise_samples_at(v, kIso), kIso));
+  EXPECT_TRUE(expect_trilinear_topology(method(), v, kIso, m));
   // The same pattern shifted so that iso falls on the other values.
   for (double iso : {kIso - 1.0, kIso + 1.0, kIso - 0.5, kIso + 0.5}) {
     SCOPED_TRACE(iso);
@@ -146,6 +147,7 @@ TEST_P(EqualToIso, ThreeValuePatternIsClosedAndFollowsTheRule) {
     if (iso == kIso - 1.0) EXPECT_EQ(mi.triangles, 0u);
     else EXPECT_GT(mi.triangles, 0u);
     expect_same_topology(mi, measure(raise_samples_at(v, iso), iso));
+    EXPECT_TRUE(expect_trilinear_topology(method(), v, iso, mi));
   }
 }
 
@@ -187,6 +189,7 @@ TEST_P(EqualToIso, IntegerBallAtIntegerThresholds) {
     EXPECT_EQ(m.components, 1u);
     EXPECT_EQ(m.euler, 2);
     expect_same_topology(m, measure(raise_samples_at(v, iso), iso));
+    EXPECT_TRUE(expect_trilinear_topology(method(), v, iso, m));
   }
 }
 
@@ -194,11 +197,14 @@ TEST_P(EqualToIso, IntegerBallAtIntegerThresholds) {
 // integer threshold in the range and between them (fixed seeds): closed and
 // clean for every method. Integer values also put face and cell saddles of
 // the trilinear interpolant exactly at iso without any sample there (faces
-// with corners 1, 1, -1, -1 about iso): a degenerate surface that the
-// limit rule does not settle, so the comparison with the raised volume is
-// made for classic marching cubes only (which sees signs alone); the next
-// test makes it for every method on values that are otherwise generic.
+// with corners 1, 1, -1, -1 about iso). Raising only the samples at iso by
+// a float step is then no stand-in for the limit from below (it moves those
+// saddles), so that comparison is made for classic marching cubes only
+// (which sees signs alone); mc33 is checked against the trilinear reference,
+// which raises every sample alike (issue 14: these volumes gave mc33 extra
+// handles and wrongly merged pieces before ties were decided exactly).
 TEST_P(EqualToIso, RandomIntegerVolumes) {
+  int volumes = 0, certified = 0;
   for (unsigned seed : {1u, 2u, 3u, 4u}) {
     std::mt19937 rng(seed);
     std::uniform_int_distribution<int> value(-2, 2);
@@ -210,8 +216,12 @@ TEST_P(EqualToIso, RandomIntegerVolumes) {
       EXPECT_TRUE(clean_closed(m));
       EXPECT_GT(m.triangles, 0u);
       if (method() == MeshMethod::mc) expect_same_topology(m, measure(raise_samples_at(v, iso), iso));
+      ++volumes;
+      certified += expect_trilinear_topology(method(), v, iso, m);
     }
   }
+  // Measured: the reference settles 27 of the 28 (seed 3 at iso 0.5 runs out of attempts).
+  EXPECT_GE(certified, volumes - 2);
 }
 
 // Generic random values with a quarter of the samples set exactly to iso:
@@ -230,6 +240,7 @@ TEST_P(EqualToIso, GenericValuesWithSamplesSnappedToIso) {
     const MeshMeasures m = measure(v, kIso);
     EXPECT_TRUE(clean_closed(m));
     expect_same_topology(m, measure(raise_samples_at(v, kIso), kIso));
+    EXPECT_TRUE(expect_trilinear_topology(method(), v, kIso, m));
   }
 }
 

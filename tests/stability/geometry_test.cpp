@@ -133,8 +133,9 @@ TEST_P(Geometry, ValuesCloseInFloatPrecision) {
         // Raising the samples at iso by one float step (9.5e-7 here) is no
         // longer infinitesimal against a spread of 1e-5: the interpolant's
         // saddles can move across iso. Only classic mc, which sees signs
-        // alone, must agree with that stand-in; mc33 raises ties by 1e-9 of a
-        // cell's spread.
+        // alone, must agree with that stand-in; mc33 takes the exact limit
+        // from below (raising every sample alike), checked against the
+        // trilinear reference in equal_to_iso_test.cpp and topology/ties_test.cpp.
         if (count_equal(*v, iso) > 0 && method() == MeshMethod::mc) expect_same_topology(m, measure(raise_samples_at(*v, iso), iso));
       }
     }

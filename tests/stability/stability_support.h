@@ -5,6 +5,7 @@
 #include "isomesh/mesh/measures.h"
 #include "isomesh/mesher/method.h"
 #include "isomesh/volume/dense_volume.h"
+#include "trilinear_reference.h"
 
 #include <gtest/gtest.h>
 
@@ -123,6 +124,33 @@ inline DenseVolume raise_samples_at(const DenseVolume& v, double iso) {
   for (std::size_t n = 0; n < r.size(); ++n)
     if (double(r.data()[n]) == iso) r.data()[n] = std::nextafter(r.data()[n], std::numeric_limits<float>::infinity());
   return r;
+}
+
+// For mc33, which promises the trilinear interpolant's topology: the mesh's
+// components, Euler characteristic and boundary loops are the reference's
+// (trilinear_reference.h; at ties the limit from below), and those of mc33 a
+// hair below iso (1e-6 of a unit), where nothing is tied. Classic mc makes
+// no such promise. The reference is finer than its default (tied fields
+// need it); returns false where it could not certify the volume (then only
+// the comparison below iso is made), and the caller counts those.
+inline bool expect_trilinear_topology(MeshMethod method, const DenseVolume& v, double iso, const MeshMeasures& m) {
+  if (method != MeshMethod::mc33) return true;
+  test::TrilinearReferenceOptions o;
+  o.attempts = 11;
+  o.max_fine_samples = std::size_t(1) << 24;
+  const test::TrilinearTopology r = test::trilinear_topology(v, iso, o);
+  if (r.certified) {
+    EXPECT_EQ(m.components, r.components);
+    EXPECT_EQ(m.euler, r.euler);
+    EXPECT_EQ(m.boundary_loops, r.boundary_loops);
+  }
+  MeshOptions mo;
+  mo.compute_normals = false;
+  const MeshMeasures below = measure_mesh(extract_isosurface(v, iso - 1e-6, method, mo));
+  EXPECT_EQ(m.components, below.components);
+  EXPECT_EQ(m.euler, below.euler);
+  EXPECT_EQ(m.boundary_loops, below.boundary_loops);
+  return r.certified;
 }
 
 inline std::size_t count_equal(const DenseVolume& v, double iso) {

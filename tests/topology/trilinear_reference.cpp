@@ -417,8 +417,8 @@ TrilinearTopology trilinear_topology(const DenseVolume& samples, double iso, con
   const Index3 n = samples.dims();
   if (n[0] < 2 || n[1] < 2 || n[2] < 2 || !has_ties(samples, iso)) return raised_topology(samples, iso, 0.0, options);
   // The limit from below, as two raises that must agree.
-  const TrilinearTopology coarse = raised_topology(samples, iso, std::ldexp(1.0, -24), options);
-  TrilinearTopology fine = raised_topology(samples, iso, std::ldexp(1.0, -28), options);
+  const TrilinearTopology coarse = raised_topology(samples, iso, std::ldexp(1.0, -19), options);
+  TrilinearTopology fine = raised_topology(samples, iso, std::ldexp(1.0, -22), options);
   const bool agree = coarse.components == fine.components && coarse.euler == fine.euler && coarse.boundary_loops == fine.boundary_loops;
   fine.certified = fine.certified && coarse.certified && agree;
   fine.tied = true;
