@@ -11,7 +11,8 @@ target_link_libraries(bench_render PRIVATE isomesh_render isomesh_volume isomesh
 
 # mc33 against mc, alternating in one process (best of N).
 add_executable(bench_mc33_ratio mc33_ratio.cpp)
-target_link_libraries(bench_mc33_ratio PRIVATE isomesh_mesher isomesh_volume isomesh_field isomesh_core TBB::tbb isomesh_build_options)
+target_link_libraries(bench_mc33_ratio PRIVATE isomesh_mesher isomesh_io isomesh_volume isomesh_field isomesh_core TBB::tbb isomesh_build_options)
+target_compile_definitions(bench_mc33_ratio PRIVATE ISOMESH_DATA_DIR="${ISOMESH_DATA_DIR}")
 
 # Block skipping in the dense mesher on the scans of the data cache.
 add_executable(bench_block_skip block_skip.cpp)

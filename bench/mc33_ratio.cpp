@@ -1,4 +1,4 @@
-// mc33 against mc on the 256^3 gyroid and turbulence volumes of bench_mc,
+// mc33 against mc on the 256^3 gyroid, turbulence and MRI head volumes of bench_mc,
 // one thread: the two methods alternate N times in one process and the best
 // time of each is kept, so both see the same machine and the same allocator
 // state. A check on bench_mc's medians, which scatter on large outputs.
@@ -38,5 +38,8 @@ int main(int argc, char** argv) {
   std::printf("best of %d alternating runs, 1 thread\n", rounds);
   compare("gyroid", g.volume, g.iso, rounds);
   compare("turbulence", t.volume, t.iso, rounds);
+  const bench::BenchVolume h = bench::mri_head(256);
+  if (h.volume.size() > 0) compare("mri head", h.volume, h.iso, rounds);
+  else std::printf("mri head: not in the data cache (scripts/fetch_data.sh)\n");
   return 0;
 }

@@ -42,29 +42,12 @@ constexpr int kVolumes = 6;
 using bench::BenchVolume;
 using bench::cube_grid;
 
-// The MRI head resampled (trilinear) onto n^3 samples over its extent, meshed
-// at its Otsu threshold; empty if the data cache lacks it.
-BenchVolume mri_head(Index n) {
-  const std::filesystem::path file = std::filesystem::path(ISOMESH_DATA_DIR) / "ch2.nii.gz";
-  if (!std::filesystem::exists(file)) return {"mri (missing)", {}, 0.0};
-  const DenseVolume head = read_volume(file);
-  const VolumeField f(head);
-  const GridGeometry g = cube_grid(f.bounds(), n);
-  DenseVolume v(g);
-  tbb::parallel_for(tbb::blocked_range<Index>(0, n), [&](const tbb::blocked_range<Index>& r) {
-    for (Index k = r.begin(); k < r.end(); ++k)
-      for (Index j = 0; j < n; ++j)
-        for (Index i = 0; i < n; ++i) v.at(i, j, k) = float(f.value(g.world(double(i), double(j), double(k))));
-  });
-  return {"mri head", std::move(v), otsu_threshold(value_histogram(head, 1024))};
-}
-
 // Built on first use only, so a filter that leaves a volume out never builds it.
 const BenchVolume& bench_volume(int which) {
   static std::map<int, BenchVolume> built;
   if (auto it = built.find(which); it != built.end()) return it->second;
   const Index n = which < 3 ? 256 : 512;
-  BenchVolume v = which % 3 == 0 ? bench::gyroid_volume(n) : which % 3 == 1 ? bench::turbulence_volume(n) : mri_head(n);
+  BenchVolume v = which % 3 == 0 ? bench::gyroid_volume(n) : which % 3 == 1 ? bench::turbulence_volume(n) : bench::mri_head(n);
   v.name.append(1, ' ').append(std::to_string(n));
   return built.emplace(which, std::move(v)).first->second;
 }

@@ -98,8 +98,8 @@ using Interval = CGAL::Interval_nt<false>;  // needs CGAL::Protect_FPU_rounding 
 using Rational = CGAL::Gmpq;
 using Surd = CGAL::Sqrt_extension<Rational, Rational, CGAL::Tag_true, CGAL::Tag_true>;
 
-int sign(const Interval& x) { return int(CGAL::sign(x).make_certain()); }
-int sign(const Surd& x) { return int(CGAL::sign(x)); }
+inline int sign(const Interval& x) { return int(CGAL::sign(x).make_certain()); }
+inline int sign(const Surd& x) { return int(CGAL::sign(x)); }
 Interval square_root(const Interval& x) { return CGAL::sqrt(x); }
 // The discriminant is rational (made of the samples alone).
 Surd square_root(const Surd& x) { return Surd(Rational(0), Rational(1), x.a0()); }
@@ -125,9 +125,6 @@ struct TrilinearOf {
     k[5] = s[0] - s[1] - s[4] + s[5];
     k[6] = s[0] - s[2] - s[4] + s[6];
     k[7] = s[1] + s[2] - s[3] + s[4] - s[5] - s[6] + s[7] - s[0];
-  }
-  NT operator()(const NT& u, const NT& v, const NT& w) const {
-    return k[0] + k[1] * u + k[2] * v + k[3] * w + k[4] * u * v + k[5] * u * w + k[6] * v * w + k[7] * u * v * w;
   }
 };
 
@@ -225,13 +222,21 @@ void loop_components(const TrilinearOf<NT>& f, const LoopSet& loops, const std::
   auto node = [&](int i, int j, int k) { return i + 4 * (j + 4 * k); };
   std::array<NT, 64> value;
   std::array<bool, 64> inside{};
+  // f = A(v, w) + B(v, w) u: two bilinears per (v, w) row, then one product
+  // per node.
+  const NT* kk = f.k;
   for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < ny; ++j)
+    for (int j = 0; j < ny; ++j) {
+      const NT& v = cut[1][std::size_t(j)];
+      const NT& w = cut[2][std::size_t(k)];
+      const NT vw = v * w;
+      const NT a = kk[0] + kk[2] * v + kk[3] * w + kk[6] * vw, b = kk[1] + kk[4] * v + kk[5] * w + kk[7] * vw;
       for (int i = 0; i < nx; ++i) {
         const int n = node(i, j, k);
-        value[std::size_t(n)] = f(cut[0][std::size_t(i)], cut[1][std::size_t(j)], cut[2][std::size_t(k)]);
+        value[std::size_t(n)] = a + b * cut[0][std::size_t(i)];
         inside[std::size_t(n)] = sign(value[std::size_t(n)]) >= 0;
       }
+    }
   // Sub-edge id: axis * 64 + lower node.
   auto edge_id = [&](int i, int j, int k, int local_edge) {
     const auto ec = mc::edge_corners(local_edge);
@@ -300,6 +305,26 @@ bool all_finite(const double* g) {
   return true;
 }
 
+// A certain "no interior critical point", exact and cheap: f_u is the
+// bilinear interpolant of the four x-edge differences g[c + 1] - g[c] (and
+// likewise for y and z), so if those four have one strict sign, f_u has it
+// everywhere in the cell and f is monotone along x. The sign of a rounded
+// difference is the exact one. Most cells of smooth fields stop here.
+bool monotone_along_an_axis(const double* g) {
+  for (int axis = 0; axis < 3; ++axis) {
+    const int step = 1 << axis;
+    int positive = 0, negative = 0;
+    for (int c = 0; c < 8; ++c) {
+      if (c & step) continue;
+      const double d = g[c + step] - g[c];
+      positive += d > 0.0;
+      negative += d < 0.0;
+    }
+    if (positive == 4 || negative == 4) return true;
+  }
+  return false;
+}
+
 // No interior critical point: every loop its own component.
 InteriorTopology separate_loops() {
   InteriorTopology out;
@@ -329,7 +354,7 @@ InteriorTopology interior_topology_exact(const double* g, const LoopSet& loops) 
 }
 
 InteriorTopology interior_topology(const double* g, const LoopSet& loops) {
-  if (!all_finite(g)) return separate_loops();
+  if (!all_finite(g) || monotone_along_an_axis(g)) return separate_loops();
   try {
     const CGAL::Protect_FPU_rounding<true> upward;
     return decide<Interval>(g, loops);
