@@ -78,16 +78,25 @@ unsigned joined_faces(const double* g, unsigned ambiguous) {
   return joined;
 }
 
-Trilinear::Trilinear(const double* g) {
-  k[0] = g[0];
-  k[1] = g[1] - g[0];
-  k[2] = g[2] - g[0];
-  k[3] = g[4] - g[0];
-  k[4] = g[0] - g[1] - g[2] + g[3];
-  k[5] = g[0] - g[1] - g[4] + g[5];
-  k[6] = g[0] - g[2] - g[4] + g[6];
-  k[7] = -g[0] + g[1] + g[2] - g[3] + g[4] - g[5] - g[6] + g[7];
+namespace {
+
+// The coefficients of f = k0 + k1 u + k2 v + k3 w + k4 uv + k5 uw + k6 vw + k7 uvw
+// from the corner samples s, in any number type.
+template <typename T>
+void trilinear_coefficients(const T* s, T* k) {
+  k[0] = s[0];
+  k[1] = s[1] - s[0];
+  k[2] = s[2] - s[0];
+  k[3] = s[4] - s[0];
+  k[4] = s[0] - s[1] - s[2] + s[3];
+  k[5] = s[0] - s[1] - s[4] + s[5];
+  k[6] = s[0] - s[2] - s[4] + s[6];
+  k[7] = s[1] + s[2] - s[3] + s[4] - s[5] - s[6] + s[7] - s[0];
 }
+
+}  // namespace
+
+Trilinear::Trilinear(const double* g) { trilinear_coefficients(g, k); }
 
 namespace {
 
@@ -117,14 +126,7 @@ struct TrilinearOf {
   explicit TrilinearOf(const double* g) {
     NT s[8];
     for (int c = 0; c < 8; ++c) s[c] = num<NT>(g[c]);
-    k[0] = s[0];
-    k[1] = s[1] - s[0];
-    k[2] = s[2] - s[0];
-    k[3] = s[4] - s[0];
-    k[4] = s[0] - s[1] - s[2] + s[3];
-    k[5] = s[0] - s[1] - s[4] + s[5];
-    k[6] = s[0] - s[2] - s[4] + s[6];
-    k[7] = s[1] + s[2] - s[3] + s[4] - s[5] - s[6] + s[7] - s[0];
+    trilinear_coefficients(s, k);
   }
 };
 

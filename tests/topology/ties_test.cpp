@@ -4,7 +4,7 @@
 // alike (trilinear_reference.h); these cases broke mc33 when its face
 // decider and its interior took different readings of a face saddle at iso.
 #include "cell_topology.h"
-#include "isomesh/mesher/mc_table.h"
+#include "heavy_tests.h"
 #include "topology_support.h"
 
 #include <gtest/gtest.h>
@@ -127,10 +127,12 @@ TEST(Ties, EveryIntegerCellFromMinus2To2) {
   for (int p = 0; p < 256; ++p)
     if (sign_pattern_is_ambiguous(p)) patterns.push_back(p);
   constexpr std::size_t kCells = 390625;
+  const std::size_t stride = heavy_stride();  // every cell but under the sanitizers
   struct Row {
     bool considered = false, skipped = false, differs = false, tied = false, face_tie = false, interior_tie = false, sample_tie = false;
   };
-  const auto rows = parallel_map<Row>(kCells, [&](std::size_t i) {
+  const auto rows = parallel_map<Row>(kCells / stride, [&](std::size_t n) {
+    const std::size_t i = n * stride;
     Row row;
     CellValues c{};
     std::size_t x = i;
@@ -152,8 +154,8 @@ TEST(Ties, EveryIntegerCellFromMinus2To2) {
     return row;
   });
   std::size_t considered = 0, skipped = 0, differs = 0, tied = 0, face = 0, interior = 0, both = 0, sample = 0, shown = 0;
-  for (std::size_t i = 0; i < kCells; ++i) {
-    const Row& r = rows[i];
+  for (std::size_t n = 0; n < rows.size(); ++n) {
+    const Row& r = rows[n];
     considered += r.considered;
     skipped += r.skipped;
     tied += r.tied;
@@ -163,7 +165,7 @@ TEST(Ties, EveryIntegerCellFromMinus2To2) {
     sample += r.sample_tie && !r.face_tie && !r.interior_tie;
     if (r.differs) {
       ++differs;
-      if (shown++ < 5) ADD_FAILURE() << "mc33 differs from the reference on cell " << i;
+      if (shown++ < 5) ADD_FAILURE() << "mc33 differs from the reference on cell " << n * stride;
     }
   }
   std::printf("[ties] integer cells -2..2: %zu with an ambiguous pattern, %zu tied (%zu face, %zu interior, %zu both, %zu samples only), "
@@ -171,9 +173,9 @@ TEST(Ties, EveryIntegerCellFromMinus2To2) {
               considered, tied, face, interior, both, sample, skipped, differs);
   EXPECT_EQ(differs, 0u);
   EXPECT_LE(skipped * 1000, considered);
-  EXPECT_GT(face, 1000u);
-  EXPECT_GT(interior, 10u);
-  EXPECT_GT(both, 0u);
+  EXPECT_GT(face * stride, 30000u);
+  EXPECT_GT(interior * stride, 400u);
+  EXPECT_GT(both * stride, 200u);
 }
 
 // Random integer blocks, as in the issue: mc33's whole mesh against the
@@ -301,14 +303,15 @@ TEST(Ties, FilteredDecisionsEqualExactOnes) {
     with_critical += b.critical_points > 0;
     if (a.critical_points != b.critical_points || canonical(a, s.loop_count) != canonical(b, s.loop_count)) ++mismatches;
   };
-  parallel_map<int>(390625, [&](std::size_t i) {
+  const std::size_t stride = heavy_stride();
+  parallel_map<int>(390625 / stride, [&](std::size_t i) {
     double g[8];
-    std::size_t x = i;
+    std::size_t x = i * stride;
     for (int q = 0; q < 8; ++q, x /= 5) g[q] = double(int(x % 5) - 2);
     check(g);
     return 0;
   });
-  parallel_map<int>(100000, [&](std::size_t i) {
+  parallel_map<int>(100000 / stride, [&](std::size_t i) {
     Random rng(27, i);
     double g[8];
     for (double& x : g) x = double(float(rng.coin() ? rng.magnitude(3.0) : -rng.magnitude(3.0)));
@@ -318,8 +321,8 @@ TEST(Ties, FilteredDecisionsEqualExactOnes) {
   std::printf("[ties] cell decisions: %zu cells with two or more loops, %zu with interior critical points, %zu decided exactly\n",
               cells.load(), with_critical.load(), exact.load());
   EXPECT_EQ(mismatches.load(), 0u);
-  EXPECT_GT(exact.load(), 100u);
-  EXPECT_GT(with_critical.load(), 10000u);
+  EXPECT_GT(exact.load() * stride, 10000u);
+  EXPECT_GT(with_critical.load() * stride, 40000u);
 }
 
 }  // namespace
