@@ -8,24 +8,24 @@
 namespace isomesh::detail {
 
 LoopTable::LoopTable() : sets_(256 * 64) {
-    for (int cs = 0; cs < 256; ++cs) {
-      ambiguous_[std::size_t(cs)] = std::uint8_t(mc::ambiguous_faces(cs));
-      // Every subset of the ambiguous faces may be joined.
-      const unsigned amb = ambiguous_[std::size_t(cs)];
-      for (unsigned sub = amb;; sub = (sub - 1) & amb) {
-        build(cs, sub);
-        if (sub == 0) break;
-      }
-      const LoopSet& plain = get(cs, 0);
-      needs_values_[std::size_t(cs)] = std::uint8_t(amb != 0 || plain.loop_count >= 2 || plain.needs_centre != 0);
-      plain_triangles_[std::size_t(cs)] = plain.tri_begin[plain.loop_count];
-      if (!needs_values_[std::size_t(cs)]) {
-        const int n = 3 * plain.tri_begin[plain.loop_count];
-        if (n > int(plain_edges_[0].size())) throw std::logic_error("mc33: a plain case with more triangles than expected");
-        std::copy_n(plain.tri_edges.begin(), n, plain_edges_[std::size_t(cs)].begin());
-      }
+  for (int cs = 0; cs < 256; ++cs) {
+    ambiguous_[std::size_t(cs)] = std::uint8_t(mc::ambiguous_faces(cs));
+    // Every subset of the ambiguous faces may be joined.
+    const unsigned amb = ambiguous_[std::size_t(cs)];
+    for (unsigned sub = amb;; sub = (sub - 1) & amb) {
+      build(cs, sub);
+      if (sub == 0) break;
+    }
+    const LoopSet& plain = get(cs, 0);
+    needs_values_[std::size_t(cs)] = std::uint8_t(amb != 0 || plain.loop_count >= 2 || plain.needs_centre != 0);
+    plain_triangles_[std::size_t(cs)] = plain.tri_begin[plain.loop_count];
+    if (!needs_values_[std::size_t(cs)]) {
+      const int n = 3 * plain.tri_begin[plain.loop_count];
+      if (n > int(plain_edges_[0].size())) throw std::logic_error("mc33: a plain case with more triangles than expected");
+      std::copy_n(plain.tri_edges.begin(), n, plain_edges_[std::size_t(cs)].begin());
     }
   }
+}
 
 void LoopTable::build(int cs, unsigned joined) {
   LoopSet& s = sets_[std::size_t(cs * 64) + joined];

@@ -5,6 +5,8 @@
 // decider and its interior took different readings of a face saddle at iso.
 #include "cell_topology.h"
 #include "heavy_tests.h"
+#include "isomesh/io/volume_reader.h"
+#include "test_data.h"
 #include "topology_support.h"
 
 #include <gtest/gtest.h>
@@ -272,6 +274,64 @@ TEST(Ties, QuantizedSmoothFieldAtIntegerThresholds) {
   EXPECT_EQ(differs, 0u);
   EXPECT_EQ(skipped, 0u);
   EXPECT_GT(tied, blocks / 2);
+}
+
+// A real integer scan: the Colin27 MRI head (uint8, slope 1) in crops of 8^3
+// samples where the crop's values straddle the threshold, at integer
+// thresholds from the background to the white matter (Otsu's is 49).
+TEST(Ties, MriHeadCropsAtIntegerThresholds) {
+  ISOMESH_REQUIRE_DATA(head, "ch2.nii.gz");
+  const DenseVolume v = read_volume(head);
+  const Index3 n = v.dims();
+  TrilinearReferenceOptions reference_options;
+  reference_options.attempts = 11;
+  reference_options.max_fine_samples = std::size_t(1) << 24;
+  struct Crop {
+    DenseVolume samples;
+    double iso = 0.0;
+  };
+  std::vector<Crop> crops;
+  Random rng(28, 0);
+  const std::array<double, 5> thresholds{20.0, 49.0, 70.0, 85.0, 110.0};
+  for (int attempt = 0; attempt < 20000 && crops.size() < 150; ++attempt) {
+    const Index x = Index(rng.bits() % std::uint64_t(n[0] - 8)), y = Index(rng.bits() % std::uint64_t(n[1] - 8)),
+                z = Index(rng.bits() % std::uint64_t(n[2] - 8));
+    const double iso = thresholds[crops.size() % thresholds.size()];
+    DenseVolume c = make_volume(8, 8, 8);
+    bool above = false, below = false;
+    for (Index k = 0; k < 8; ++k)
+      for (Index j = 0; j < 8; ++j)
+        for (Index i = 0; i < 8; ++i) {
+          const float f = v.at(x + i, y + j, z + k);
+          c.at(i, j, k) = f;
+          (f >= iso ? above : below) = true;
+        }
+    if (above && below) crops.push_back({std::move(c), iso});
+  }
+  ASSERT_EQ(crops.size(), 150u);
+  struct Row {
+    bool skipped = false, tied = false, differs = false, differs_below = false;
+  };
+  const auto rows = parallel_map<Row>(crops.size(), [&](std::size_t i) {
+    const Crop& c = crops[i];
+    const TrilinearTopology r = trilinear_topology(c.samples, c.iso, reference_options);
+    const Topology t = mc33_topology(c.samples, c.iso);
+    return Row{!r.certified, r.tied, r.certified && t != topology_of(r), t != mc33_topology(c.samples, c.iso - 1e-6)};
+  });
+  std::size_t skipped = 0, tied = 0, differs = 0, below = 0;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    skipped += rows[i].skipped;
+    tied += rows[i].tied;
+    differs += rows[i].differs;
+    below += rows[i].differs_below;
+    if (rows[i].differs || rows[i].differs_below) ADD_FAILURE() << "crop " << i << " at iso " << crops[i].iso << ": " << describe(crops[i].samples);
+  }
+  std::printf("[ties] MRI head crops: %zu crops of 8^3, %zu tied, %zu skipped; mc33 differs from the reference on %zu, from iso - 1e-6 on %zu\n",
+              rows.size(), tied, skipped, differs, below);
+  EXPECT_EQ(differs, 0u);
+  EXPECT_EQ(below, 0u);
+  EXPECT_LE(skipped * 10, rows.size());
+  EXPECT_GT(tied * 2, rows.size());
 }
 
 // The mesher's own decisions: intervals where they can tell, exact arithmetic
