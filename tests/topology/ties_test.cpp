@@ -58,12 +58,6 @@ DenseVolume integer_block(Index n, int m, Random& r) {
   return v;
 }
 
-CellValues cell_of(const DenseVolume& v) {
-  CellValues c{};
-  for (int q = 0; q < 8; ++q) c[std::size_t(q)] = v.at(q & 1, q >> 1 & 1, q >> 2 & 1);
-  return c;
-}
-
 // An interior critical value at iso with no sample and no face saddle there:
 // case 4 with corners 0 and 7 at 3, the rest at -1. By the point symmetry
 // through the centre, the centre is critical, and f there is the mean, 0.
