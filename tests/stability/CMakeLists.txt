@@ -5,4 +5,5 @@
 isomesh_add_test(test_stability stability
   SOURCES equal_to_iso_test.cpp range_test.cpp non_finite_test.cpp tiny_volume_test.cpp geometry_test.cpp random_fields_test.cpp
     defects_test.cpp
-  LIBS isomesh_test_reference isomesh_mesher isomesh_volume isomesh_field)
+  LIBS isomesh_test_reference isomesh_test_data isomesh_mesher isomesh_volume isomesh_field
+  HEAVY "Methods/EqualToIso.RandomIntegerVolumes/*")

@@ -14,6 +14,7 @@
 //  - Where the border samples are outside the surface stays inside the
 //    volume and is closed and manifold; where inside samples reach the border
 //    it is cut open there, with boundary loops along the border.
+#include "heavy_tests.h"
 #include "stability_support.h"
 
 #include <random>
@@ -205,7 +206,9 @@ TEST_P(EqualToIso, IntegerBallAtIntegerThresholds) {
 // handles and wrongly merged pieces before ties were decided exactly).
 TEST_P(EqualToIso, RandomIntegerVolumes) {
   int volumes = 0, certified = 0;
+  const std::size_t stride = test::heavy_stride();  // every seed but under the sanitizers
   for (unsigned seed : {1u, 2u, 3u, 4u}) {
+    if ((seed - 1) % stride != 0) continue;
     std::mt19937 rng(seed);
     std::uniform_int_distribution<int> value(-2, 2);
     const GridGeometry g = cube_grid(14, 13, 12);

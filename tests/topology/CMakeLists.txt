@@ -10,6 +10,6 @@ isomesh_add_test(test_topology topology
   SOURCES topology_support.cpp trilinear_reference_test.cpp method_topology_test.cpp closed_surface_test.cpp
     threshold_sweep_test.cpp ties_test.cpp
   LIBS isomesh_test_reference isomesh_mesher isomesh_mesh isomesh_field isomesh_volume isomesh_test_cgal isomesh_io isomesh_test_data TBB::tbb
-  HEAVY "Ties.EveryIntegerCellFromMinus2To2:Ties.FilteredDecisionsEqualExactOnes")
+  HEAVY "Ties.EveryIntegerCellFromMinus2To2:Ties.FilteredDecisionsEqualExactOnes:Ties.IntegerBlocks*")
 # ties_test.cpp checks the mesher's private cell decisions (src/mesher/cell_topology.h) too.
 target_include_directories(test_topology PRIVATE ${PROJECT_SOURCE_DIR}/src/mesher)

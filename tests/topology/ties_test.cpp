@@ -191,7 +191,9 @@ void check_integer_blocks(const BlockSet& set, std::uint64_t seed) {
   struct Row {
     bool skipped = false, tied = false, differs = false, differs_below = false;
   };
+  const std::size_t stride = heavy_stride();  // every block but under the sanitizers
   const auto rows = parallel_map<Row>(set.count, [&](std::size_t i) {
+    if (i % stride != 0) return Row{};
     Random rng(seed, i);
     const DenseVolume v = integer_block(set.n, set.m, rng);
     Row row;
@@ -221,7 +223,7 @@ void check_integer_blocks(const BlockSet& set, std::uint64_t seed) {
   EXPECT_EQ(differs, 0u);
   EXPECT_EQ(below, 0u);
   EXPECT_LE(skipped * 20, set.count);  // out of the reference's attempts: 2 of the 60 8^3 blocks
-  EXPECT_GT(tied * 2, set.count);
+  EXPECT_GT(tied * stride * 2, set.count);
 }
 
 TEST(Ties, IntegerBlocksMinus2To2) {
