@@ -25,3 +25,7 @@ target_compile_definitions(bench_block_skip PRIVATE ISOMESH_DATA_DIR="${ISOMESH_
 add_executable(bench_sparse sparse_vs_dense.cpp ${PROJECT_SOURCE_DIR}/apps/isomesh/peak_memory.cpp)
 target_link_libraries(bench_sparse PRIVATE isomesh_mesher isomesh_volume isomesh_field isomesh_core
   benchmark::benchmark TBB::tbb isomesh_build_options)
+
+# The generated inputs of the whole-process benchmark (bench/end_to_end.sh).
+add_executable(bench_make_volumes make_volumes.cpp)
+target_link_libraries(bench_make_volumes PRIVATE isomesh_volume isomesh_field isomesh_core TBB::tbb isomesh_build_options)
