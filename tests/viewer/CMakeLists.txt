@@ -5,4 +5,4 @@ isomesh_add_test(test_viewer viewer
   LIBS isomesh_viewer isomesh_io isomesh_test_data)
 target_include_directories(test_viewer PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli)
 target_compile_definitions(test_viewer PRIVATE ISOMESH_EXE="$<TARGET_FILE:isomesh>")
-add_dependencies(test_viewer isomesh)
+add_dependencies(test_viewer isomesh isomesh-view)

@@ -60,4 +60,43 @@ TEST_F(ViewCli, HelpListsTheKeys) {
     EXPECT_NE(r.out.find(part), std::string::npos) << part;
 }
 
+// The viewer is its own executable, isomesh-view, beside isomesh: isomesh
+// itself loads none of VTK's rendering or OpenGL libraries (they cost start-up
+// time and memory to every other command), and `isomesh view` (global flags
+// before it too) runs isomesh-view with the same arguments.
+TEST_F(ViewCli, OnlyIsomeshViewLoadsTheRenderingLibraries) {
+  const std::filesystem::path exe(ISOMESH_EXE), viewer = exe.parent_path() / "isomesh-view";
+  ASSERT_TRUE(std::filesystem::exists(viewer));
+  const auto libraries = [&](const std::filesystem::path& p) {
+    const std::filesystem::path out = path("ldd.txt");
+    EXPECT_EQ(std::system(("ldd " + p.string() + " > " + out.string()).c_str()), 0);
+    const std::string text = slurp(out);
+    std::filesystem::remove(out);
+    return text;
+  };
+  const std::string main = libraries(exe), view = libraries(viewer);
+  for (const char* lib : {"libvtkRendering", "libvtkInteraction", "libGL", "libX11"}) {
+    EXPECT_EQ(main.find(lib), std::string::npos) << lib << " in isomesh:\n" << main;
+    EXPECT_NE(view.find(lib), std::string::npos) << lib << " not in isomesh-view";
+  }
+  const auto listed = run("--help");
+  EXPECT_EQ(listed.exit_code, 0);
+  EXPECT_NE(listed.out.find("view "), std::string::npos) << listed.out;
+  expect_bad_input(run("--no-sync view no-such-scene --screenshot " + path("a.png")), "unknown scene");
+}
+
+// Without isomesh-view beside it, `isomesh view` says so in one line, exit 1.
+TEST_F(ViewCli, WithoutIsomeshViewBesideItViewSaysSo) {
+  const std::filesystem::path alone = path("isomesh");
+  std::filesystem::copy_file(ISOMESH_EXE, alone);
+  const std::string cmd = alone.string() + " view torus --screenshot " + path("a.png") + " > " + path("out.txt") + " 2> " + path("err.txt");
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 1);
+  const std::string err = slurp(path("err.txt"));
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_NE(err.find("isomesh-view"), std::string::npos) << err;
+  EXPECT_FALSE(std::filesystem::exists(path("a.png")));
+}
+
 }  // namespace
