@@ -28,4 +28,5 @@ target_link_libraries(bench_sparse PRIVATE isomesh_mesher isomesh_volume isomesh
 
 # The generated inputs of the whole-process benchmark (bench/end_to_end.sh).
 add_executable(bench_make_volumes make_volumes.cpp)
-target_link_libraries(bench_make_volumes PRIVATE isomesh_volume isomesh_field isomesh_core TBB::tbb isomesh_build_options)
+target_link_libraries(bench_make_volumes PRIVATE isomesh_io isomesh_volume isomesh_field isomesh_core TBB::tbb isomesh_build_options)
+target_compile_definitions(bench_make_volumes PRIVATE ISOMESH_DATA_DIR="${ISOMESH_DATA_DIR}")

@@ -8,17 +8,19 @@
 # use every core (TBB; VTK's SMP backend is TBB in Debian's build).
 #
 # Inputs: the MRI head of the data cache (NIfTI gz, uint8) and generated
-# turbulence on N^3 samples (bench_make_volumes) as uint8, int16 and float32,
-# each as raw, NRRD and NIfTI; generated files are kept in WORK and reused.
-# Also the start-up: `isomesh --help` and `isomesh info` on the head.
+# volumes on N^3 samples (bench_make_volumes: the head resampled, or
+# turbulence) as uint8, int16 and float32, each as raw, NRRD and NIfTI;
+# generated files are kept in WORK and reused. Also the start-up:
+# `isomesh --help`, and `isomesh info` on a small (32^3) NIfTI file.
 #
-#   bench/end_to_end.sh [--sizes "256 768"] [--runs 5] [--work cache/bench] [--types "uint8 int16 float32"]
-#                       [--formats "raw nrrd nii"]
+#   bench/end_to_end.sh [--sizes "256 768"] [--field head|turbulence] [--runs 5] [--work cache/bench]
+#                       [--types "uint8 int16 float32"] [--formats "raw nrrd nii"]
 # Prints a Markdown table (docs/figures.md keeps one with its command).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 sizes="256 768"
+field=head
 runs=5
 work=cache/bench
 types="uint8 int16 float32"
@@ -26,11 +28,12 @@ formats="raw nrrd nii"
 while [[ $# -gt 0 ]]; do
   case $1 in
     --sizes) sizes=$2; shift 2 ;;
+    --field) field=$2; shift 2 ;;
     --runs) runs=$2; shift 2 ;;
     --work) work=$2; shift 2 ;;
     --types) types=$2; shift 2 ;;
     --formats) formats=$2; shift 2 ;;
-    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,19p' "$0"; exit 0 ;;
     *) echo "end_to_end.sh: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -63,13 +66,19 @@ median() { sort -g | awk '{ v[NR] = $1 } END { if (NR % 2) print v[(NR + 1) / 2]
 # The inputs: "path type n iso" lines.
 inputs=()
 if [[ -f cache/data/ch2.nii.gz ]]; then inputs+=("cache/data/ch2.nii.gz uint8 181x217x181 49"); fi
-for n in $sizes; do
-  list=$work/turbulence_$n.txt
+# The volumes of one field and size, made once: their list file.
+volumes() {
+  local list=$work/$1_$2.txt
   if [[ ! -s $list ]]; then
-    echo "# generating turbulence $n^3 in $work" >&2
-    "$make_volumes" "$work" "$n" >"$list.part"
+    echo "# generating $1 $2^3 in $work" >&2
+    "$make_volumes" "$work" "$2" "$1" >"$list.part"
     mv "$list.part" "$list"
   fi
+  echo "$list"
+}
+small=$(awk '$2 == "uint8" && $1 ~ /\.nii$/ { print $1 }' "$(volumes "$field" 32)")
+for n in $sizes; do
+  list=$(volumes "$field" "$n")
   while read -r path type size iso; do
     ext=${path##*.}
     [[ " $types " == *" $type "* && " $formats " == *" $ext "* ]] && inputs+=("$path $type ${size}^3 $iso")
@@ -82,11 +91,11 @@ for what in help info; do
   : >"$scratch/m"
   for ((r = 0; r < runs; ++r)); do
     if [[ $what == help ]]; then read -r w c m < <(measure "$isomesh" --help)
-    else read -r w c m < <(measure "$isomesh" info cache/data/ch2.nii.gz); fi
+    else read -r w c m < <(measure "$isomesh" info "$small"); fi
     echo "$w" >>"$scratch/w"
     echo "$m" >>"$scratch/m"
   done
-  echo "# isomesh $what: wall $(median <"$scratch/w") s, peak $(( $(median <"$scratch/m" | cut -d. -f1) / 1024 )) MB (median of $runs)"
+  echo "# isomesh $what$([[ $what == info ]] && echo " $(basename "$small")"): wall $(median <"$scratch/w") s, peak $(( $(median <"$scratch/m" | cut -d. -f1) / 1024 )) MB (median of $runs)"
 done
 read -r _ _ startup_kb < <(measure "$isomesh" --help)
 
@@ -114,7 +123,7 @@ for entry in "${inputs[@]}"; do
   # The samples at their own type: the file less its header (exact for raw,
   # NRRD and NIfTI; for gz the product of the dims and the type size).
   case $type in uint8) b=1 ;; int16) b=2 ;; *) b=4 ;; esac
-  samples=$(echo "$size" | tr -d '^' | awk -F'x' -v b="$b" '{ if (NF == 1) print $1 ^ 3 * b; else print $1 * $2 * $3 * b }')
+  samples=$(echo "${size%^3}" | awk -F'x' -v b="$b" '{ if (NF == 1) print $1 ^ 3 * b; else print $1 * $2 * $3 * b }')
   iw=$(median <"$scratch/iw"); ic=$(median <"$scratch/ic"); im=$(median <"$scratch/im")
   vw=$(median <"$scratch/vw"); vc=$(median <"$scratch/vc"); vm=$(median <"$scratch/vm")
   awk -v p="$(basename "$path")" -v t="$type" -v s="$size" -v iw="$iw" -v ic="$ic" -v im="$im" -v ib="$ibytes" \

@@ -1,10 +1,13 @@
-// The generated inputs of bench/end_to_end.sh: 5-octave turbulence on n^3
-// samples (bench_volumes.h), stored as uint8 (0..255), int16 (-1000..3000,
-// CT-like) and float32, each as raw, NRRD (attached, raw encoding) and
-// NIfTI-1 (.nii). Prints one line per file: path, type, n, threshold (the
-// turbulence threshold mapped to the type, rounded for the integer types).
+// The generated inputs of bench/end_to_end.sh: the Colin27 MRI head of the
+// data cache resampled (trilinear) onto n^3 samples over its extent, at its
+// Otsu threshold (a scan's mesh: 2.3 M triangles at 256^3), or 5-octave
+// turbulence (a far busier surface: 6.5 M triangles at 256^3), both from
+// bench_volumes.h, stored as uint8 (0..255), int16 (-1000..3000, CT-like)
+// and float32, each as raw, NRRD (attached, raw encoding) and NIfTI-1 (.nii).
+// Prints one line per file: path, type, n, threshold (the field's threshold
+// mapped to the type, rounded for the integer types).
 //
-//   build/bench/bench_make_volumes OUTDIR N
+//   build/bench/bench_make_volumes OUTDIR N [head|turbulence]
 #include "bench_volumes.h"
 
 #include <algorithm>
@@ -59,8 +62,13 @@ std::string nifti_header(const Type& t, Index n) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 3) {
-    std::fprintf(stderr, "usage: %s OUTDIR N\n", argv[0]);
+  if (argc != 3 && argc != 4) {
+    std::fprintf(stderr, "usage: %s OUTDIR N [head|turbulence]\n", argv[0]);
+    return 2;
+  }
+  const std::string which = argc == 4 ? argv[3] : "head";
+  if (which != "head" && which != "turbulence") {
+    std::fprintf(stderr, "the field is head or turbulence, not %s\n", which.c_str());
     return 2;
   }
   const std::filesystem::path dir = argv[1];
@@ -70,7 +78,11 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::filesystem::create_directories(dir);
-  const bench::BenchVolume field = bench::turbulence_volume(n);
+  const bench::BenchVolume field = which == "head" ? bench::mri_head(n) : bench::turbulence_volume(n);
+  if (field.volume.size() == 0) {
+    std::fprintf(stderr, "the MRI head is not in the data cache (scripts/fetch_data.sh)\n");
+    return 1;
+  }
   const ValueRange r = field.volume.range();
   const double lo = r.min, hi = r.max;
   const Type types[] = {{"uint8", "uint8", 2, 1, 0.0, 255.0}, {"int16", "int16", 4, 2, -1000.0, 3000.0}, {"float32", "float", 16, 4, 0.0, 0.0}};
@@ -90,7 +102,7 @@ int main(int argc, char** argv) {
       }
     }
     const double iso = scaled ? std::round(map(field.iso)) : field.iso;
-    const std::string stem = "turbulence_" + std::to_string(n) + "_" + t.name;
+    const std::string stem = which + "_" + std::to_string(n) + "_" + t.name;
     const std::string nrrd = std::string("NRRD0004\ntype: ") + t.nrrd_name + "\ndimension: 3\nsizes: " + std::to_string(n) + " " +
                              std::to_string(n) + " " + std::to_string(n) + "\nspacings: 1 1 1\nencoding: raw\nendian: little\n\n";
     const std::filesystem::path files[] = {dir / (stem + ".raw"), dir / (stem + ".nrrd"), dir / (stem + ".nii")};
