@@ -1,7 +1,8 @@
 // NIfTI-1 single files (.nii, .nii.gz): this project reads and checks the
 // 348-byte header (byte order from sizeof_hdr, magic "n+1", dims, datatype,
 // vox_offset, and the data's size, inflating gzip data once to count it),
-// and lets VTK's vtkNIFTIImageReader read the samples.
+// and reads uncompressed samples itself (the raw reader's decoding); gzip
+// data and 64-bit integers go through VTK's vtkNIFTIImageReader.
 //
 // Orientation: VTK keeps the samples in file order except when qfac is -1
 // (or, without a qform, the sform mirrors), where it reverses the slices to
@@ -29,6 +30,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -275,7 +277,22 @@ DenseVolume read_nifti(const fs::path& path, VolumeInfo& info) {
     info.notes.push_back("scl_slope " + number(slope) + " ignored (not finite)");
   }
 
-  // Decode with VTK.
+  auto note_scaling = [&] {
+    if (info.rescale_slope != 1.0 || info.rescale_intercept != 0.0) {
+      info.notes.push_back("values scaled: " + number(info.rescale_slope) + " * stored + " + number(info.rescale_intercept) +
+                           " (scl_slope, scl_inter)");
+    }
+  };
+  // Uncompressed, of a type the raw reader decodes: read the samples in file
+  // order straight into the volume (no VTK image beside it).
+  if (const std::optional<RawSampleType> raw = raw_sample_type_from_name(type->name); !gzip && raw) {
+    DenseVolume volume = allocate_volume(g, path);
+    read_samples(path, offset, *raw, swap, samples, info.rescale_slope, info.rescale_intercept, volume.data());
+    note_scaling();
+    return volume;
+  }
+
+  // Decode with VTK (gzip data, 64-bit integers).
   VtkReadGuard guard(path);
   auto reader = vtkSmartPointer<vtkNIFTIImageReader>::New();
   guard.watch(reader);
@@ -303,10 +320,7 @@ DenseVolume read_nifti(const fs::path& path, VolumeInfo& info) {
                   info.rescale_slope, info.rescale_intercept);
   }
   if (reversed) info.notes.push_back("VTK reversed the slices (qfac -1); read back in file order");
-  if (info.rescale_slope != 1.0 || info.rescale_intercept != 0.0) {
-    info.notes.push_back("values scaled: " + number(info.rescale_slope) + " * stored + " + number(info.rescale_intercept) +
-                         " (scl_slope, scl_inter)");
-  }
+  note_scaling();
   for (const std::string& w : guard.warnings()) info.notes.push_back("VTK: " + w);
   return volume;
 }

@@ -200,9 +200,73 @@ TEST_F(Nifti, SformPermutedAndMirrored) {
   expect_geometry(q, m, true, false);
   VolumeInfo info;
   EXPECT_NEAR(glm::determinant(read_volume(q, {}, &info).geometry().axes), -1.0, 1e-15);
-  EXPECT_NE(std::find(info.notes.begin(), info.notes.end(), "VTK reversed the slices (qfac -1); read back in file order"),
-            info.notes.end());
   EXPECT_NE(std::find(info.notes.begin(), info.notes.end(), "world frame: RAS+ from the sform (aligned)"), info.notes.end());
+  // Uncompressed samples are read in file order here; gzip data goes through
+  // VTK, which reverses the slices, and is read back in file order.
+  const std::string reversed = "VTK reversed the slices (qfac -1); read back in file order";
+  EXPECT_EQ(std::find(info.notes.begin(), info.notes.end(), reversed), info.notes.end());
+  const fs::path qz = file("m.nii.gz", gzip(m.bytes() + int16_data(m)));
+  expect_geometry(qz, m, true, false);
+  read_volume(qz, {}, &info);
+  EXPECT_NE(std::find(info.notes.begin(), info.notes.end(), reversed), info.notes.end());
+}
+
+// The two paths to the samples, uncompressed (read here) and gzip (VTK's
+// reader), give the same volume bit for bit: every datatype both take, both
+// byte orders, with and without scaling, in file order under a mirroring
+// sform and a qform with qfac -1.
+TEST_F(Nifti, UncompressedAndGzipReadTheSameSamples) {
+  struct Type {
+    std::int16_t code, bitpix;
+  };
+  const Type types[] = {{2, 8}, {256, 8}, {4, 16}, {512, 16}, {8, 32}, {768, 32}, {16, 32}, {64, 64}};
+  auto data = [](const Header& h) {
+    const std::size_t n = h.samples();
+    switch (h.datatype) {
+      case 2: { std::vector<std::uint8_t> v(n); for (std::size_t i = 0; i < n; ++i) v[i] = std::uint8_t(i * 37 % 256); return bytes_of(v, h.order); }
+      case 256: { std::vector<std::int8_t> v(n); for (std::size_t i = 0; i < n; ++i) v[i] = std::int8_t(int(i * 37 % 256) - 128); return bytes_of(v, h.order); }
+      case 4: { std::vector<std::int16_t> v(n); for (std::size_t i = 0; i < n; ++i) v[i] = std::int16_t(int(i * 997 % 60000) - 30000); return bytes_of(v, h.order); }
+      case 512: { std::vector<std::uint16_t> v(n); for (std::size_t i = 0; i < n; ++i) v[i] = std::uint16_t(i * 997 % 65536); return bytes_of(v, h.order); }
+      case 8: { std::vector<std::int32_t> v(n); for (std::size_t i = 0; i < n; ++i) v[i] = std::int32_t(i * 123456789 % 2000000000) - 1000000000; return bytes_of(v, h.order); }
+      case 768: { std::vector<std::uint32_t> v(n); for (std::size_t i = 0; i < n; ++i) v[i] = std::uint32_t(i * 123456789u % 4000000000u); return bytes_of(v, h.order); }
+      case 16: { std::vector<float> v(n); for (std::size_t i = 0; i < n; ++i) v[i] = float(i) * 0.37f - 5.0f; return bytes_of(v, h.order); }
+      default: { std::vector<double> v(n); for (std::size_t i = 0; i < n; ++i) v[i] = double(i) * 0.37 - 5.0; return bytes_of(v, h.order); }
+    }
+  };
+  int cases = 0;
+  for (const Type& t : types)
+    for (std::endian order : {std::endian::little, std::endian::big})
+      for (bool scaled : {false, true})
+        for (int frame = 0; frame < 2; ++frame) {
+          Header h;
+          h.datatype = t.code;
+          h.bitpix = t.bitpix;
+          h.order = order;
+          if (scaled) h.scl_slope = 2.5f, h.scl_inter = -1000.0f;
+          if (frame == 0) {
+            h.sform_code = 2;
+            const float mirror[3][4] = {{-0.5f, 0, 0, 5}, {0, 0.75f, 0, -6}, {0, 0, 2, 7}};
+            std::memcpy(h.srow, mirror, sizeof mirror);
+          } else {
+            h.qform_code = 1;
+            h.pixdim[0] = -1.0f;  // qfac -1
+          }
+          SCOPED_TRACE(testing::Message() << "datatype " << t.code << (order == std::endian::big ? " big" : " little") << (scaled ? " scaled" : "")
+                                          << " frame " << frame);
+          const Bytes bytes = h.bytes() + data(h);
+          const std::string stem = std::to_string(cases++);
+          VolumeInfo plain_info, gz_info;
+          const DenseVolume plain = read_volume(file(stem + "t.nii", bytes), {}, &plain_info);
+          const DenseVolume gz = read_volume(file(stem + "t.nii.gz", gzip(bytes)), {}, &gz_info);
+          ASSERT_EQ(plain.dims(), gz.dims());
+          EXPECT_EQ(plain.geometry().origin, gz.geometry().origin);
+          EXPECT_EQ(plain.geometry().spacing, gz.geometry().spacing);
+          EXPECT_EQ(plain.geometry().axes, gz.geometry().axes);
+          EXPECT_EQ(std::memcmp(plain.data(), gz.data(), plain.size() * sizeof(float)), 0);
+          EXPECT_EQ(plain_info.rescale_slope, gz_info.rescale_slope);
+          EXPECT_EQ(plain_info.rescale_intercept, gz_info.rescale_intercept);
+        }
+  EXPECT_EQ(cases, 64);
 }
 
 TEST_F(Nifti, QformRotationsWithQfacBothWays) {
