@@ -10,6 +10,7 @@
 #include <cstring>
 #include <fstream>
 #include <system_error>
+#include <type_traits>
 #include <vector>
 
 namespace isomesh {
@@ -59,7 +60,8 @@ namespace fs = std::filesystem;
 namespace {
 
 // value = slope * stored + intercept, computed in double from the stored
-// value (an int32 above 2^24 is scaled before it is rounded to float).
+// value (an int32 above 2^24 is scaled before it is rounded to float);
+// beyond float's range, infinity.
 template <class T>
 void decode(const unsigned char* in, std::size_t count, bool swap, double slope, double intercept, float* out) {
   const bool plain = slope == 1.0 && intercept == 0.0;
@@ -71,7 +73,11 @@ void decode(const unsigned char* in, std::size_t count, bool swap, double slope,
     }
     T v;
     std::memcpy(&v, b, sizeof(T));
-    out[n] = plain ? static_cast<float>(v) : static_cast<float>(slope * static_cast<double>(v) + intercept);
+    if constexpr (std::is_same_v<T, double>) {
+      out[n] = to_float_sample(plain ? v : slope * v + intercept);
+    } else {
+      out[n] = plain ? static_cast<float>(v) : to_float_sample(slope * static_cast<double>(v) + intercept);
+    }
   }
 }
 

@@ -5,12 +5,22 @@
 #include "isomesh/volume/dense_volume.h"
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <string_view>
 
 namespace isomesh::detail {
+
+// A sample as float: beyond float's range it is infinity with its sign,
+// explicitly (the cast itself would be undefined).
+inline float to_float_sample(double v) {
+  if (std::isfinite(v) && std::abs(v) > double(std::numeric_limits<float>::max()))
+    return std::signbit(v) ? -std::numeric_limits<float>::infinity() : std::numeric_limits<float>::infinity();
+  return static_cast<float>(v);
+}
 
 // Volumes larger than this many samples (256 GiB of float32) are refused.
 inline constexpr std::uint64_t kMaxVolumeSamples = std::uint64_t(1) << 36;

@@ -326,6 +326,14 @@ TEST_F(Nifti, NoTransformScalingByteOrderUnitsAndGzip) {
   for (std::size_t n = 0; n < v.size(); ++n) ASSERT_EQ(v.data()[n], 2 * stored_value(n) - 1000) << n;
   EXPECT_EQ(info.rescale_slope, 2.0);
   EXPECT_EQ(info.rescale_intercept, -1000.0);
+  // Scaled beyond float's range: infinity with its sign.
+  Header huge;
+  huge.scl_slope = 1e37f;
+  const DenseVolume hv = read_volume(file("huge.nii", huge.bytes() + int16_data(huge)));
+  for (std::size_t n = 0; n < hv.size(); ++n) {
+    const double exact = 1e37 * double(stored_value(n));
+    if (std::abs(exact) > double(std::numeric_limits<float>::max())) ASSERT_TRUE(std::isinf(hv.data()[n]) && (hv.data()[n] > 0) == (exact > 0)) << n;
+  }
   Header zero;
   zero.scl_slope = 0;
   zero.scl_inter = 55;  // ignored: a slope of 0 means no scaling

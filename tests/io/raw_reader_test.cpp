@@ -53,6 +53,18 @@ TEST_F(Raw, EveryTypeInBothByteOrders) {
   check_type<double>(*this, RawSampleType::float64, {-2.5, 0.1, 1e300, -1e-300, 123456.789});
 }
 
+// float64 beyond float's range reads as infinity with its sign.
+TEST_F(Raw, Float64BeyondFloatRangeIsInfinity) {
+  const fs::path p = file("big.raw", bytes_of(std::vector<double>{1e300, -1e300, 3.5e38, -3.5e38, 3.4e38}, std::endian::little));
+  const DenseVolume v = read_volume(p, with(layout(5, 1, 1, RawSampleType::float64)));
+  const float inf = std::numeric_limits<float>::infinity();
+  EXPECT_EQ(v.data()[0], inf);
+  EXPECT_EQ(v.data()[1], -inf);
+  EXPECT_EQ(v.data()[2], inf);
+  EXPECT_EQ(v.data()[3], -inf);
+  EXPECT_EQ(v.data()[4], 3.4e38f);
+}
+
 TEST_F(Raw, NamesOfTypes) {
   for (const char* name : {"uint8", "int8", "uint16", "int16", "uint32", "int32", "float32", "float64"}) {
     const auto t = raw_sample_type_from_name(name);
