@@ -327,16 +327,9 @@ bool monotone_along_an_axis(const double* g) {
   return false;
 }
 
-// No interior critical point: every loop its own component.
-InteriorTopology separate_loops() {
-  InteriorTopology out;
-  for (int l = 0; l < kMaxLoops; ++l) out.component[std::size_t(l)] = -1 - l;
-  return out;
-}
-
 template <typename NT>
 InteriorTopology decide(const double* g, const LoopSet& loops) {
-  InteriorTopology out = separate_loops();
+  InteriorTopology out;
   const TrilinearOf<NT> f(g);
   std::array<Point<NT>, 2> crit;
   out.critical_points = critical_points(f, crit);
@@ -349,14 +342,14 @@ InteriorTopology decide(const double* g, const LoopSet& loops) {
 }  // namespace
 
 InteriorTopology interior_topology_exact(const double* g, const LoopSet& loops) {
-  if (!all_finite(g)) return separate_loops();
+  if (!all_finite(g)) return {};
   InteriorTopology out = decide<Surd>(g, loops);
   out.exact = true;
   return out;
 }
 
 InteriorTopology interior_topology(const double* g, const LoopSet& loops) {
-  if (!all_finite(g) || monotone_along_an_axis(g)) return separate_loops();
+  if (!all_finite(g) || monotone_along_an_axis(g)) return {};
   try {
     const CGAL::Protect_FPU_rounding<true> upward;
     return decide<Interval>(g, loops);

@@ -45,8 +45,10 @@ struct Trilinear {
 struct InteriorTopology {
   int critical_points = 0;                // interior critical points strictly inside the cell (0..2)
   std::array<glm::dvec3, 2> critical{};   // their positions (rounded), unit cell coordinates
-  // Per loop: a component id, equal for loops of one surface component.
-  std::array<int, kMaxLoops> component{};
+  // Per loop: a component id, equal for loops of one surface component. By
+  // default every loop is its own (no interior critical point: disks).
+  std::array<int, kMaxLoops> component{-1, -2, -3, -4};
+  static_assert(kMaxLoops == 4, "one default id per loop");
   bool exact = false;                     // decided in exact arithmetic (an interval could not tell)
 };
 
