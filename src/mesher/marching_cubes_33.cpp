@@ -32,12 +32,11 @@ using detail::LoopTable;
 using detail::Trilinear;
 
 // Where the extractor puts edge e's vertex: kept off a sample at iso by the
-// default minimum edge fraction, as there (distinct crossing points keep the
-// vertices made from them distinct).
-glm::dvec3 crossing_point(const double* g, int e) {
+// same minimum edge fraction (distinct crossing points keep the vertices made
+// from them distinct).
+glm::dvec3 crossing_point(const double* g, int e, double fraction) {
   const auto ec = mc::edge_corners(e);
   const glm::dvec3 a(ec[0] & 1, (ec[0] >> 1) & 1, (ec[0] >> 2) & 1), b(ec[1] & 1, (ec[1] >> 1) & 1, (ec[1] >> 2) & 1);
-  const double fraction = MarchingCubesOptions{}.min_edge_fraction;
   const double t = std::clamp(g[ec[0]] / (g[ec[0]] - g[ec[1]]), fraction, 1.0 - fraction);
   return a + t * (b - a);
 }
@@ -56,11 +55,11 @@ glm::dvec3 keep_inside(const glm::dvec3& p) { return 0.8 * p + glm::dvec3(0.1); 
 // the loops with the fewest chords between two points on one cube face (which
 // keeps the ring vertices placed on the chords away from the faces), then the
 // best worst triangle; the strip is then split around a ring of vertices.
-int tube_strip(const double* g, const std::int8_t* la, int na, const std::int8_t* lb, int nb, std::int8_t* out,
+int tube_strip(const double* g, double fraction, const std::int8_t* la, int na, const std::int8_t* lb, int nb, std::int8_t* out,
                detail::CellExtras& extras) {
   std::array<glm::dvec3, 12> pa, pb;
-  for (int n = 0; n < na; ++n) pa[std::size_t(n)] = crossing_point(g, la[n]);
-  for (int n = 0; n < nb; ++n) pb[std::size_t(n)] = crossing_point(g, lb[n]);
+  for (int n = 0; n < na; ++n) pa[std::size_t(n)] = crossing_point(g, la[n], fraction);
+  for (int n = 0; n < nb; ++n) pb[std::size_t(n)] = crossing_point(g, lb[n], fraction);
   auto in_face = [&](int a, int b) { return (mc::edge_faces(la[a]) & mc::edge_faces(lb[b])) != 0 ? 1 : 0; };
   auto quality = [](const glm::dvec3& p, const glm::dvec3& q, const glm::dvec3& r) {
     const double e = glm::dot(q - p, q - p) + glm::dot(r - q, r - q) + glm::dot(p - r, p - r);
@@ -219,13 +218,13 @@ bool neck_axis(const Trilinear& f, const glm::dvec3& c, glm::dvec3& axis) {
   return true;
 }
 
-int tube_cuffs(const double* g, const std::int8_t* la, int na, const std::int8_t* lb, int nb, const std::array<glm::dvec3, 2>& crit,
+int tube_cuffs(const double* g, double fraction, const std::int8_t* la, int na, const std::int8_t* lb, int nb, const std::array<glm::dvec3, 2>& crit,
                int ncrit, std::int8_t* out, detail::CellExtras& extras) {
   if (extras.count + kRingVertices > detail::kMaxCellExtras) return -1;
   std::array<glm::dvec3, 12> pa, pb;
   glm::dvec3 ca(0.0), cb(0.0);
-  for (int n = 0; n < na; ++n) ca += pa[std::size_t(n)] = crossing_point(g, la[n]);
-  for (int n = 0; n < nb; ++n) cb += pb[std::size_t(n)] = crossing_point(g, lb[n]);
+  for (int n = 0; n < na; ++n) ca += pa[std::size_t(n)] = crossing_point(g, la[n], fraction);
+  for (int n = 0; n < nb; ++n) cb += pb[std::size_t(n)] = crossing_point(g, lb[n], fraction);
   ca /= double(na);
   cb /= double(nb);
   const Trilinear f(g);
@@ -381,6 +380,7 @@ int tube_cuffs(const double* g, const std::int8_t* la, int na, const std::int8_t
 
 struct TopologyCells {
   const LoopTable& table = detail::loop_table();
+  double min_edge_fraction = MarchingCubesOptions{}.min_edge_fraction;  // the extractor's, for placing inner vertices
 
   bool needs_values(int cs) const { return table.needs_values(cs); }
   std::uint32_t triangle_count(int cs) const { return table.plain_triangle_count(cs); }
@@ -413,7 +413,7 @@ struct TopologyCells {
         }
       if (members == 2) {
         done[std::size_t(partner)] = true;
-        const int cuffs = tube_cuffs(g, &s.loop_edges[s.loop_begin[std::size_t(l)]], s.loop_begin[std::size_t(l + 1)] - s.loop_begin[std::size_t(l)],
+        const int cuffs = tube_cuffs(g, min_edge_fraction, &s.loop_edges[s.loop_begin[std::size_t(l)]], s.loop_begin[std::size_t(l + 1)] - s.loop_begin[std::size_t(l)],
                                      &s.loop_edges[s.loop_begin[std::size_t(partner)]],
                                      s.loop_begin[std::size_t(partner + 1)] - s.loop_begin[std::size_t(partner)], crit, ncrit, out + 3 * t, extras);
         if (cuffs >= 0) {
@@ -421,19 +421,19 @@ struct TopologyCells {
           done[std::size_t(l)] = true;
           continue;
         }
-        t += tube_strip(g, &s.loop_edges[s.loop_begin[std::size_t(l)]], s.loop_begin[std::size_t(l + 1)] - s.loop_begin[std::size_t(l)],
+        t += tube_strip(g, min_edge_fraction, &s.loop_edges[s.loop_begin[std::size_t(l)]], s.loop_begin[std::size_t(l + 1)] - s.loop_begin[std::size_t(l)],
                         &s.loop_edges[s.loop_begin[std::size_t(partner)]],
                         s.loop_begin[std::size_t(partner + 1)] - s.loop_begin[std::size_t(partner)], out + 3 * t, extras);
       } else if ((s.needs_centre >> l) & 1u) {
         // A disk as a fan around a vertex at the loop's centroid.
         const int b = s.loop_begin[std::size_t(l)], n = s.loop_begin[std::size_t(l + 1)] - b;
         glm::dvec3 centre(0.0);
-        for (int k = 0; k < n; ++k) centre += crossing_point(g, s.loop_edges[std::size_t(b + k)]);
+        for (int k = 0; k < n; ++k) centre += crossing_point(g, s.loop_edges[std::size_t(b + k)], min_edge_fraction);
         const std::int8_t c = std::int8_t(12 + extras.count);
         centre /= double(n);
         // A hair towards the loop's first point keeps the centres of two
         // loops of a symmetric configuration apart.
-        centre += 1e-3 * (crossing_point(g, s.loop_edges[std::size_t(b)]) - centre);
+        centre += 1e-3 * (crossing_point(g, s.loop_edges[std::size_t(b)], min_edge_fraction) - centre);
         extras.position[std::size_t(extras.count++)] = keep_inside(centre);
         for (int k = 0; k < n; ++k) {
           out[3 * t] = s.loop_edges[std::size_t(b + k)];
@@ -460,7 +460,8 @@ struct TopologyCells {
 }  // namespace
 
 IndexedMesh marching_cubes_33(const DenseVolume& volume, double iso, const MarchingCubesOptions& options) {
-  const TopologyCells cells;
+  TopologyCells cells;
+  cells.min_edge_fraction = options.min_edge_fraction;
   return detail::CellExtractor<TopologyCells>(volume, iso, options, cells).run();
 }
 
