@@ -100,8 +100,12 @@ void run_extract(const ExtractArgs& args) {
   if (!goal && !args.sparse) args.grid.check_scene_grid(args.input, args.volume.read_options());
   std::optional<SparseInput> sparse;
   if (args.sparse) sparse.emplace(load_sparse_input(args.input, args.grid.voxelize(), args.iso, args.quiet));
+  // Integer scans are meshed at their stored type (no float copy) unless an
+  // option works on floats: a region, downsampling, saving the volume.
+  const bool keep_stored_type = args.volume.roi.empty() && args.volume.downsample == 1 && args.save_volume.empty();
   LoadedInput in = sparse ? std::move(sparse->input)
-                          : load_input(args.input, goal ? VoxelizeOptions{4, 0.0} : args.grid.voxelize(), args.volume.read_options());
+                          : load_input(args.input, goal ? VoxelizeOptions{4, 0.0} : args.grid.voxelize(), args.volume.read_options(),
+                                       keep_stored_type);
   std::optional<ResolutionChoice> searched;
   double search_seconds = 0.0;
   if (goal) {
@@ -114,10 +118,10 @@ void run_extract(const ExtractArgs& args) {
     in.volume = std::move(searched->volume);
   }
   if (!sparse) args.volume.reduce(in);
-  const GridGeometry& grid = sparse ? sparse->volume.geometry() : in.volume.geometry();
+  const GridGeometry& grid = sparse ? sparse->volume.geometry() : in.geometry();
   if (args.refine && !in.scene)
     throw InputError("--refine: " + args.input + " is not a procedural scene: there is no exact surface to refine onto");
-  const ValueRange range = sparse ? sparse->volume.range() : in.volume.range();
+  const ValueRange range = sparse ? sparse->volume.range() : in.range();
   const NonFinitePlan non_finite = plan_non_finite(args.input, in.volume, args.non_finite);
 
   const ChosenThreshold chosen = choose_threshold(args.iso, in, range);
@@ -143,6 +147,7 @@ void run_extract(const ExtractArgs& args) {
   const bool searched_mesh = searched && !non_finite.rule;
   IndexedMesh indexed = searched_mesh ? std::move(searched->mesh)
                         : sparse      ? sparse_extract_isosurface(sparse->volume, iso, method, {mopt, {}})
+                        : in.stored   ? extract_isosurface(*in.stored, iso, method, mopt)
                                       : extract_isosurface(in.volume, iso, method, mopt);
   const double mesh_seconds = searched_mesh ? search_seconds : seconds_since(t);
 

@@ -14,6 +14,7 @@ add_library(isomesh_io
   vtk_image_geometry.cpp
   header_checks.cpp
   raw_reader.cpp
+  sample_decoding.cpp
   metaimage_reader.cpp
   vti_reader.cpp
   vtk_legacy_reader.cpp

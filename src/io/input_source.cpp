@@ -58,7 +58,14 @@ InputKind classify_input(const std::string& input, const ReadOptions& read) {
   throw InputError(input + (ext.empty() ? ": no such file or folder" : ": no such file"));
 }
 
-LoadedInput load_input(const std::string& input, const VoxelizeOptions& voxelize_options, const ReadOptions& read) {
+void LoadedInput::to_float() {
+  if (!stored) return;
+  volume = std::move(*stored).to_dense();
+  stored.reset();
+}
+
+LoadedInput load_input(const std::string& input, const VoxelizeOptions& voxelize_options, const ReadOptions& read,
+                       bool keep_stored_type) {
   LoadedInput out;
   out.input = input;
   out.kind = classify_input(input, read);
@@ -70,7 +77,13 @@ LoadedInput load_input(const std::string& input, const VoxelizeOptions& voxelize
   if (out.kind != InputKind::builtin_scene) note_input_file(input);
   if (out.kind == InputKind::volume_file) {
     VolumeInfo info;
-    out.volume = read_volume(fs::path(input), read, &info);
+    SampleVolume samples = read_volume_samples(fs::path(input), read, &info);
+    if (samples.is_float())
+      out.volume = std::move(samples.floats());
+    else if (keep_stored_type)
+      out.stored = std::move(samples);
+    else
+      out.volume = std::move(samples).to_dense();
     for (const fs::path& f : info.files) note_input_file(f);
     out.description = info.format + " volume" + (info.sample_type.empty() ? "" : ", " + info.sample_type);
     out.volume_info = std::move(info);

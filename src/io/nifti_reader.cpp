@@ -16,6 +16,7 @@
 
 #include "header_checks.h"
 #include "index_axes.h"
+#include "sample_decoding.h"
 #include "volume_file.h"
 #include "vtk_reading.h"
 
@@ -105,7 +106,7 @@ std::string number(double v) {
 
 }  // namespace
 
-DenseVolume read_nifti(const fs::path& path, VolumeInfo& info) {
+SampleVolume read_nifti(const fs::path& path, VolumeInfo& info) {
   info = {};
   info.format = "NIfTI-1";
   info.files = {path};
@@ -180,14 +181,20 @@ DenseVolume read_nifti(const fs::path& path, VolumeInfo& info) {
   // The standard asks for a multiple of 16, but the data's place is plain
   // either way and nifti1_io reads such files: kept, with a note.
   if (offset % 16 != 0) info.notes.push_back("vox_offset " + std::to_string(offset) + " is not a multiple of 16, as the standard asks");
-  if (gzip) {
+  auto too_little_gzip_data = [&](const InflateResult& r) {
+    fail(path, "expected " + std::to_string(data_bytes) + " bytes of data after offset " + std::to_string(offset) +
+                   ", the gzip data holds " + std::to_string(r.bytes > offset ? r.bytes - offset : 0) +
+                   (r.complete ? "" : " (cut short)"));
+  };
+  const std::optional<RawSampleType> raw_type = raw_sample_type_from_name(type->name);
+  // gzip data of a type decoded here is inflated once, into the volume, when
+  // it can hold that much (deflate expands at most kMaxDeflateRatio times);
+  // else, and for VTK's decoding, it is counted first.
+  const bool inflate_into_volume = gzip && raw_type && (offset + data_bytes) / kMaxDeflateRatio <= file_size;
+  if (gzip && !inflate_into_volume) {
     const InflateResult r = inflate_count(path, 0, std::numeric_limits<std::uint64_t>::max(), offset + data_bytes + 1, path, "");
-    if (r.bytes < offset + data_bytes) {
-      fail(path, "expected " + std::to_string(data_bytes) + " bytes of data after offset " + std::to_string(offset) +
-                     ", the gzip data holds " + std::to_string(r.bytes > offset ? r.bytes - offset : 0) +
-                     (r.complete ? "" : " (cut short)"));
-    }
-  } else if (file_size < offset + data_bytes) {
+    if (r.bytes < offset + data_bytes) too_little_gzip_data(r);
+  } else if (!gzip && file_size < offset + data_bytes) {
     fail(path, "expected " + std::to_string(data_bytes) + " bytes of data after offset " + std::to_string(offset) +
                    ", found " + std::to_string(file_size > offset ? file_size - offset : 0));
   }
@@ -285,9 +292,24 @@ DenseVolume read_nifti(const fs::path& path, VolumeInfo& info) {
   };
   // Uncompressed, of a type the raw reader decodes: read the samples in file
   // order straight into the volume (no VTK image beside it).
-  if (const std::optional<RawSampleType> raw = raw_sample_type_from_name(type->name); !gzip && raw) {
-    DenseVolume volume = allocate_volume(g, path);
-    read_samples(path, offset, *raw, swap, samples, info.rescale_slope, info.rescale_intercept, volume.data());
+  if (raw_type && !gzip) {
+    SampleVolume volume = allocate_samples(g, *raw_type, info.rescale_slope, info.rescale_intercept, path);
+    read_samples(path, offset, *raw_type, swap, samples, info.rescale_slope, info.rescale_intercept, volume);
+    note_scaling();
+    return volume;
+  }
+  if (inflate_into_volume) {
+    SampleVolume volume = allocate_samples(g, *raw_type, info.rescale_slope, info.rescale_intercept, path);
+    SampleStream stream(*raw_type, swap, info.rescale_slope, info.rescale_intercept, volume);
+    std::uint64_t skipped = 0;
+    const InflateResult r = inflate_file(path, 0, std::numeric_limits<std::uint64_t>::max(), std::numeric_limits<std::uint64_t>::max(),
+                                         path, "", [&](const unsigned char* p, std::size_t n) {
+                                           const auto skip = std::size_t(std::min<std::uint64_t>(n, offset - skipped));
+                                           skipped += skip;
+                                           if (n > skip) stream.feed(p + skip, n - skip);
+                                           return !stream.done();
+                                         });
+    if (!stream.done()) too_little_gzip_data(r);
     note_scaling();
     return volume;
   }
@@ -322,7 +344,7 @@ DenseVolume read_nifti(const fs::path& path, VolumeInfo& info) {
   if (reversed) info.notes.push_back("VTK reversed the slices (qfac -1); read back in file order");
   note_scaling();
   for (const std::string& w : guard.warnings()) info.notes.push_back("VTK: " + w);
-  return volume;
+  return SampleVolume(std::move(volume));
 }
 
 }  // namespace isomesh::detail

@@ -4,6 +4,7 @@
 
 #include "isomesh/core/error.h"
 
+#include "sample_decoding.h"
 #include "volume_file.h"
 
 #include "header_checks.h"
@@ -37,12 +38,10 @@ constexpr std::size_t kMaxMagicLine = 64;
 constexpr std::size_t kMaxLine = 64 * 1024;
 constexpr std::size_t kMaxHeader = 1024 * 1024;
 constexpr std::uint64_t kMaxSamples = std::uint64_t(1) << 36;
-// Deflate cannot expand more than about 1032:1, so gzip data of C bytes holds
-// at most this many times C decoded bytes (plus a little for tiny streams).
-constexpr std::uint64_t kMaxDeflateRatio = 1032;
 constexpr std::size_t kChunk = std::size_t(1) << 18;
 
 using detail::fail;
+using detail::kMaxDeflateRatio;
 using detail::shown;
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f'; }
@@ -699,6 +698,36 @@ class Decoder {
   std::size_t carried_ = 0;
 };
 
+// 8- and 16-bit integers are kept at their type (sample_decoding.h).
+std::optional<RawSampleType> kept_type(const ScalarType& type) {
+  switch (type.scalar) {
+    case Scalar::int8: return RawSampleType::int8;
+    case Scalar::uint8: return RawSampleType::uint8;
+    case Scalar::int16: return RawSampleType::int16;
+    case Scalar::uint16: return RawSampleType::uint16;
+    default: return std::nullopt;
+  }
+}
+
+// Fills a volume from the data's bytes: kept types as stored, the others
+// decoded into floats.
+class VolumeFiller {
+ public:
+  VolumeFiller(const ScalarType& type, bool swap, SampleVolume& volume) {
+    if (volume.is_float())
+      decoder_.emplace(type, swap, volume.floats().data(), volume.size());
+    else
+      stream_.emplace(*kept_type(type), swap, 1.0, 0.0, volume);
+  }
+  bool done() const { return stream_ ? stream_->done() : decoder_->done(); }
+  std::uint64_t bytes_taken() const { return stream_ ? stream_->bytes_taken() : decoder_->bytes_taken(); }
+  void feed(const unsigned char* p, std::size_t n) { stream_ ? stream_->feed(p, n) : decoder_->feed(p, n); }
+
+ private:
+  std::optional<detail::SampleStream> stream_;
+  std::optional<Decoder> decoder_;
+};
+
 // Bytes from the current position to the end, if the stream can tell.
 std::optional<std::uint64_t> remaining_bytes(std::istream& in) {
   const std::streampos here = in.tellg();
@@ -789,9 +818,10 @@ std::uint64_t read_into(std::istream& in, std::uint64_t limit, const Sink& sink)
   return delivered;
 }
 
-DenseVolume allocate(const GridGeometry& geometry, const fs::path& source) {
+SampleVolume allocate(const GridGeometry& geometry, const ScalarType& type, const fs::path& source) {
+  if (const std::optional<RawSampleType> kept = kept_type(type)) return detail::allocate_samples(geometry, *kept, 1.0, 0.0, source);
   try {
-    return DenseVolume(geometry);
+    return SampleVolume(DenseVolume(geometry));
   } catch (const std::bad_alloc&) {
     fail(source, "not enough memory for " + std::to_string(geometry.sample_count()) + " samples");
   } catch (const std::length_error&) {
@@ -799,7 +829,7 @@ DenseVolume allocate(const GridGeometry& geometry, const fs::path& source) {
   }
 }
 
-DenseVolume read_data(std::istream& in, const Layout& L, const fs::path& source, const std::string& where) {
+SampleVolume read_data(std::istream& in, const Layout& L, const fs::path& source, const std::string& where) {
   // Line skip (on the bytes as stored, before any decompression).
   if (L.line_skip > 0) {
     std::streambuf* buffer = in.rdbuf();
@@ -829,7 +859,7 @@ DenseVolume read_data(std::istream& in, const Layout& L, const fs::path& source,
     data = &buffered;
   }
 
-  DenseVolume volume;
+  SampleVolume volume;
   if (!L.gzip) {
     std::uint64_t skip = 0;
     if (L.byte_skip == -1) {
@@ -846,8 +876,8 @@ DenseVolume read_data(std::istream& in, const Layout& L, const fs::path& source,
     data->seekg(std::streamoff(skip), std::ios::cur);
     if (!*data) fail(source, where + "cannot seek past the byte skip");
 
-    volume = allocate(L.geometry, source);
-    Decoder decoder(L.type, L.swap, volume.data(), L.samples);
+    volume = allocate(L.geometry, L.type, source);
+    VolumeFiller decoder(L.type, L.swap, volume);
     const std::uint64_t got = read_into(*data, L.bytes, [&](const unsigned char* p, std::size_t n) {
       decoder.feed(p, n);
       return !decoder.done();
@@ -865,8 +895,8 @@ DenseVolume read_data(std::istream& in, const Layout& L, const fs::path& source,
     std::uint64_t produced = inflate_into(*data, [&](const unsigned char*, std::size_t) { return true; }, source);
     fail(source, where + truncated(L.bytes, produced > skip ? produced - skip : 0));
   }
-  volume = allocate(L.geometry, source);
-  Decoder decoder(L.type, L.swap, volume.data(), L.samples);
+  volume = allocate(L.geometry, L.type, source);
+  VolumeFiller decoder(L.type, L.swap, volume);
   std::uint64_t skipped = 0;
   inflate_into(
       *data,
@@ -892,12 +922,12 @@ std::ifstream open_regular_file(const fs::path& path, const fs::path& source, co
 
 }  // namespace
 
-DenseVolume read_nrrd(std::istream& in, const fs::path& source, NrrdInfo* info) {
+SampleVolume read_nrrd_samples(std::istream& in, const fs::path& source, NrrdInfo* info) {
   const Header header = read_header(in, source);
   Layout layout = interpret(header, source);
   layout.info.data_bytes = layout.bytes;
 
-  DenseVolume volume;
+  SampleVolume volume;
   if (!layout.data_file.empty()) {
     const std::string where = "data file " + layout.data_file.string() + ": ";
     std::ifstream data = open_regular_file(layout.data_file, source, where);
@@ -911,9 +941,15 @@ DenseVolume read_nrrd(std::istream& in, const fs::path& source, NrrdInfo* info) 
   return volume;
 }
 
-DenseVolume read_nrrd(const fs::path& path, NrrdInfo* info) {
+SampleVolume read_nrrd_samples(const fs::path& path, NrrdInfo* info) {
   std::ifstream in = open_regular_file(path, path, "");
-  return read_nrrd(in, path, info);
+  return read_nrrd_samples(in, path, info);
 }
+
+DenseVolume read_nrrd(std::istream& in, const fs::path& source, NrrdInfo* info) {
+  return read_nrrd_samples(in, source, info).to_dense();
+}
+
+DenseVolume read_nrrd(const fs::path& path, NrrdInfo* info) { return read_nrrd_samples(path, info).to_dense(); }
 
 }  // namespace isomesh

@@ -1,6 +1,7 @@
 // Headerless raw volumes: the layout comes from the caller, and the file must
 // hold exactly the header plus the samples, so that a wrong layout is caught
 // instead of meshed.
+#include "sample_decoding.h"
 #include "volume_formats.h"
 #include "volume_file.h"
 
@@ -57,62 +58,7 @@ std::size_t sample_bytes(RawSampleType type) {
 
 namespace detail {
 namespace fs = std::filesystem;
-namespace {
-
-// value = slope * stored + intercept, computed in double from the stored
-// value (an int32 above 2^24 is scaled before it is rounded to float);
-// beyond float's range, infinity.
-template <class T>
-void decode(const unsigned char* in, std::size_t count, bool swap, double slope, double intercept, float* out) {
-  const bool plain = slope == 1.0 && intercept == 0.0;
-  for (std::size_t n = 0; n < count; ++n) {
-    unsigned char b[sizeof(T)];
-    std::memcpy(b, in + n * sizeof(T), sizeof(T));
-    if (swap) {
-      for (std::size_t x = 0; x < sizeof(T) / 2; ++x) std::swap(b[x], b[sizeof(T) - 1 - x]);
-    }
-    T v;
-    std::memcpy(&v, b, sizeof(T));
-    if constexpr (std::is_same_v<T, double>) {
-      out[n] = to_float_sample(plain ? v : slope * v + intercept);
-    } else {
-      out[n] = plain ? static_cast<float>(v) : to_float_sample(slope * static_cast<double>(v) + intercept);
-    }
-  }
-}
-
-void decode(RawSampleType type, const unsigned char* in, std::size_t count, bool swap, double slope, double intercept, float* out) {
-  switch (type) {
-    case RawSampleType::uint8: return decode<std::uint8_t>(in, count, false, slope, intercept, out);
-    case RawSampleType::int8: return decode<std::int8_t>(in, count, false, slope, intercept, out);
-    case RawSampleType::uint16: return decode<std::uint16_t>(in, count, swap, slope, intercept, out);
-    case RawSampleType::int16: return decode<std::int16_t>(in, count, swap, slope, intercept, out);
-    case RawSampleType::uint32: return decode<std::uint32_t>(in, count, swap, slope, intercept, out);
-    case RawSampleType::int32: return decode<std::int32_t>(in, count, swap, slope, intercept, out);
-    case RawSampleType::float32: return decode<float>(in, count, swap, slope, intercept, out);
-    case RawSampleType::float64: return decode<double>(in, count, swap, slope, intercept, out);
-  }
-}
-
-}  // namespace
-
-void read_samples(const fs::path& path, std::uint64_t offset, RawSampleType type, bool swap, std::uint64_t samples, double slope,
-                  double intercept, float* out) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, "cannot open (" + std::generic_category().message(errno) + ")");
-  in.seekg(std::streamoff(offset));
-  const std::size_t size = sample_bytes(type);
-  constexpr std::size_t kChunkSamples = std::size_t(1) << 16;
-  std::vector<unsigned char> buffer(kChunkSamples * size);
-  for (std::uint64_t first = 0; first < samples; first += kChunkSamples) {
-    const auto count = std::size_t(std::min<std::uint64_t>(kChunkSamples, samples - first));
-    in.read(reinterpret_cast<char*>(buffer.data()), std::streamsize(count * size));
-    if (std::size_t(in.gcount()) != count * size) fail(path, "read failed at sample " + std::to_string(first));
-    decode(type, buffer.data(), count, swap, slope, intercept, out + first);
-  }
-}
-
-DenseVolume read_raw(const fs::path& path, const RawLayout& layout, VolumeInfo& info) {
+SampleVolume read_raw(const fs::path& path, const RawLayout& layout, VolumeInfo& info) {
   info = {};
   info.format = "raw";
   info.sample_type = to_string(layout.type);
@@ -152,10 +98,10 @@ DenseVolume read_raw(const fs::path& path, const RawLayout& layout, VolumeInfo& 
   g.dims = layout.dims;
   g.spacing = layout.spacing;
   g.origin = layout.origin;
-  DenseVolume volume = allocate_volume(g, path);
+  SampleVolume volume = allocate_samples(g, layout.type, 1.0, 0.0, path);
 
   const bool swap = size > 1 && (layout.byte_order == ByteOrder::big) != (std::endian::native == std::endian::big);
-  read_samples(path, layout.header_bytes, layout.type, swap, samples, 1.0, 0.0, volume.data());
+  read_samples(path, layout.header_bytes, layout.type, swap, samples, 1.0, 0.0, volume);
   info.notes.push_back("layout as given: " + std::to_string(layout.dims[0]) + " x " + std::to_string(layout.dims[1]) +
                        " x " + std::to_string(layout.dims[2]) + " " + to_string(layout.type) + ", " +
                        (size == 1 ? std::string("one byte") : layout.byte_order == ByteOrder::big ? "big-endian" : "little-endian") +

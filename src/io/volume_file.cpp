@@ -79,6 +79,16 @@ bool has_gzip_magic(const fs::path& file, std::uint64_t offset) {
 InflateResult inflate_count(const fs::path& file, std::uint64_t offset, std::uint64_t compressed_bytes,
                             std::uint64_t enough, const fs::path& source, const std::string& what, std::string* prefix,
                             std::size_t prefix_bytes) {
+  if (prefix) prefix->clear();
+  return inflate_file(file, offset, compressed_bytes, enough, source, what, [&](const unsigned char* p, std::size_t n) {
+    if (prefix && prefix->size() < prefix_bytes)
+      prefix->append(reinterpret_cast<const char*>(p), std::min(n, prefix_bytes - prefix->size()));
+    return true;
+  });
+}
+
+InflateResult inflate_file(const fs::path& file, std::uint64_t offset, std::uint64_t compressed_bytes, std::uint64_t enough,
+                           const fs::path& source, const std::string& what, const InflateSink& sink) {
   constexpr std::size_t kChunk = std::size_t(1) << 18;
   std::ifstream in(file, std::ios::binary);
   if (!in) fail(source, what + "cannot open (" + std::generic_category().message(errno) + ")");
@@ -96,7 +106,6 @@ InflateResult inflate_count(const fs::path& file, std::uint64_t offset, std::uin
   std::vector<unsigned char> input(kChunk), output(kChunk);
   std::uint64_t left = compressed_bytes;
   InflateResult result;
-  if (prefix) prefix->clear();
   for (;;) {
     if (zs.avail_in == 0) {
       const auto want = std::size_t(std::min<std::uint64_t>(input.size(), left));
@@ -115,10 +124,8 @@ InflateResult inflate_count(const fs::path& file, std::uint64_t offset, std::uin
     }
     if (ret == Z_MEM_ERROR) fail(source, what + "out of memory while inflating " + kind + " data");
     const std::size_t have = output.size() - zs.avail_out;
-    if (prefix && prefix->size() < prefix_bytes) {
-      prefix->append(reinterpret_cast<const char*>(output.data()), std::min(have, prefix_bytes - prefix->size()));
-    }
     result.bytes += have;
+    if (have > 0 && !sink(output.data(), have)) return result;
     if (ret == Z_STREAM_END) {
       // Another gzip member may follow (as gzip -c a b > c makes); zlib
       // streams end here.

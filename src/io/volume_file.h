@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <string>
 #include <string_view>
@@ -21,6 +22,10 @@ inline float to_float_sample(double v) {
     return std::signbit(v) ? -std::numeric_limits<float>::infinity() : std::numeric_limits<float>::infinity();
   return static_cast<float>(v);
 }
+
+// Deflate expands data at most this many times (zlib's technical notes:
+// 1032:1), so compressed data of n bytes cannot hold more than 1032 n.
+inline constexpr std::uint64_t kMaxDeflateRatio = 1032;
 
 // Volumes larger than this many samples (256 GiB of float32) are refused.
 inline constexpr std::uint64_t kMaxVolumeSamples = std::uint64_t(1) << 36;
@@ -58,9 +63,15 @@ struct InflateResult {
   std::uint64_t bytes = 0;   // decompressed bytes seen (<= enough unless the stream ended first)
   bool complete = false;     // the stream ended properly within the compressed bytes
 };
+using InflateSink = std::function<bool(const unsigned char* bytes, std::size_t count)>;
 InflateResult inflate_count(const std::filesystem::path& file, std::uint64_t offset, std::uint64_t compressed_bytes,
                             std::uint64_t enough, const std::filesystem::path& source, const std::string& what,
                             std::string* prefix = nullptr, std::size_t prefix_bytes = 0);
+// The same pass, handing each piece of decompressed bytes to `sink`, which
+// returns false when it needs no more (the pass then stops).
+InflateResult inflate_file(const std::filesystem::path& file, std::uint64_t offset, std::uint64_t compressed_bytes,
+                           std::uint64_t enough, const std::filesystem::path& source, const std::string& what,
+                           const InflateSink& sink);
 
 // A volume of this geometry, or "not enough memory for N samples".
 DenseVolume allocate_volume(const GridGeometry& geometry, const std::filesystem::path& source);

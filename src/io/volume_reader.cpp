@@ -19,10 +19,10 @@ namespace fs = std::filesystem;
 
 namespace detail {
 
-DenseVolume read_nrrd_volume(const fs::path& path, VolumeInfo& info) {
+SampleVolume read_nrrd_volume(const fs::path& path, VolumeInfo& info) {
   info = {};
   NrrdInfo nrrd;
-  DenseVolume volume = read_nrrd(path, &nrrd);
+  SampleVolume volume = read_nrrd_samples(path, &nrrd);
   info.format = "NRRD";
   // teem's names, as this project writes them.
   info.sample_type = nrrd.type == "float" ? "float32" : nrrd.type == "double" ? "float64" : nrrd.type;
@@ -74,6 +74,10 @@ bool is_volume_path(const fs::path& path) {
 }
 
 DenseVolume read_volume(const fs::path& path, const ReadOptions& options, VolumeInfo* info) {
+  return read_volume_samples(path, options, info).to_dense();
+}
+
+SampleVolume read_volume_samples(const fs::path& path, const ReadOptions& options, VolumeInfo* info) {
   VolumeInfo local;
   VolumeInfo& out = info ? *info : local;
   out = {};
@@ -87,23 +91,23 @@ DenseVolume read_volume(const fs::path& path, const ReadOptions& options, Volume
     return detail::read_raw(path, *options.raw, out);
   }
   if (fs::is_directory(status)) {
-    return read_dicom_series(path, &out);
+    return SampleVolume(read_dicom_series(path, &out));
   }
   const std::string ext = volume_file_extension(path);
   if (ext == ".nrrd" || ext == ".nhdr") return detail::read_nrrd_volume(path, out);
-  if (ext == ".mha" || ext == ".mhd") return detail::read_metaimage(path, out);
-  if (ext == ".vti") return detail::read_vtk_xml_image(path, out);
-  if (ext == ".vtk") return detail::read_vtk_legacy_image(path, out);
+  if (ext == ".mha" || ext == ".mhd") return SampleVolume(detail::read_metaimage(path, out));
+  if (ext == ".vti") return SampleVolume(detail::read_vtk_xml_image(path, out));
+  if (ext == ".vtk") return SampleVolume(detail::read_vtk_legacy_image(path, out));
   if (ext == ".nii" || ext == ".nii.gz") return detail::read_nifti(path, out);
   if (ext == ".raw" || ext == ".bin") {
     detail::fail(path, "a raw volume needs its layout (dims, sample type, byte order; on the command line "
                        "--raw-dims X,Y,Z --raw-type TYPE)");
   }
   if (ext == ".inr" || ext == ".inr.gz") {
-    return read_inrimage(path, &out);
+    return SampleVolume(read_inrimage(path, &out));
   }
   if (ext == ".vdb") {
-    return read_openvdb(path, options.grid_name, &out);
+    return SampleVolume(read_openvdb(path, options.grid_name, &out));
   }
   detail::fail(path, "unknown volume file type " + (ext.empty() ? std::string("(no extension)") : "'" + ext + "'") +
                          " (known: " + extension_list() + ")");

@@ -76,16 +76,20 @@ struct EdgeLine {
   }
 };
 
-template <typename Cells>
+// `Samples` reads the volume's values (volume/sample_volume.h's
+// SampleReader<T>: floats, or stored integers through their value table);
+// `mask` classifies those same values.
+template <typename Cells, typename Samples>
 class CellExtractor {
  public:
-  CellExtractor(const DenseVolume& volume, double iso, const MarchingCubesOptions& options, const Cells& cells)
-      : cells_(cells), vol_(volume), g_(volume.geometry()), iso_(iso), options_(options), nx_(g_.nx()), ny_(g_.ny()), nz_(g_.nz()) {}
+  CellExtractor(const GridGeometry& geometry, Samples samples, InsideMask mask, double iso, const MarchingCubesOptions& options,
+                const Cells& cells)
+      : cells_(cells), samples_(samples), g_(geometry), iso_(iso), options_(options), nx_(g_.nx()), ny_(g_.ny()), nz_(g_.nz()),
+        mask_(std::move(mask)) {}
 
   IndexedMesh run() {
     IndexedMesh mesh;
     if (nx_ < 2 || ny_ < 2 || nz_ < 2) return mesh;
-    mask_.emplace(vol_, iso_, options_.blocks);
     words_ = mask_->words_per_row();
     rows_.resize(std::size_t(ny_ * nz_));  // every row is written by count()
     cell_cache_.assign(std::size_t(nz_), {});
@@ -142,9 +146,9 @@ class CellExtractor {
 
   // The 8 samples of cell (i, j, k) relative to iso, corner c = x + 2y + 4z.
   void cell_values(Index i, Index j, Index k, double* g) const {
-    const float* p = vol_.data() + g_.linear(i, j, k);
+    const Index p = g_.linear(i, j, k);
     const Index sy = nx_, sz = nx_ * ny_;
-    for (int c = 0; c < 8; ++c) g[c] = double(p[(c & 1) + ((c >> 1) & 1) * sy + ((c >> 2) & 1) * sz]) - iso_;
+    for (int c = 0; c < 8; ++c) g[c] = double(samples_.value(p + (c & 1) + ((c >> 1) & 1) * sy + ((c >> 2) & 1) * sz)) - iso_;
   }
 
   int value_cell_triangles(int cs, Index i, Index j, Index k, std::int8_t* edges, CellExtras& extras) const {
@@ -235,12 +239,13 @@ class CellExtractor {
     const Index idx[3] = {i, j, k};
     const Index n[3] = {nx_, ny_, nz_};
     const Index stride[3] = {1, nx_, nx_ * ny_};
-    const float* p = vol_.data() + g_.linear(i, j, k);
+    const Index p = g_.linear(i, j, k);
     Vec3 g;
     for (int a = 0; a < 3; ++a) {
       const Index lo = idx[a] > 0 ? 1 : 0;
       const Index hi = idx[a] + 1 < n[a] ? 1 : 0;
-      g[a] = (double(p[hi * stride[a]]) - double(p[-lo * stride[a]])) / (double(lo + hi) * g_.spacing[a]);
+      g[a] = (double(samples_.value(p + hi * stride[a])) - double(samples_.value(p - lo * stride[a]))) /
+             (double(lo + hi) * g_.spacing[a]);
     }
     return g;
   }
@@ -248,7 +253,7 @@ class CellExtractor {
   void emit_vertex(std::uint64_t id, Index i, Index j, Index k, int axis) {
     Index i1 = i, j1 = j, k1 = k;
     (axis == 0 ? i1 : axis == 1 ? j1 : k1) += 1;
-    const double a = vol_.at(i, j, k), b = vol_.at(i1, j1, k1);
+    const double a = samples_.value(g_.linear(i, j, k)), b = samples_.value(g_.linear(i1, j1, k1));
     double t = (iso_ - a) / (b - a);
     // An infinite end: the linear interpolant crosses iso at the finite end
     // (in the limit); two opposite infinities cross in the middle.
@@ -379,18 +384,39 @@ class CellExtractor {
   }
 
   const Cells& cells_;
-  const DenseVolume& vol_;
+  Samples samples_;
   const GridGeometry& g_;
   double iso_;
   MarchingCubesOptions options_;
   Index nx_, ny_, nz_;
-  Index words_ = 0;
   std::optional<InsideMask> mask_;
+  Index words_ = 0;
   std::vector<RowCounts, BulkAllocator<RowCounts>> rows_;
   std::vector<std::vector<std::uint8_t>> cell_cache_;  // per z-layer, see store_cell
   std::vector<std::uint64_t, BulkAllocator<std::uint64_t>> vertex_base_, triangle_base_;  // all written by run()
   IndexedMesh* out_ = nullptr;
 };
 
+
+}  // namespace isomesh::detail
+
+namespace isomesh::detail {
+
+// The extractor over a float volume, or over samples at their stored type
+// (the same mesh as over their float copy: both read the same values).
+template <typename Cells>
+IndexedMesh extract_cells(const DenseVolume& volume, double iso, const MarchingCubesOptions& options, const Cells& cells) {
+  return CellExtractor<Cells, SampleReader<float>>(volume.geometry(), {volume.data(), nullptr}, InsideMask(volume, iso, options.blocks),
+                                                   iso, options, cells)
+      .run();
+}
+
+template <typename Cells>
+IndexedMesh extract_cells(const SampleVolume& volume, double iso, const MarchingCubesOptions& options, const Cells& cells) {
+  if (volume.is_float()) return extract_cells(volume.floats(), iso, options, cells);
+  return volume.visit([&](auto samples) {
+    return CellExtractor<Cells, decltype(samples)>(volume.geometry(), samples, InsideMask(volume, iso), iso, options, cells).run();
+  });
+}
 
 }  // namespace isomesh::detail

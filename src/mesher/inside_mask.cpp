@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 #include <stdexcept>
 #include <vector>
 
@@ -100,6 +101,76 @@ void classify_row(const float* v, Index n, Index words, float threshold, const R
   }
 }
 
+
+// Integer samples: the stored codes (s - lowest) that are inside, one
+// interval [lo, lo + width] since a value table is monotone (slope * s +
+// intercept, rounded), so a word is classified with one unsigned compare per
+// sample: (code - lo) mod 2^bits <= width.
+struct CodeInterval {
+  bool none = true;  // no code is inside
+  unsigned lo = 0, width = 0;
+};
+
+CodeInterval inside_codes(const std::vector<float>& table, float threshold) {
+  CodeInterval c;
+  std::size_t first = table.size(), last = 0, inside = 0;
+  for (std::size_t s = 0; s < table.size(); ++s) {
+    if (!(table[s] >= threshold)) continue;
+    first = std::min(first, s);
+    last = s;
+    ++inside;
+  }
+  if (inside == 0) return c;
+  if (inside != last - first + 1) throw std::logic_error("InsideMask: the value table is not monotone");
+  c.none = false;
+  c.lo = unsigned(first);
+  c.width = unsigned(last - first);
+  return c;
+}
+
+// Bits of the 64 integer samples v[0..63], inside when (code - lo) mod 2^bits
+// <= width; `bias` is lo + lowest, so that code - lo = raw - bias wrapped.
+template <typename T>
+std::uint64_t classify_codes(const T* v, T bias, T width) {
+  std::uint64_t m = 0;
+#if defined(__SSE2__)
+  if constexpr (sizeof(T) == 1) {
+    const __m128i b = _mm_set1_epi8(char(bias)), w = _mm_set1_epi8(char(width));
+    for (int i = 0; i < 64; i += 16) {
+      const __m128i d = _mm_sub_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(v + i)), b);
+      const __m128i in = _mm_cmpeq_epi8(_mm_max_epu8(d, w), w);  // d <= w, unsigned
+      m |= std::uint64_t(unsigned(_mm_movemask_epi8(in))) << i;
+    }
+    return m;
+  } else {
+    // Unsigned 16-bit d <= w as signed (d ^ 0x8000) <= (w ^ 0x8000).
+    const __m128i b = _mm_set1_epi16(short(bias)), flip = _mm_set1_epi16(short(0x8000));
+    const __m128i w = _mm_xor_si128(_mm_set1_epi16(short(width)), flip);
+    for (int i = 0; i < 64; i += 16) {
+      const __m128i d0 = _mm_xor_si128(_mm_sub_epi16(_mm_loadu_si128(reinterpret_cast<const __m128i*>(v + i)), b), flip);
+      const __m128i d1 = _mm_xor_si128(_mm_sub_epi16(_mm_loadu_si128(reinterpret_cast<const __m128i*>(v + i + 8)), b), flip);
+      const __m128i out = _mm_packs_epi16(_mm_cmpgt_epi16(d0, w), _mm_cmpgt_epi16(d1, w));  // d > w
+      m |= std::uint64_t(~unsigned(_mm_movemask_epi8(out)) & 0xffffu) << i;
+    }
+    return m;
+  }
+#else
+  using U = std::make_unsigned_t<T>;
+  for (int i = 0; i < 64; ++i) m |= std::uint64_t(U(U(v[i]) - U(bias)) <= U(width)) << i;
+  return m;
+#endif
+}
+
+template <typename T>
+std::uint64_t classify_partial_codes(const T* v, Index count, T bias, T width) {
+  using U = std::make_unsigned_t<T>;
+  if (count == 64) return classify_codes(v, bias, width);
+  std::uint64_t m = 0;
+  for (Index i = 0; i < count; ++i) m |= std::uint64_t(U(U(v[i]) - U(bias)) <= U(width)) << i;
+  return m;
+}
+
+
 }  // namespace
 
 InsideMask::InsideMask(const DenseVolume& volume, double iso, const BlockRange* blocks)
@@ -127,6 +198,52 @@ InsideMask::InsideMask(const DenseVolume& volume, double iso, const BlockRange* 
       }
       classify_row(volume.data() + g.linear(0, j, k), nx_, words_, threshold, blocks ? &pattern : nullptr,
                    bits_.data() + std::size_t(row * words_));
+    }
+  });
+}
+
+InsideMask::InsideMask(const SampleVolume& volume, double iso, const BlockRange* blocks)
+    : nx_(volume.dims()[0]), ny_(volume.dims()[1]), nz_(volume.dims()[2]), words_(nx_ / 64 + 1) {
+  if (volume.is_float()) {
+    *this = InsideMask(volume.floats(), iso, blocks);
+    return;
+  }
+  if (volume.geometry().empty()) {
+    nx_ = ny_ = nz_ = 0;
+    return;
+  }
+  switch (volume.type()) {
+    case StoredType::uint8: classify_stored<std::uint8_t>(volume, iso);
+      break;
+    case StoredType::int8: classify_stored<std::int8_t>(volume, iso);
+      break;
+    case StoredType::uint16: classify_stored<std::uint16_t>(volume, iso);
+      break;
+    case StoredType::int16: classify_stored<std::int16_t>(volume, iso);
+      break;
+    case StoredType::float32: break;
+  }
+}
+
+template <typename T>
+void InsideMask::classify_stored(const SampleVolume& volume, double iso) {
+  bits_.resize(std::size_t(words_ * ny_ * nz_) + 1);
+  bits_.back() = 0;
+  const float threshold = float_threshold(iso);
+  const CodeInterval codes = inside_codes(volume.value_table(), threshold);
+  const T bias = T(int(codes.lo) + int(std::numeric_limits<T>::lowest()));
+  const T width = T(codes.width);
+  const T* samples = static_cast<const T*>(volume.stored_data());
+  const GridGeometry& g = volume.geometry();
+  tbb::parallel_for(tbb::blocked_range<Index>(0, ny_ * nz_, 64), [&](const tbb::blocked_range<Index>& r) {
+    for (Index row = r.begin(); row < r.end(); ++row) {
+      const Index j = row % ny_, k = row / ny_;
+      const T* v = samples + g.linear(0, j, k);
+      std::uint64_t* out = bits_.data() + std::size_t(row * words_);
+      for (Index w = 0; w < words_; ++w) {
+        const Index count = std::clamp<Index>(nx_ - 64 * w, 0, 64);
+        out[w] = count == 0 || codes.none ? 0 : classify_partial_codes(v + 64 * w, count, bias, width);
+      }
     }
   });
 }

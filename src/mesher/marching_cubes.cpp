@@ -18,8 +18,11 @@ struct TableCells {
 }  // namespace
 
 IndexedMesh marching_cubes(const DenseVolume& volume, double iso, const MarchingCubesOptions& options) {
-  const TableCells cells;
-  return detail::CellExtractor<TableCells>(volume, iso, options, cells).run();
+  return detail::extract_cells(volume, iso, options, TableCells{});
+}
+
+IndexedMesh marching_cubes(const SampleVolume& volume, double iso, const MarchingCubesOptions& options) {
+  return detail::extract_cells(volume, iso, options, TableCells{});
 }
 
 }  // namespace isomesh

@@ -462,7 +462,13 @@ struct TopologyCells {
 IndexedMesh marching_cubes_33(const DenseVolume& volume, double iso, const MarchingCubesOptions& options) {
   TopologyCells cells;
   cells.min_edge_fraction = options.min_edge_fraction;
-  return detail::CellExtractor<TopologyCells>(volume, iso, options, cells).run();
+  return detail::extract_cells(volume, iso, options, cells);
+}
+
+IndexedMesh marching_cubes_33(const SampleVolume& volume, double iso, const MarchingCubesOptions& options) {
+  TopologyCells cells;
+  cells.min_edge_fraction = options.min_edge_fraction;
+  return detail::extract_cells(volume, iso, options, cells);
 }
 
 }  // namespace isomesh

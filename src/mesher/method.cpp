@@ -34,11 +34,29 @@ MeshMethod mesh_method_from_name(const std::string& name) {
   throw InputError("unknown method '" + name + "' (methods: " + known + ")");
 }
 
-IndexedMesh extract_isosurface(const DenseVolume& volume, double iso, MeshMethod method, const MeshOptions& options) {
+namespace {
+
+MarchingCubesOptions marching_cubes_options(const MeshOptions& options) {
   MarchingCubesOptions o;
   o.compute_normals = options.compute_normals;
   o.min_edge_fraction = options.min_edge_fraction;
   o.blocks = options.blocks;
+  return o;
+}
+
+}  // namespace
+
+IndexedMesh extract_isosurface(const SampleVolume& volume, double iso, MeshMethod method, const MeshOptions& options) {
+  const MarchingCubesOptions o = marching_cubes_options(options);
+  switch (method) {
+    case MeshMethod::mc: return marching_cubes(volume, iso, o);
+    case MeshMethod::mc33: return marching_cubes_33(volume, iso, o);
+  }
+  throw std::logic_error("extract_isosurface: unknown method");
+}
+
+IndexedMesh extract_isosurface(const DenseVolume& volume, double iso, MeshMethod method, const MeshOptions& options) {
+  const MarchingCubesOptions o = marching_cubes_options(options);
   switch (method) {
     case MeshMethod::mc: return marching_cubes(volume, iso, o);
     case MeshMethod::mc33: return marching_cubes_33(volume, iso, o);

@@ -1,5 +1,6 @@
 add_library(isomesh_volume
   dense_volume.cpp
+  sample_volume.cpp
   voxelizer.cpp
   non_finite.cpp
   histogram.cpp

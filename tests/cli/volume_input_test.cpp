@@ -170,6 +170,61 @@ TEST_F(VolumeInput, EveryFormatMeshesLikeTheNrrdOfTheSameVolume) {
   }
 }
 
+// 8- and 16-bit integer scans are meshed at their stored type: the output is
+// byte for byte the mesh of the same values stored as float32, for NIfTI
+// (plain and gzip, with and without scaling), both methods, every format.
+TEST_F(VolumeInput, IntegerScansWriteTheMeshOfTheirFloatCopy) {
+  const isomesh::DenseVolume v = ball(ball_grid());
+  struct Case {
+    int vtk_type;
+    double scale, shift;  // stored = round(ball * scale + shift), clamped to the type
+    double slope, intercept;  // the file's scaling
+    const char* iso;
+  };
+  int compared = 0;
+  for (const Case& c : {Case{VTK_UNSIGNED_CHAR, 0.125, 125.0, 1.0, 0.0, "200"}, Case{VTK_SHORT, 1.0, 0.0, 1.0, 0.0, "600"},
+                        Case{VTK_SHORT, 1.0, 0.0, 0.5, -10.0, "290"}}) {
+    const double lo = c.vtk_type == VTK_UNSIGNED_CHAR ? 0.0 : -30000.0, hi = c.vtk_type == VTK_UNSIGNED_CHAR ? 255.0 : 30000.0;
+    for (bool as_float : {false, true}) {
+      auto img = to_vtk(v);
+      auto out = vtkSmartPointer<vtkImageData>::New();
+      out->CopyStructure(img);
+      out->AllocateScalars(as_float ? VTK_FLOAT : c.vtk_type, 1);
+      for (std::size_t n = 0; n < v.size(); ++n) {
+        const double stored = std::clamp(std::round(v.data()[n] * c.scale + c.shift), lo, hi);
+        out->GetPointData()->GetScalars()->SetComponent(vtkIdType(n), 0, as_float ? c.slope * stored + c.intercept : stored);
+      }
+      for (const char* ext : {".nii", ".nii.gz"}) {
+        auto nii = vtkSmartPointer<vtkNIFTIImageWriter>::New();
+        nii->SetInputData(out);
+        if (!as_float) {
+          nii->SetRescaleSlope(c.slope);
+          nii->SetRescaleIntercept(c.intercept);
+        }
+        nii->SetFileName(path(std::string(as_float ? "f" : "i") + ext).c_str());
+        nii->Write();
+      }
+    }
+    for (const char* method : {"mc", "mc33"})
+      for (const char* ext : {".nii", ".nii.gz"})
+        for (const char* out : {".ply", ".stl", ".obj", ".off", ".vtp"}) {
+          if (std::string(method) == "mc33" && std::string(out) != ".ply") continue;
+          SCOPED_TRACE(std::string(method) + " " + ext + " " + out + " iso " + c.iso);
+          for (const char* which : {"i", "f"}) {
+            const Result r = run(std::string("extract ") + path(std::string(which) + ext) + " --iso " + c.iso + " --method " + method +
+                                 " -q -o " + path(std::string(which) + out));
+            ASSERT_EQ(r.exit_code, 0) << r.err;
+          }
+          std::ifstream a(path(std::string("i") + out), std::ios::binary), b(path(std::string("f") + out), std::ios::binary);
+          const std::string sa((std::istreambuf_iterator<char>(a)), {}), sb((std::istreambuf_iterator<char>(b)), {});
+          EXPECT_GT(sa.size(), 10000u);
+          EXPECT_TRUE(sa == sb);
+          ++compared;
+        }
+  }
+  EXPECT_EQ(compared, 36);
+}
+
 TEST_F(VolumeInput, ReportsTheFormatAndOrientation) {
   isomesh::GridGeometry g = ball_grid();
   g.axes = glm::dmat3(Vec3(0, -1, 0), Vec3(0, 0, 1), Vec3(-1, 0, 0));

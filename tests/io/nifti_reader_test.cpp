@@ -201,20 +201,23 @@ TEST_F(Nifti, SformPermutedAndMirrored) {
   VolumeInfo info;
   EXPECT_NEAR(glm::determinant(read_volume(q, {}, &info).geometry().axes), -1.0, 1e-15);
   EXPECT_NE(std::find(info.notes.begin(), info.notes.end(), "world frame: RAS+ from the sform (aligned)"), info.notes.end());
-  // Uncompressed samples are read in file order here; gzip data goes through
-  // VTK, which reverses the slices, and is read back in file order.
+  // Samples are read in file order here, uncompressed or gzip (VTK, which
+  // reverses the slices, decodes only 64-bit integers).
   const std::string reversed = "VTK reversed the slices (qfac -1); read back in file order";
   EXPECT_EQ(std::find(info.notes.begin(), info.notes.end(), reversed), info.notes.end());
   const fs::path qz = file("m.nii.gz", gzip(m.bytes() + int16_data(m)));
   expect_geometry(qz, m, true, false);
-  read_volume(qz, {}, &info);
-  EXPECT_NE(std::find(info.notes.begin(), info.notes.end(), reversed), info.notes.end());
+  const DenseVolume plain = read_volume(q), inflated = read_volume(qz, {}, &info);
+  EXPECT_EQ(std::find(info.notes.begin(), info.notes.end(), reversed), info.notes.end());
+  ASSERT_EQ(plain.size(), inflated.size());
+  EXPECT_EQ(std::memcmp(plain.data(), inflated.data(), plain.size() * sizeof(float)), 0);
 }
 
-// The two paths to the samples, uncompressed (read here) and gzip (VTK's
-// reader), give the same volume bit for bit: every datatype both take, both
-// byte orders, with and without scaling, in file order under a mirroring
-// sform and a qform with qfac -1.
+// The two paths to the samples, uncompressed (read in pieces) and gzip
+// (inflated into the volume), give the same volume bit for bit, and the
+// values the formula gives: every datatype both take, both byte orders, with
+// and without scaling, in file order under a mirroring sform and a qform with
+// qfac -1.
 TEST_F(Nifti, UncompressedAndGzipReadTheSameSamples) {
   struct Type {
     std::int16_t code, bitpix;
@@ -263,8 +266,36 @@ TEST_F(Nifti, UncompressedAndGzipReadTheSameSamples) {
           EXPECT_EQ(plain.geometry().spacing, gz.geometry().spacing);
           EXPECT_EQ(plain.geometry().axes, gz.geometry().axes);
           EXPECT_EQ(std::memcmp(plain.data(), gz.data(), plain.size() * sizeof(float)), 0);
+          for (std::size_t i = 0; i < plain.size(); ++i) {
+            double v = 0.0;
+            switch (h.datatype) {
+              case 2: v = double(i * 37 % 256); break;
+              case 256: v = double(int(i * 37 % 256) - 128); break;
+              case 4: v = double(int(i * 997 % 60000) - 30000); break;
+              case 512: v = double(i * 997 % 65536); break;
+              case 8: v = double(std::int32_t(i * 123456789 % 2000000000) - 1000000000); break;
+              case 768: v = double(std::uint32_t(i * 123456789u % 4000000000u)); break;
+              case 16: v = double(float(i) * 0.37f - 5.0f); break;
+              default: v = double(i) * 0.37 - 5.0; break;
+            }
+            ASSERT_EQ(plain.data()[i], float(scaled ? 2.5 * v - 1000.0 : v)) << i;
+          }
           EXPECT_EQ(plain_info.rescale_slope, gz_info.rescale_slope);
           EXPECT_EQ(plain_info.rescale_intercept, gz_info.rescale_intercept);
+          // At the stored type: 8- and 16-bit integers kept, and read through
+          // their value table the same floats, bit for bit.
+          const bool kept = t.bitpix <= 16;
+          for (const char* ext : {"t.nii", "t.nii.gz"}) {
+            SampleVolume s = read_volume_samples(path(stem + ext));
+            EXPECT_EQ(s.is_float(), !kept) << ext;
+            if (kept) {
+              EXPECT_EQ(s.bytes(), plain.size() * std::size_t(t.bitpix / 8)) << ext;
+            }
+            EXPECT_EQ(s.geometry().axes, plain.geometry().axes);
+            const DenseVolume copy = std::move(s).to_dense();
+            ASSERT_EQ(copy.size(), plain.size());
+            EXPECT_EQ(std::memcmp(copy.data(), plain.data(), plain.size() * sizeof(float)), 0) << ext;
+          }
         }
   EXPECT_EQ(cases, 64);
 }

@@ -272,9 +272,21 @@ TEST_F(Nrrd, EveryTypeSpelling) {
     }
     std::stringstream s("NRRD0004\ntype: " + std::string(c.spelling) +
                         "\ndimension: 3\nsizes: 4 1 1\nendian: big\nencoding: raw\n\n" + data);
+    const std::string text = s.str();
     const DenseVolume v = read_nrrd(s, "types.nrrd");
     ASSERT_EQ(v.size(), 4u);
     for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(v.data()[i], expected[i]) << i;
+    // At the stored type, raw and gzip: 8- and 16-bit integers kept, each
+    // sample reading as the same float.
+    const std::size_t blank = text.find("\n\n") + 2;
+    const std::string gz_text = text.substr(0, blank - 5) + "gzip\n\n" + gzip(text.substr(blank));
+    for (const std::string& file_text : {text, gz_text}) {
+      std::stringstream in(file_text);
+      const SampleVolume t = read_nrrd_samples(in, "types.nrrd");
+      EXPECT_EQ(t.is_float(), c.is_float || c.bytes > 2);
+      ASSERT_EQ(t.size(), 4u);
+      for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(t.value(Index(i), 0, 0), expected[i]) << i;
+    }
   }
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 
 namespace isomesh::test {
 namespace {
@@ -35,6 +36,15 @@ void check_type(const Raw& t, RawSampleType type, const std::vector<T>& values) 
     const DenseVolume v = read_volume(p, with(layout(Index(values.size()), 1, 1, type, order)), &info);
     ASSERT_EQ(v.size(), values.size());
     for (std::size_t n = 0; n < values.size(); ++n) EXPECT_EQ(v.data()[n], static_cast<float>(values[n])) << n;
+    // At the stored type: 8- and 16-bit integers kept as stored (swapped into
+    // native order), each reading as the float above.
+    const SampleVolume s = read_volume_samples(p, with(layout(Index(values.size()), 1, 1, type, order)));
+    const bool kept = std::is_integral_v<T> && sizeof(T) <= 2;
+    ASSERT_EQ(s.is_float(), !kept);
+    if (kept) {
+      EXPECT_EQ(std::memcmp(s.stored_data(), values.data(), values.size() * sizeof(T)), 0);
+      for (std::size_t n = 0; n < values.size(); ++n) EXPECT_EQ(s.value(Index(n), 0, 0), static_cast<float>(values[n])) << n;
+    }
     EXPECT_EQ(info.format, "raw");
     EXPECT_EQ(info.sample_type, to_string(type));
     ASSERT_EQ(info.files.size(), 1u);

@@ -23,7 +23,15 @@ struct LoadedInput {
   std::optional<double> default_iso;   // the scene's threshold, if it has one
   std::optional<VolumeInfo> volume_info;  // volume files only
   DenseVolume volume;
+  // With load_input's keep_stored_type, a volume file's 8- and 16-bit
+  // integer samples at their type; `volume` is then empty until to_float().
+  std::optional<SampleVolume> stored;
   double seconds = 0.0;      // voxelizing or reading
+
+  const GridGeometry& geometry() const { return stored ? stored->geometry() : volume.geometry(); }
+  ValueRange range() const { return stored ? stored->range() : volume.range(); }
+  // Makes `volume` the float copy of `stored` (nothing when there is none).
+  void to_float();
 };
 
 // Which kind of input `input` names; throws InputError naming the problem
@@ -33,6 +41,7 @@ InputKind classify_input(const std::string& input, const ReadOptions& read = {})
 
 // Throws InputError if `read` asks for what the input cannot give (a grid
 // name for anything but an OpenVDB file).
-LoadedInput load_input(const std::string& input, const VoxelizeOptions& voxelize, const ReadOptions& read = {});
+LoadedInput load_input(const std::string& input, const VoxelizeOptions& voxelize, const ReadOptions& read = {},
+                       bool keep_stored_type = false);
 
 }  // namespace isomesh

@@ -17,6 +17,7 @@
 // samples, raw data must be present in full, and gzip data must be able to
 // hold it at deflate's maximum ratio.
 #include "isomesh/volume/dense_volume.h"
+#include "isomesh/volume/sample_volume.h"
 
 #include <array>
 #include <cstdint>
@@ -58,6 +59,11 @@ DenseVolume read_nrrd(const std::filesystem::path& path, NrrdInfo* info = nullpt
 // Reads NRRD from a stream (for tests in memory). `source` names the input in
 // messages, and its folder is where detached data files are looked for.
 DenseVolume read_nrrd(std::istream& in, const std::filesystem::path& source, NrrdInfo* info = nullptr);
+
+// The same, with 8- and 16-bit integers kept at their type (read_nrrd is
+// these samples' float copy).
+SampleVolume read_nrrd_samples(const std::filesystem::path& path, NrrdInfo* info = nullptr);
+SampleVolume read_nrrd_samples(std::istream& in, const std::filesystem::path& source, NrrdInfo* info = nullptr);
 
 // Writes a float32 NRRD (NRRD0004, little endian, space directions (axes
 // times spacing) and space origin from the volume's geometry, exact to the

@@ -6,7 +6,9 @@
 // in the file's own world frame (NIfTI: RAS+; NRRD: its "space"). Values are
 // converted to float32 once, after the format's own scaling (NIfTI
 // scl_slope/scl_inter, MetaImage ElementToIntensityFunction, DICOM rescale
-// slope/intercept: Hounsfield units for CT).
+// slope/intercept: Hounsfield units for CT); read_volume_samples keeps 8- and
+// 16-bit integers of raw, NRRD and NIfTI files at their type instead, with
+// the map to those same floats.
 //
 //   .nrrd .nhdr      NRRD (own parser; see nrrd.h)
 //   .mha .mhd        MetaImage, .mhd with detached .raw or .zraw data (VTK's vtkMetaImageReader)
@@ -22,6 +24,7 @@
 // Every failure throws InputError with one line "<path>: <problem>"; sizes
 // are checked before anything big is allocated (at most 2^36 samples).
 #include "isomesh/volume/dense_volume.h"
+#include "isomesh/volume/sample_volume.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -80,5 +83,11 @@ std::string volume_file_extension(const std::filesystem::path& path);
 bool is_volume_path(const std::filesystem::path& path);
 
 DenseVolume read_volume(const std::filesystem::path& path, const ReadOptions& options = {}, VolumeInfo* info = nullptr);
+
+// The same samples with 8- and 16-bit integers of raw, NRRD and NIfTI files
+// kept at their type (a quarter or half of a float copy's memory), other
+// files' as floats; read_volume gives their float copy. The meshers take
+// either (volume/sample_volume.h).
+SampleVolume read_volume_samples(const std::filesystem::path& path, const ReadOptions& options = {}, VolumeInfo* info = nullptr);
 
 }  // namespace isomesh

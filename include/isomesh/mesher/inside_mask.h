@@ -6,6 +6,7 @@
 #include "isomesh/core/bulk_allocator.h"
 #include "isomesh/volume/block_range.h"
 #include "isomesh/volume/dense_volume.h"
+#include "isomesh/volume/sample_volume.h"
 
 #include <bit>
 #include <cstdint>
@@ -20,6 +21,9 @@ class InsideMask {
   // range lies wholly on one side of iso are set without being read; the
   // mask is the same bit for bit.
   InsideMask(const DenseVolume& volume, double iso, const BlockRange* blocks = nullptr);
+  // Samples at their stored type: the same bits as for their float copy.
+  // Block ranges serve float samples only (they are built from floats).
+  InsideMask(const SampleVolume& volume, double iso, const BlockRange* blocks = nullptr);
 
   // Words of row (j, k); bit b of word w is sample i = 64 w + b. Bits at and
   // past nx are zero. Word w + 1 may be read for any w < words_per_row(): it
@@ -31,6 +35,9 @@ class InsideMask {
   bool inside(Index i, Index j, Index k) const { return (row(j, k)[i >> 6] >> (i & 63)) & 1u; }
 
  private:
+  template <typename T>
+  void classify_stored(const SampleVolume& volume, double iso);
+
   Index nx_, ny_, nz_, words_;
   std::vector<std::uint64_t, BulkAllocator<std::uint64_t>> bits_;  // not zeroed: every word is written
 };

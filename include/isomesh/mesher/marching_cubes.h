@@ -9,6 +9,7 @@
 // sums, then fill at known offsets, so output does not depend on thread count.
 #include "isomesh/mesh/indexed_mesh.h"
 #include "isomesh/volume/dense_volume.h"
+#include "isomesh/volume/sample_volume.h"
 
 namespace isomesh {
 
@@ -31,5 +32,7 @@ struct MarchingCubesOptions {
 };
 
 IndexedMesh marching_cubes(const DenseVolume& volume, double iso, const MarchingCubesOptions& options = {});
+// Samples at their stored type: the same mesh as from their float copy.
+IndexedMesh marching_cubes(const SampleVolume& volume, double iso, const MarchingCubesOptions& options = {});
 
 }  // namespace isomesh

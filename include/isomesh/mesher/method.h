@@ -3,6 +3,7 @@
 // tests can loop over them.
 #include "isomesh/mesh/indexed_mesh.h"
 #include "isomesh/volume/dense_volume.h"
+#include "isomesh/volume/sample_volume.h"
 
 #include <string>
 #include <vector>
@@ -32,5 +33,7 @@ const std::vector<MeshMethod>& all_mesh_methods();
 std::vector<std::string> mesh_method_names();
 
 IndexedMesh extract_isosurface(const DenseVolume& volume, double iso, MeshMethod method, const MeshOptions& options = {});
+// Samples at their stored type: the same mesh as from their float copy.
+IndexedMesh extract_isosurface(const SampleVolume& volume, double iso, MeshMethod method, const MeshOptions& options = {});
 
 }  // namespace isomesh

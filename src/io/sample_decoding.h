@@ -1,0 +1,58 @@
+#pragma once
+// Samples from a file's bytes into a SampleVolume (internal to the io layer):
+// 8- and 16-bit integers are kept at their type (byte-swapped as needed),
+// every other type becomes float(slope * stored + intercept), computed in
+// double (just float(stored) for slope 1, intercept 0; beyond float's range
+// infinity). Reading a kept type through its value table gives those same
+// floats, so the two ways agree sample for sample.
+#include "isomesh/io/volume_reader.h"
+#include "isomesh/volume/sample_volume.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+
+namespace isomesh::detail {
+
+// The type a SampleVolume holds samples of `type` at.
+StoredType stored_type_of(RawSampleType type);
+
+// An uninitialised volume for samples of `type`, or InputError "<source>:
+// not enough memory for N samples".
+SampleVolume allocate_samples(const GridGeometry& geometry, RawSampleType type, double slope, double intercept,
+                              const std::filesystem::path& source);
+
+// Turns a stream of sample bytes, in pieces of any length, into `out`'s
+// samples from the first on (allocate_samples made `out` for this type and
+// scaling).
+class SampleStream {
+ public:
+  SampleStream(RawSampleType type, bool swap, double slope, double intercept, SampleVolume& out);
+
+  bool done() const { return filled_ == samples_; }
+  std::uint64_t bytes_taken() const { return filled_ * size_ + carried_; }
+  // Takes up to n bytes; returns how many it took (fewer only when done).
+  std::size_t feed(const unsigned char* p, std::size_t n);
+
+ private:
+  void decode_run(const unsigned char* p, std::size_t count);
+
+  RawSampleType type_;
+  bool swap_;
+  double slope_, intercept_;
+  std::size_t size_;
+  unsigned char* stored_;  // kept types
+  float* floats_;          // converted types
+  std::uint64_t samples_, filled_ = 0;
+  unsigned char carry_[8] = {};
+  std::size_t carried_ = 0;
+};
+
+// `samples` samples of `type` from byte `offset` of `path` (bytes reversed
+// when `swap`) into `out`, read in large pieces straight into the volume
+// where no conversion is needed. The raw and uncompressed NIfTI readers share
+// it; the caller has checked the file's size.
+void read_samples(const std::filesystem::path& path, std::uint64_t offset, RawSampleType type, bool swap, std::uint64_t samples,
+                  double slope, double intercept, SampleVolume& out);
+
+}  // namespace isomesh::detail

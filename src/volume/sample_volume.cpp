@@ -1,0 +1,157 @@
+#include "isomesh/volume/sample_volume.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/combinable.h>
+#include <tbb/parallel_for.h>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace isomesh {
+namespace {
+
+template <typename T>
+constexpr int lowest() {
+  return int(std::numeric_limits<T>::lowest());
+}
+
+// The value a reader's float conversion gives a stored integer (io's
+// to_float_sample: beyond float's range, infinity with its sign).
+float stored_value(int s, double slope, double intercept) {
+  if (slope == 1.0 && intercept == 0.0) return float(s);
+  const double v = slope * double(s) + intercept;
+  if (std::isfinite(v) && std::abs(v) > double(std::numeric_limits<float>::max()))
+    return std::signbit(v) ? -std::numeric_limits<float>::infinity() : std::numeric_limits<float>::infinity();
+  return float(v);
+}
+
+std::size_t codes(StoredType type) {
+  switch (type) {
+    case StoredType::uint8:
+    case StoredType::int8: return 256;
+    case StoredType::uint16:
+    case StoredType::int16: return 65536;
+    case StoredType::float32: break;
+  }
+  return 0;
+}
+
+int lowest_code(StoredType type) {
+  switch (type) {
+    case StoredType::uint8: return lowest<std::uint8_t>();
+    case StoredType::int8: return lowest<std::int8_t>();
+    case StoredType::uint16: return lowest<std::uint16_t>();
+    case StoredType::int16: return lowest<std::int16_t>();
+    case StoredType::float32: break;
+  }
+  return 0;
+}
+
+template <typename T>
+std::vector<std::uint64_t> count_codes(const T* samples, std::size_t n) {
+  constexpr std::size_t kCodes = std::size_t(1) << (8 * sizeof(T));
+  tbb::combinable<std::vector<std::uint64_t>> local([] { return std::vector<std::uint64_t>(kCodes, 0); });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, std::size_t(1) << 18), [&](const tbb::blocked_range<std::size_t>& r) {
+    std::vector<std::uint64_t>& c = local.local();
+    for (std::size_t i = r.begin(); i < r.end(); ++i) ++c[std::size_t(int(samples[i]) - lowest<T>())];
+  });
+  std::vector<std::uint64_t> total(kCodes, 0);
+  local.combine_each([&](const std::vector<std::uint64_t>& c) {
+    for (std::size_t s = 0; s < kCodes; ++s) total[s] += c[s];
+  });
+  return total;
+}
+
+}  // namespace
+
+const char* to_string(StoredType type) {
+  switch (type) {
+    case StoredType::float32: return "float32";
+    case StoredType::uint8: return "uint8";
+    case StoredType::int8: return "int8";
+    case StoredType::uint16: return "uint16";
+    case StoredType::int16: return "int16";
+  }
+  return "?";
+}
+
+std::size_t stored_bytes(StoredType type) {
+  switch (type) {
+    case StoredType::uint8:
+    case StoredType::int8: return 1;
+    case StoredType::uint16:
+    case StoredType::int16: return 2;
+    case StoredType::float32: break;
+  }
+  return 4;
+}
+
+SampleVolume::SampleVolume(DenseVolume floats) : floats_(std::move(floats)) {}
+
+SampleVolume::SampleVolume(const GridGeometry& geometry, StoredType type, double slope, double intercept)
+    : type_(type), geometry_(geometry) {
+  if (type == StoredType::float32) throw std::invalid_argument("SampleVolume: float samples are held as a DenseVolume");
+  stored_.resize(size() * stored_bytes(type));
+  table_.resize(codes(type));
+  for (std::size_t s = 0; s < table_.size(); ++s) table_[s] = stored_value(int(s) + lowest_code(type), slope, intercept);
+}
+
+float SampleVolume::value(Index i, Index j, Index k) const {
+  const Index n = geometry().linear(i, j, k);
+  return visit([n](const auto& reader) { return reader.value(n); });
+}
+
+const std::vector<std::uint64_t>& SampleVolume::stored_counts() const {
+  if (is_float()) throw std::logic_error("SampleVolume::stored_counts: float samples have no stored codes");
+  if (counts_.empty()) {
+    switch (type_) {
+      case StoredType::uint8: counts_ = count_codes(static_cast<const std::uint8_t*>(stored_data()), size()); break;
+      case StoredType::int8: counts_ = count_codes(static_cast<const std::int8_t*>(stored_data()), size()); break;
+      case StoredType::uint16: counts_ = count_codes(static_cast<const std::uint16_t*>(stored_data()), size()); break;
+      case StoredType::int16: counts_ = count_codes(static_cast<const std::int16_t*>(stored_data()), size()); break;
+      case StoredType::float32: break;
+    }
+  }
+  return counts_;
+}
+
+ValueRange SampleVolume::range() const {
+  if (is_float()) return floats_.range();
+  ValueRange r;
+  const std::vector<std::uint64_t>& c = stored_counts();
+  float lo = std::numeric_limits<float>::infinity(), hi = -lo;
+  for (std::size_t s = 0; s < c.size(); ++s) {
+    if (c[s] == 0) continue;
+    const float v = table_[s];
+    if (std::isnan(v)) {
+      r.nan_count += Index(c[s]);
+    } else if (std::isinf(v)) {
+      r.inf_count += Index(c[s]);
+    } else {
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  }
+  r.has_finite = lo <= hi;
+  if (r.has_finite) {
+    r.min = lo;
+    r.max = hi;
+  }
+  return r;
+}
+
+DenseVolume SampleVolume::to_dense() && {
+  if (is_float()) return std::move(floats_);
+  DenseVolume out(geometry_);
+  float* dst = out.data();
+  visit([&](const auto& reader) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, size(), std::size_t(1) << 18), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t n = r.begin(); n < r.end(); ++n) dst[n] = reader.value(Index(n));
+    });
+  });
+  *this = SampleVolume();
+  return out;
+}
+
+}  // namespace isomesh
