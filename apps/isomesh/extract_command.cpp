@@ -118,7 +118,7 @@ void run_extract(const ExtractArgs& args) {
     in.volume = std::move(searched->volume);
   }
   if (!sparse) args.volume.reduce(in);
-  const GridGeometry& grid = sparse ? sparse->volume.geometry() : in.geometry();
+  const GridGeometry grid = sparse ? sparse->volume.geometry() : in.geometry();
   if (args.refine && !in.scene)
     throw InputError("--refine: " + args.input + " is not a procedural scene: there is no exact surface to refine onto");
   const ValueRange range = sparse ? sparse->volume.range() : in.range();
@@ -150,6 +150,12 @@ void run_extract(const ExtractArgs& args) {
                         : in.stored   ? extract_isosurface(*in.stored, iso, method, mopt)
                                       : extract_isosurface(in.volume, iso, method, mopt);
   const double mesh_seconds = searched_mesh ? search_seconds : seconds_since(t);
+  // The samples are not needed past meshing unless they are saved: their
+  // memory goes back before the figures and the write.
+  if (args.save_volume.empty() && !sparse) {
+    in.stored.reset();
+    in.volume = DenseVolume();
+  }
 
   // Refinement steps, each reported; the figures below are of the final mesh.
   const Vec3 h = grid.spacing;

@@ -151,6 +151,11 @@ std::size_t block_count_for(std::size_t n) {
 
 // ---- B: the faces around each vertex ------------------------------------
 
+// Blocks of B: at least block_count_for's, and small enough (about 2^16
+// vertices, 1.5 MB of corners) that a block's gathering and sorting stays in
+// cache.
+std::size_t vertex_block_count(std::size_t n) { return std::max(block_count_for(n), n >> 16); }
+
 struct ChunkInfo {
   double area = 0.0;
   double volume = 0.0;
@@ -511,7 +516,7 @@ MeshMeasures measure(std::size_t n, const PositionAt& position_at, const MeshBuf
   std::unique_ptr<std::atomic<std::uint32_t>[]> words(new std::atomic<std::uint32_t>[std::max<std::size_t>(n, 1)]);
   ConcurrentUnionFind components(words.get(), n);
   tbb::enumerable_thread_specific<VertexScratch> scratch;
-  const std::size_t blocks = block_count_for(n);
+  const std::size_t blocks = vertex_block_count(n);
   const std::size_t block_size = (n + blocks - 1) / std::max<std::size_t>(1, blocks);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks, 1), [&](const auto& r) {
     VertexScratch& s = scratch.local();

@@ -3,10 +3,12 @@
 #include <tbb/blocked_range.h>
 #include <tbb/combinable.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 namespace isomesh {
 namespace {
@@ -61,6 +63,26 @@ std::vector<std::uint64_t> count_codes(const T* samples, std::size_t n) {
     for (std::size_t s = 0; s < kCodes; ++s) total[s] += c[s];
   });
   return total;
+}
+
+// The lowest and highest stored code (s - lowest), in parallel; the loop
+// vectorises (min/max of 8- and 16-bit integers).
+template <typename T>
+std::pair<int, int> code_span(const T* samples, std::size_t n) {
+  using Span = std::pair<T, T>;
+  const Span init{std::numeric_limits<T>::max(), std::numeric_limits<T>::lowest()};
+  const Span s = tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, n, std::size_t(1) << 18), init,
+      [&](const tbb::blocked_range<std::size_t>& r, Span span) {
+        T lo = span.first, hi = span.second;
+        for (std::size_t i = r.begin(); i < r.end(); ++i) {
+          lo = std::min(lo, samples[i]);
+          hi = std::max(hi, samples[i]);
+        }
+        return Span{lo, hi};
+      },
+      [](const Span& a, const Span& b) { return Span{std::min(a.first, b.first), std::max(a.second, b.second)}; });
+  return {int(s.first) - lowest<T>(), int(s.second) - lowest<T>()};
 }
 
 }  // namespace
@@ -119,6 +141,24 @@ const std::vector<std::uint64_t>& SampleVolume::stored_counts() const {
 ValueRange SampleVolume::range() const {
   if (is_float()) return floats_.range();
   ValueRange r;
+  if (size() == 0) return r;
+  // The table is monotone, so the values span table[lowest code] to
+  // table[highest code]; only infinities (a huge slope) need the counts.
+  std::pair<int, int> span;
+  switch (type_) {
+    case StoredType::uint8: span = code_span(static_cast<const std::uint8_t*>(stored_data()), size()); break;
+    case StoredType::int8: span = code_span(static_cast<const std::int8_t*>(stored_data()), size()); break;
+    case StoredType::uint16: span = code_span(static_cast<const std::uint16_t*>(stored_data()), size()); break;
+    case StoredType::int16: span = code_span(static_cast<const std::int16_t*>(stored_data()), size()); break;
+    case StoredType::float32: break;
+  }
+  const float a = table_[std::size_t(span.first)], b = table_[std::size_t(span.second)];
+  if (std::isfinite(a) && std::isfinite(b)) {
+    r.min = std::min(a, b);
+    r.max = std::max(a, b);
+    r.has_finite = true;
+    return r;
+  }
   const std::vector<std::uint64_t>& c = stored_counts();
   float lo = std::numeric_limits<float>::infinity(), hi = -lo;
   for (std::size_t s = 0; s < c.size(); ++s) {

@@ -65,8 +65,9 @@ class SampleVolume {
 
   float value(Index i, Index j, Index k) const;
 
-  // Range of the values (parallel); for integers from the count of each
-  // stored value, which also gives the histogram without another pass.
+  // Range of the values (parallel). Integers: from the lowest and highest
+  // stored value, the table being monotone; from the count of each stored
+  // value (stored_counts) where some values are infinite.
   ValueRange range() const;
   // How many samples hold each stored value (integers only; index s - lowest).
   const std::vector<std::uint64_t>& stored_counts() const;
