@@ -13,6 +13,7 @@
 #include <vtkType.h>
 
 #include <cstdint>
+#include <type_traits>
 #include <iostream>
 #include <mutex>
 #include <sstream>
@@ -204,10 +205,12 @@ namespace {
 template <class T>
 void convert(const void* data, std::size_t first, std::size_t count, float* out, double slope, double intercept) {
   const T* in = static_cast<const T*>(data) + first;
-  if (slope == 1.0 && intercept == 0.0) {
+  // Integers convert to float exactly or rounded, never out of range; a
+  // double, or any scaled value, may lie beyond float's range: infinity.
+  if (slope == 1.0 && intercept == 0.0 && !std::is_same_v<T, double>) {
     for (std::size_t n = 0; n < count; ++n) out[n] = static_cast<float>(in[n]);
   } else {
-    for (std::size_t n = 0; n < count; ++n) out[n] = static_cast<float>(slope * static_cast<double>(in[n]) + intercept);
+    for (std::size_t n = 0; n < count; ++n) out[n] = to_float_sample(slope * static_cast<double>(in[n]) + intercept);
   }
 }
 
@@ -234,9 +237,7 @@ void copy_to_float(vtkDataArray* array, std::size_t first, std::size_t count, fl
       default: break;
     }
   }
-  for (std::size_t n = 0; n < count; ++n) {
-    out[n] = static_cast<float>(slope * array->GetComponent(vtkIdType(first + n), 0) + intercept);
-  }
+  for (std::size_t n = 0; n < count; ++n) out[n] = to_float_sample(slope * array->GetComponent(vtkIdType(first + n), 0) + intercept);
 }
 
 }  // namespace isomesh::detail

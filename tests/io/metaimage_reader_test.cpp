@@ -3,6 +3,8 @@
 // cannot set (TransformMatrix, big-endian data, HeaderSize, scaling); and
 // every kind of bad file.
 #include "volume_test_util.h"
+
+#include <limits>
 #include "vtk_image_match.h"
 
 #include <vtkDataArray.h>
@@ -131,6 +133,19 @@ TEST_F(MetaImage, BigEndianDataAndTwoDimensions) {
   EXPECT_EQ(d.geometry().spacing, Vec3(0.5, 2, 1));
   EXPECT_EQ(d.geometry().origin, Vec3(7, 8, 0));
   EXPECT_EQ(d.at(3, 2, 0), 12.0f);
+}
+
+// Doubles beyond float's range read as infinity with their sign (VTK decodes,
+// this project converts).
+TEST_F(MetaImage, DoublesBeyondFloatRangeAreInfinity) {
+  const fs::path p = file("big.mha", "NDims = 3\nDimSize = 4 1 1\nElementType = MET_DOUBLE\nElementDataFile = LOCAL\n" +
+                                         bytes_of(std::vector<double>{1e300, -1e300, 3.4e38, -2.5}, std::endian::little));
+  const DenseVolume v = read_volume(p);
+  const float inf = std::numeric_limits<float>::infinity();
+  EXPECT_EQ(v.data()[0], inf);
+  EXPECT_EQ(v.data()[1], -inf);
+  EXPECT_EQ(v.data()[2], 3.4e38f);
+  EXPECT_EQ(v.data()[3], -2.5f);
 }
 
 TEST_F(MetaImage, DetachedDataWithHeaderSizeCompressedLocalAndScaling) {
