@@ -268,14 +268,14 @@ void run_bench(const BenchArgs& args) {
   ThreadLimit limit(args.threads);
 
   std::vector<Row> rows;
-  const bool show = progress_wanted(false);  // the "\r" status line, on a terminal only
+  ProgressLine progress("bench", false);  // what runs, on a terminal only
   print_header(std::cout);
   for (const std::string& name : args.scenes) {
     const Scene scene = builtin_scene(name);
     const auto truth = truth_of(name);
     std::optional<RaymarchBench> rays;  // the camera and the true surface's hit mask, once per scene
     if (raymarch) {
-      if (show) std::cerr << "bench: " << name << " reference hits...\r" << std::flush;
+      progress.status(name + ": reference hits");
       rays.emplace(scene, image.width, image.height);
     }
     for (Index res : args.resolutions) {
@@ -283,7 +283,7 @@ void run_bench(const BenchArgs& args) {
       const Vec3 h = volume.geometry().spacing;
       for (const std::string& method : args.methods) {
         if (meshes_the_field(method) && res > args.cgal_max_resolution) continue;
-        if (show) std::cerr << "bench: " << name << " " << res << " " << method << "...\r" << std::flush;
+        progress.status(name + " " + std::to_string(res) + "^3: " + method);
         Row r;
         r.scene = name;
         r.method = method;
@@ -293,7 +293,6 @@ void run_bench(const BenchArgs& args) {
         if (renders_rays(method)) {
           for (double step : args.raymarch_steps) {
             rows.push_back(raymarch_row(r, *rays, volume, step, args.repeats));
-            if (show) std::cerr << std::string(60, ' ') << '\r';
             print_row(std::cout, rows.back());
           }
           continue;
@@ -316,7 +315,6 @@ void run_bench(const BenchArgs& args) {
           r.area_error = (m.area - truth->area) / truth->area;
           r.volume_error = (m.volume - truth->volume) / truth->volume;
         }
-        if (show) std::cerr << std::string(60, ' ') << '\r';
         print_row(std::cout, r);
         rows.push_back(r);
       }

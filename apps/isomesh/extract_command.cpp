@@ -6,6 +6,7 @@
 #include "non_finite_options.h"
 #include "grid_options.h"
 #include "option_checks.h"
+#include "progress.h"
 #include "volume_options.h"
 #include "report.h"
 #include "resolution_goal.h"
@@ -56,6 +57,13 @@ struct ExtractArgs {
   bool sparse = false;         // scenes: voxelize and mesh only the band around iso
 };
 
+// The input file's bytes (0 for scenes and folders), for the reading rate.
+double input_bytes(const std::string& input) {
+  std::error_code ec;
+  const std::uintmax_t n = std::filesystem::file_size(input, ec);
+  return ec ? 0.0 : double(n);
+}
+
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -86,6 +94,7 @@ void run_extract(const ExtractArgs& args) {
   check_distinct_outputs({{"-o", args.output}, {"--stats", args.stats}, {"--save-volume", args.save_volume}});
   const MeshMethod method = mesh_method_from_name(args.method);
   ThreadLimit limit(args.grid.threads);
+  ProgressLine progress("extract", args.quiet);
 
   // With a goal the search voxelizes at the resolutions it tries: load the
   // scene on a token grid only.
@@ -103,9 +112,10 @@ void run_extract(const ExtractArgs& args) {
   // Integer scans are meshed at their stored type (no float copy) unless an
   // option works on floats: a region, downsampling, saving the volume.
   const bool keep_stored_type = args.volume.roi.empty() && args.volume.downsample == 1 && args.save_volume.empty();
+  ReadOptions read = args.volume.read_options();
+  if (!sparse && !goal) read.progress = progress.phase("reading", input_bytes(args.input), "B");
   LoadedInput in = sparse ? std::move(sparse->input)
-                          : load_input(args.input, goal ? VoxelizeOptions{4, 0.0} : args.grid.voxelize(), args.volume.read_options(),
-                                       keep_stored_type);
+                          : load_input(args.input, goal ? VoxelizeOptions{4, 0.0} : args.grid.voxelize(), read, keep_stored_type);
   std::optional<ResolutionChoice> searched;
   double search_seconds = 0.0;
   if (goal) {
@@ -141,7 +151,8 @@ void run_extract(const ExtractArgs& args) {
   non_finite.apply(in.volume, iso);
   const double replace_seconds = seconds_since(t);
 
-  const MeshOptions mopt = args.grid.mesh_options();
+  MeshOptions mopt = args.grid.mesh_options();
+  if (!sparse) mopt.progress = progress.phase("meshing", double(grid.sample_count()), "samples");
   t = std::chrono::steady_clock::now();
   // The search's mesh is of these very samples unless non-finite ones were replaced.
   const bool searched_mesh = searched && !non_finite.rule;
@@ -189,7 +200,7 @@ void run_extract(const ExtractArgs& args) {
   const double post_seconds = seconds_since(t);
 
   t = std::chrono::steady_clock::now();
-  const MeshMeasures m = measure_mesh(indexed);
+  const MeshMeasures m = measure_mesh(indexed, progress.phase("measuring", double(indexed.triangles.size()), "triangles"));
   const double measure_seconds = seconds_since(t);
 
   t = std::chrono::steady_clock::now();
@@ -203,8 +214,10 @@ void run_extract(const ExtractArgs& args) {
   MeshWriteOptions wopt;
   wopt.ascii = args.ascii;
   wopt.format = format;
+  wopt.progress = progress.phase("writing", double(indexed.positions.size() + indexed.triangles.size()), "vertices and triangles");
   write_mesh(args.output, indexed, wopt);
   const double write_seconds = seconds_since(t);
+  progress.done();
 
   Report r;
   add_input(r, in, grid);

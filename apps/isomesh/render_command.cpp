@@ -354,20 +354,12 @@ void run_render(const RenderArgs& args) {
   const double load_seconds = seconds_since(load_start);
 
   const auto start = std::chrono::steady_clock::now();
-  auto last = start;
-  bool printed = false;
-  const bool show = progress_wanted(args.quiet);
-  o.progress = [&](double fraction) {
-    const auto now = std::chrono::steady_clock::now();
-    if (!show || fraction >= 1.0 || now - start < std::chrono::seconds(1) || now - last < std::chrono::seconds(1)) return;
-    last = now;
-    printed = true;
-    std::cerr << "isomesh render: " << int(100.0 * fraction) << "% of " << width << "x" << height << " pixels, "
-              << format_number(seconds_since(start), 3) << " s\n";
-  };
+  ProgressLine progress("render", args.quiet);
+  o.progress = progress.phase("rendering " + std::to_string(width) + "x" + std::to_string(height), double(width) * double(height),
+                              "pixels");
   ColorImage image = mode->second(rs, args);
   const double render_seconds = seconds_since(start);
-  if (printed) std::cerr << "isomesh render: done in " << format_number(render_seconds, 3) << " s\n";
+  progress.done();
 
   for (std::size_t i = 0; i < image.size(); ++i) image.data()[i].a = 1.0f;  // the background is part of the picture
   write_png(args.output, image);

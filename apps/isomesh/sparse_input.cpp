@@ -25,21 +25,11 @@ SparseInput load_sparse_input(const std::string& input, const VoxelizeOptions& v
   const GridGeometry grid = voxel_grid(box, voxelize);  // the dense path's lattice
 
   const auto start = std::chrono::steady_clock::now();
-  auto last = start;
-  bool printed = false;
   SparseVoxelizeOptions options;
-  const bool show = progress_wanted(quiet);
-  options.progress = [&](double fraction) {
-    const auto now = std::chrono::steady_clock::now();
-    if (!show || fraction >= 1.0 || now - start < std::chrono::seconds(1) || now - last < std::chrono::seconds(1)) return;
-    last = now;
-    printed = true;
-    std::cerr << "isomesh extract: sparse voxelizing, " << int(100.0 * fraction) << "%, "
-              << format_number(std::chrono::duration<double>(now - start).count(), 3) << " s\n";
-  };
+  ProgressLine progress("extract", quiet);
+  options.progress = progress.phase("sparse voxelizing", double(grid.sample_count()), "samples");
   out.volume = voxelize_sparse(*scene.field, grid, iso.value_or(scene.iso), options, &out.report);
   in.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (printed) std::cerr << "isomesh extract: sparse voxelizing done in " << format_number(in.seconds, 3) << " s\n";
   in.scene = std::move(scene);
 
   const ValueRange range = out.volume.range();

@@ -178,9 +178,7 @@ void run_sweep(const SweepArgs& args) {
   std::optional<BlockRange> blocks;
   if (!non_finite.rule) options.blocks = &blocks.emplace(in.volume, 16);
 
-  const bool show_progress = progress_wanted(args.quiet);
-  const auto start = std::chrono::steady_clock::now();
-  auto last_progress = start;
+  ProgressLine progress("sweep", args.quiet);
   const std::size_t total = isos.size() * methods.size();
   std::vector<Row> rows;
   rows.reserve(total);
@@ -200,14 +198,9 @@ void run_sweep(const SweepArgs& args) {
       row.method = to_string(method);
       row.m = measure_mesh(mesh);
       rows.push_back(std::move(row));
-      // Progress once a second, once the run has lasted a second.
-      const auto now = std::chrono::steady_clock::now();
-      if (show_progress && rows.size() < total && now - start >= std::chrono::seconds(1) &&
-          now - last_progress >= std::chrono::seconds(1)) {
-        last_progress = now;
-        std::cerr << "isomesh sweep: " << rows.size() << " of " << total << " meshes (iso " << format_number(iso) << ", "
-                  << to_string(method) << "), " << format_number(seconds_since(start), 3) << " s\n";
-      }
+      if (rows.size() < total)
+        progress.status(std::to_string(rows.size()) + " of " + std::to_string(total) + " meshes (iso " + format_number(iso) + ", " +
+                        to_string(method) + ")");
     }
   }
 

@@ -19,8 +19,18 @@ constexpr std::size_t kWindow = 64;          // chunks encoded at once (bounds t
 
 // Encodes elements [0, count) in fixed chunks, in parallel, and writes the
 // chunks in order. `encode(begin, end, out)` appends the bytes of [begin, end).
+// Elements encoded of all of an encoder's passes, told to its progress.
+struct Tally {
+  const ProgressCallback& progress;
+  std::size_t total, done = 0;
+  void add(std::size_t n) {
+    done += n;
+    if (progress && total > 0) progress(double(done) / double(total));
+  }
+};
+
 template <typename Encode>
-void encode_chunks(ByteSink& sink, std::size_t count, Encode encode) {
+void encode_chunks(ByteSink& sink, std::size_t count, Tally& tally, Encode encode) {
   const std::size_t chunks = (count + kChunk - 1) / kChunk;
   std::vector<std::string> window(kWindow);
   for (std::size_t first = 0; first < chunks; first += kWindow) {
@@ -31,6 +41,7 @@ void encode_chunks(ByteSink& sink, std::size_t count, Encode encode) {
       encode(begin, end, window[c]);
     });
     for (std::size_t c = 0; c < n; ++c) sink.write(window[c]);
+    tally.add(std::min(count, (first + n) * kChunk) - first * kChunk);
   }
 }
 
@@ -93,6 +104,7 @@ Vec3f face_normal(const IndexedMesh& mesh, const Triangle& t) {
 }  // namespace
 
 void encode_ply(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e) {
+  Tally tally{e.progress, mesh.positions.size() + mesh.triangles.size()};
   check_index_range(mesh, "PLY");
   const bool normals = has_normals(mesh, e);
   std::string h = "ply\nformat ";
@@ -105,7 +117,7 @@ void encode_ply(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e) 
     for (const char* axis : {"nx", "ny", "nz"}) h += std::string("property float ") + axis + "\n";
   h += "element face " + std::to_string(mesh.triangles.size()) + "\nproperty list uchar int vertex_indices\nend_header\n";
   sink.write(h);
-  encode_chunks(sink, mesh.positions.size(), [&](std::size_t b, std::size_t end, std::string& s) {
+  encode_chunks(sink, mesh.positions.size(), tally, [&](std::size_t b, std::size_t end, std::string& s) {
     for (std::size_t v = b; v < end; ++v) {
       const Vec3& p = mesh.positions[v];
       if (e.ascii) {
@@ -122,7 +134,7 @@ void encode_ply(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e) 
       }
     }
   });
-  encode_chunks(sink, mesh.triangles.size(), [&](std::size_t b, std::size_t end, std::string& s) {
+  encode_chunks(sink, mesh.triangles.size(), tally, [&](std::size_t b, std::size_t end, std::string& s) {
     for (std::size_t f = b; f < end; ++f) {
       const Triangle& t = mesh.triangles[f];
       if (e.ascii) {
@@ -136,6 +148,7 @@ void encode_ply(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e) 
 }
 
 void encode_stl(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e) {
+  Tally tally{e.progress, mesh.triangles.size()};
   if (e.ascii) {
     sink.write("solid isomesh\n");
   } else {
@@ -147,7 +160,7 @@ void encode_stl(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e) 
     put_binary(h, std::uint32_t(mesh.triangles.size()));
     sink.write(h);
   }
-  encode_chunks(sink, mesh.triangles.size(), [&](std::size_t b, std::size_t end, std::string& s) {
+  encode_chunks(sink, mesh.triangles.size(), tally, [&](std::size_t b, std::size_t end, std::string& s) {
     for (std::size_t f = b; f < end; ++f) {
       const Triangle& t = mesh.triangles[f];
       const Vec3f n = face_normal(mesh, t);
@@ -173,9 +186,10 @@ void encode_stl(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e) 
 }
 
 void encode_obj(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e) {
+  Tally tally{e.progress, mesh.positions.size() + mesh.triangles.size()};
   const bool normals = has_normals(mesh, e);
   sink.write("# isomesh\n");
-  encode_chunks(sink, mesh.positions.size(), [&](std::size_t b, std::size_t end, std::string& s) {
+  encode_chunks(sink, mesh.positions.size(), tally, [&](std::size_t b, std::size_t end, std::string& s) {
     for (std::size_t v = b; v < end; ++v) {
       s += "v ";
       put3(s, mesh.positions[v]);
@@ -187,7 +201,7 @@ void encode_obj(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e) 
       }
     }
   });
-  encode_chunks(sink, mesh.triangles.size(), [&](std::size_t b, std::size_t end, std::string& s) {
+  encode_chunks(sink, mesh.triangles.size(), tally, [&](std::size_t b, std::size_t end, std::string& s) {
     for (std::size_t f = b; f < end; ++f) {
       s += 'f';
       for (VertexId v : mesh.triangles[f]) {
@@ -203,15 +217,16 @@ void encode_obj(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e) 
   });
 }
 
-void encode_off(ByteSink& sink, const IndexedMesh& mesh) {
+void encode_off(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e) {
+  Tally tally{e.progress, mesh.positions.size() + mesh.triangles.size()};
   sink.write("OFF\n" + std::to_string(mesh.positions.size()) + " " + std::to_string(mesh.triangles.size()) + " 0\n");
-  encode_chunks(sink, mesh.positions.size(), [&](std::size_t b, std::size_t end, std::string& s) {
+  encode_chunks(sink, mesh.positions.size(), tally, [&](std::size_t b, std::size_t end, std::string& s) {
     for (std::size_t v = b; v < end; ++v) {
       put3(s, mesh.positions[v]);
       s += '\n';
     }
   });
-  encode_chunks(sink, mesh.triangles.size(), [&](std::size_t b, std::size_t end, std::string& s) {
+  encode_chunks(sink, mesh.triangles.size(), tally, [&](std::size_t b, std::size_t end, std::string& s) {
     for (std::size_t f = b; f < end; ++f) {
       put_face(s, mesh.triangles[f]);
     }

@@ -3,6 +3,7 @@
 // OpenMesh so that every byte goes through a checked sink (OpenMesh's writers
 // do not report a short write) and large meshes are encoded in parallel. The
 // output is the same whatever the thread count: fixed chunks, written in order.
+#include "isomesh/core/progress.h"
 #include "isomesh/io/byte_sink.h"
 #include "isomesh/mesh/indexed_mesh.h"
 
@@ -11,11 +12,12 @@ namespace isomesh::detail {
 struct MeshEncoding {
   bool ascii = false;    // PLY and STL: text instead of binary
   bool normals = true;   // PLY and OBJ: vertex normals, if the mesh has them
+  ProgressCallback progress;  // the fraction of vertices and triangles written
 };
 
 void encode_ply(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e);
 void encode_stl(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e);
 void encode_obj(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e);
-void encode_off(ByteSink& sink, const IndexedMesh& mesh);
+void encode_off(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e);
 
 }  // namespace isomesh::detail

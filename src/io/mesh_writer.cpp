@@ -54,12 +54,12 @@ void write_vtp(ByteSink& sink, const IndexedMesh& mesh, const MeshWriteOptions& 
 }  // namespace
 
 void write_mesh(ByteSink& sink, MeshFormat format, const IndexedMesh& mesh, const MeshWriteOptions& options) {
-  const detail::MeshEncoding e{options.ascii, options.normals};
+  const detail::MeshEncoding e{options.ascii, options.normals, options.progress};
   switch (format) {
     case MeshFormat::ply: return detail::encode_ply(sink, mesh, e);
     case MeshFormat::stl: return detail::encode_stl(sink, mesh, e);
     case MeshFormat::obj: return detail::encode_obj(sink, mesh, e);
-    case MeshFormat::off: return detail::encode_off(sink, mesh);
+    case MeshFormat::off: return detail::encode_off(sink, mesh, e);
     case MeshFormat::vtp: return write_vtp(sink, mesh, options);
   }
 }

@@ -106,7 +106,7 @@ std::string number(double v) {
 
 }  // namespace
 
-SampleVolume read_nifti(const fs::path& path, VolumeInfo& info) {
+SampleVolume read_nifti(const fs::path& path, VolumeInfo& info, const ProgressCallback& progress) {
   info = {};
   info.format = "NIfTI-1";
   info.files = {path};
@@ -294,13 +294,13 @@ SampleVolume read_nifti(const fs::path& path, VolumeInfo& info) {
   // order straight into the volume (no VTK image beside it).
   if (raw_type && !gzip) {
     SampleVolume volume = allocate_samples(g, *raw_type, info.rescale_slope, info.rescale_intercept, path);
-    read_samples(path, offset, *raw_type, swap, samples, info.rescale_slope, info.rescale_intercept, volume);
+    read_samples(path, offset, *raw_type, swap, samples, info.rescale_slope, info.rescale_intercept, volume, &progress);
     note_scaling();
     return volume;
   }
   if (inflate_into_volume) {
     SampleVolume volume = allocate_samples(g, *raw_type, info.rescale_slope, info.rescale_intercept, path);
-    SampleStream stream(*raw_type, swap, info.rescale_slope, info.rescale_intercept, volume);
+    SampleStream stream(*raw_type, swap, info.rescale_slope, info.rescale_intercept, volume, &progress);
     std::uint64_t skipped = 0;
     const InflateResult r = inflate_file(path, 0, std::numeric_limits<std::uint64_t>::max(), std::numeric_limits<std::uint64_t>::max(),
                                          path, "", [&](const unsigned char* p, std::size_t n) {

@@ -713,7 +713,8 @@ std::optional<RawSampleType> kept_type(const ScalarType& type) {
 // decoded into floats.
 class VolumeFiller {
  public:
-  VolumeFiller(const ScalarType& type, bool swap, SampleVolume& volume) {
+  VolumeFiller(const ScalarType& type, bool swap, SampleVolume& volume, const ProgressCallback& progress)
+      : progress_(progress), total_(std::uint64_t(volume.size()) * type.bytes) {
     if (volume.is_float())
       decoder_.emplace(type, swap, volume.floats().data(), volume.size());
     else
@@ -721,9 +722,14 @@ class VolumeFiller {
   }
   bool done() const { return stream_ ? stream_->done() : decoder_->done(); }
   std::uint64_t bytes_taken() const { return stream_ ? stream_->bytes_taken() : decoder_->bytes_taken(); }
-  void feed(const unsigned char* p, std::size_t n) { stream_ ? stream_->feed(p, n) : decoder_->feed(p, n); }
+  void feed(const unsigned char* p, std::size_t n) {
+    stream_ ? stream_->feed(p, n) : decoder_->feed(p, n);
+    if (progress_ && total_ > 0) progress_(double(bytes_taken()) / double(total_));
+  }
 
  private:
+  const ProgressCallback& progress_;
+  std::uint64_t total_;
   std::optional<detail::SampleStream> stream_;
   std::optional<Decoder> decoder_;
 };
@@ -829,7 +835,8 @@ SampleVolume allocate(const GridGeometry& geometry, const ScalarType& type, cons
   }
 }
 
-SampleVolume read_data(std::istream& in, const Layout& L, const fs::path& source, const std::string& where) {
+SampleVolume read_data(std::istream& in, const Layout& L, const fs::path& source, const std::string& where,
+                       const ProgressCallback& progress) {
   // Line skip (on the bytes as stored, before any decompression).
   if (L.line_skip > 0) {
     std::streambuf* buffer = in.rdbuf();
@@ -877,7 +884,7 @@ SampleVolume read_data(std::istream& in, const Layout& L, const fs::path& source
     if (!*data) fail(source, where + "cannot seek past the byte skip");
 
     volume = allocate(L.geometry, L.type, source);
-    VolumeFiller decoder(L.type, L.swap, volume);
+    VolumeFiller decoder(L.type, L.swap, volume, progress);
     const std::uint64_t got = read_into(*data, L.bytes, [&](const unsigned char* p, std::size_t n) {
       decoder.feed(p, n);
       return !decoder.done();
@@ -896,7 +903,7 @@ SampleVolume read_data(std::istream& in, const Layout& L, const fs::path& source
     fail(source, where + truncated(L.bytes, produced > skip ? produced - skip : 0));
   }
   volume = allocate(L.geometry, L.type, source);
-  VolumeFiller decoder(L.type, L.swap, volume);
+  VolumeFiller decoder(L.type, L.swap, volume, progress);
   std::uint64_t skipped = 0;
   inflate_into(
       *data,
@@ -922,7 +929,7 @@ std::ifstream open_regular_file(const fs::path& path, const fs::path& source, co
 
 }  // namespace
 
-SampleVolume read_nrrd_samples(std::istream& in, const fs::path& source, NrrdInfo* info) {
+SampleVolume read_nrrd_samples(std::istream& in, const fs::path& source, NrrdInfo* info, const ProgressCallback& progress) {
   const Header header = read_header(in, source);
   Layout layout = interpret(header, source);
   layout.info.data_bytes = layout.bytes;
@@ -931,19 +938,19 @@ SampleVolume read_nrrd_samples(std::istream& in, const fs::path& source, NrrdInf
   if (!layout.data_file.empty()) {
     const std::string where = "data file " + layout.data_file.string() + ": ";
     std::ifstream data = open_regular_file(layout.data_file, source, where);
-    volume = read_data(data, layout, source, where);
+    volume = read_data(data, layout, source, where, progress);
   } else {
     // Attached data follows the blank line (a header that runs to the end of
     // the input has none, and fails as truncated data).
-    volume = read_data(in, layout, source, "");
+    volume = read_data(in, layout, source, "", progress);
   }
   if (info) *info = std::move(layout.info);
   return volume;
 }
 
-SampleVolume read_nrrd_samples(const fs::path& path, NrrdInfo* info) {
+SampleVolume read_nrrd_samples(const fs::path& path, NrrdInfo* info, const ProgressCallback& progress) {
   std::ifstream in = open_regular_file(path, path, "");
-  return read_nrrd_samples(in, path, info);
+  return read_nrrd_samples(in, path, info, progress);
 }
 
 DenseVolume read_nrrd(std::istream& in, const fs::path& source, NrrdInfo* info) {

@@ -58,7 +58,7 @@ std::size_t sample_bytes(RawSampleType type) {
 
 namespace detail {
 namespace fs = std::filesystem;
-SampleVolume read_raw(const fs::path& path, const RawLayout& layout, VolumeInfo& info) {
+SampleVolume read_raw(const fs::path& path, const RawLayout& layout, VolumeInfo& info, const ProgressCallback& progress) {
   info = {};
   info.format = "raw";
   info.sample_type = to_string(layout.type);
@@ -101,7 +101,7 @@ SampleVolume read_raw(const fs::path& path, const RawLayout& layout, VolumeInfo&
   SampleVolume volume = allocate_samples(g, layout.type, 1.0, 0.0, path);
 
   const bool swap = size > 1 && (layout.byte_order == ByteOrder::big) != (std::endian::native == std::endian::big);
-  read_samples(path, layout.header_bytes, layout.type, swap, samples, 1.0, 0.0, volume);
+  read_samples(path, layout.header_bytes, layout.type, swap, samples, 1.0, 0.0, volume, &progress);
   info.notes.push_back("layout as given: " + std::to_string(layout.dims[0]) + " x " + std::to_string(layout.dims[1]) +
                        " x " + std::to_string(layout.dims[2]) + " " + to_string(layout.type) + ", " +
                        (size == 1 ? std::string("one byte") : layout.byte_order == ByteOrder::big ? "big-endian" : "little-endian") +

@@ -79,10 +79,11 @@ SampleVolume allocate_samples(const GridGeometry& geometry, RawSampleType type, 
   }
 }
 
-SampleStream::SampleStream(RawSampleType type, bool swap, double slope, double intercept, SampleVolume& out)
+SampleStream::SampleStream(RawSampleType type, bool swap, double slope, double intercept, SampleVolume& out,
+                           const ProgressCallback* progress)
     : type_(type), swap_(swap && sample_bytes(type) > 1), slope_(slope), intercept_(intercept), size_(sample_bytes(type)),
       stored_(out.is_float() ? nullptr : static_cast<unsigned char*>(out.stored_data())),
-      floats_(out.is_float() ? out.floats().data() : nullptr), samples_(out.size()) {
+      floats_(out.is_float() ? out.floats().data() : nullptr), samples_(out.size()), progress_(progress && *progress ? progress : nullptr) {
   if (out.type() != stored_type_of(type)) throw std::logic_error("SampleStream: the volume holds another type");
 }
 
@@ -117,10 +118,11 @@ void SampleStream::decode_run(const unsigned char* p, std::size_t count) {
     decode(type_, p, count, swap_, slope_, intercept_, floats_ + filled_);
   }
   filled_ += count;
+  if (progress_ && samples_ > 0) (*progress_)(double(filled_) / double(samples_));
 }
 
 void read_samples(const fs::path& path, std::uint64_t offset, RawSampleType type, bool swap, std::uint64_t samples, double slope,
-                  double intercept, SampleVolume& out) {
+                  double intercept, SampleVolume& out, const ProgressCallback* progress) {
   std::ifstream in(path, std::ios::binary);
   if (!in) fail(path, "cannot open (" + std::generic_category().message(errno) + ")");
   in.seekg(std::streamoff(offset));
@@ -138,10 +140,11 @@ void read_samples(const fs::path& path, std::uint64_t offset, RawSampleType type
       const auto count = std::size_t(std::min<std::uint64_t>(kPiece, samples - first));
       read(base + first * size, first, count);
       if (swap && size == 2) swap_pairs(reinterpret_cast<unsigned char*>(base + first * size), count);
+      if (progress && *progress) (*progress)(double(first + count) / double(samples));
     }
     return;
   }
-  SampleStream stream(type, swap, slope, intercept, out);
+  SampleStream stream(type, swap, slope, intercept, out, progress);
   constexpr std::size_t kChunkSamples = std::size_t(1) << 16;
   std::vector<unsigned char> buffer(kChunkSamples * size);
   for (std::uint64_t first = 0; first < samples; first += kChunkSamples) {

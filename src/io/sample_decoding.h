@@ -5,6 +5,7 @@
 // double (just float(stored) for slope 1, intercept 0; beyond float's range
 // infinity). Reading a kept type through its value table gives those same
 // floats, so the two ways agree sample for sample.
+#include "isomesh/core/progress.h"
 #include "isomesh/io/volume_reader.h"
 #include "isomesh/volume/sample_volume.h"
 
@@ -27,7 +28,9 @@ SampleVolume allocate_samples(const GridGeometry& geometry, RawSampleType type, 
 // scaling).
 class SampleStream {
  public:
-  SampleStream(RawSampleType type, bool swap, double slope, double intercept, SampleVolume& out);
+  // `progress`, if given, hears the fraction of the samples filled.
+  SampleStream(RawSampleType type, bool swap, double slope, double intercept, SampleVolume& out,
+               const ProgressCallback* progress = nullptr);
 
   bool done() const { return filled_ == samples_; }
   std::uint64_t bytes_taken() const { return filled_ * size_ + carried_; }
@@ -46,6 +49,7 @@ class SampleStream {
   std::uint64_t samples_, filled_ = 0;
   unsigned char carry_[8] = {};
   std::size_t carried_ = 0;
+  const ProgressCallback* progress_;
 };
 
 // `samples` samples of `type` from byte `offset` of `path` (bytes reversed
@@ -53,6 +57,6 @@ class SampleStream {
 // where no conversion is needed. The raw and uncompressed NIfTI readers share
 // it; the caller has checked the file's size.
 void read_samples(const std::filesystem::path& path, std::uint64_t offset, RawSampleType type, bool swap, std::uint64_t samples,
-                  double slope, double intercept, SampleVolume& out);
+                  double slope, double intercept, SampleVolume& out, const ProgressCallback* progress = nullptr);
 
 }  // namespace isomesh::detail

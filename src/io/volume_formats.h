@@ -10,11 +10,12 @@
 
 namespace isomesh::detail {
 
-SampleVolume read_nrrd_volume(const std::filesystem::path& path, VolumeInfo& info);          // .nrrd .nhdr
+SampleVolume read_nrrd_volume(const std::filesystem::path& path, VolumeInfo& info, const ProgressCallback& progress = {});          // .nrrd .nhdr
 DenseVolume read_metaimage(const std::filesystem::path& path, VolumeInfo& info);            // .mha .mhd
 DenseVolume read_vtk_xml_image(const std::filesystem::path& path, VolumeInfo& info);        // .vti
 DenseVolume read_vtk_legacy_image(const std::filesystem::path& path, VolumeInfo& info);     // .vtk
-SampleVolume read_nifti(const std::filesystem::path& path, VolumeInfo& info);                // .nii .nii.gz
-SampleVolume read_raw(const std::filesystem::path& path, const RawLayout& layout, VolumeInfo& info);  // .raw .bin
+SampleVolume read_nifti(const std::filesystem::path& path, VolumeInfo& info, const ProgressCallback& progress = {});                // .nii .nii.gz
+SampleVolume read_raw(const std::filesystem::path& path, const RawLayout& layout, VolumeInfo& info,
+                      const ProgressCallback& progress = {});  // .raw .bin
 
 }  // namespace isomesh::detail

@@ -19,10 +19,10 @@ namespace fs = std::filesystem;
 
 namespace detail {
 
-SampleVolume read_nrrd_volume(const fs::path& path, VolumeInfo& info) {
+SampleVolume read_nrrd_volume(const fs::path& path, VolumeInfo& info, const ProgressCallback& progress) {
   info = {};
   NrrdInfo nrrd;
-  SampleVolume volume = read_nrrd_samples(path, &nrrd);
+  SampleVolume volume = read_nrrd_samples(path, &nrrd, progress);
   info.format = "NRRD";
   // teem's names, as this project writes them.
   info.sample_type = nrrd.type == "float" ? "float32" : nrrd.type == "double" ? "float64" : nrrd.type;
@@ -88,17 +88,17 @@ SampleVolume read_volume_samples(const fs::path& path, const ReadOptions& option
 
   if (options.raw) {
     if (fs::is_directory(status)) detail::fail(path, "is a directory");
-    return detail::read_raw(path, *options.raw, out);
+    return detail::read_raw(path, *options.raw, out, options.progress);
   }
   if (fs::is_directory(status)) {
     return SampleVolume(read_dicom_series(path, &out));
   }
   const std::string ext = volume_file_extension(path);
-  if (ext == ".nrrd" || ext == ".nhdr") return detail::read_nrrd_volume(path, out);
+  if (ext == ".nrrd" || ext == ".nhdr") return detail::read_nrrd_volume(path, out, options.progress);
   if (ext == ".mha" || ext == ".mhd") return SampleVolume(detail::read_metaimage(path, out));
   if (ext == ".vti") return SampleVolume(detail::read_vtk_xml_image(path, out));
   if (ext == ".vtk") return SampleVolume(detail::read_vtk_legacy_image(path, out));
-  if (ext == ".nii" || ext == ".nii.gz") return detail::read_nifti(path, out);
+  if (ext == ".nii" || ext == ".nii.gz") return detail::read_nifti(path, out, options.progress);
   if (ext == ".raw" || ext == ".bin") {
     detail::fail(path, "a raw volume needs its layout (dims, sample type, byte order; on the command line "
                        "--raw-dims X,Y,Z --raw-type TYPE)");

@@ -448,7 +448,11 @@ std::size_t count_coincident(std::size_t n, const PositionAt& position_at, std::
 // ---- all of it ----------------------------------------------------------
 
 template <class PositionAt>
-MeshMeasures measure(std::size_t n, const PositionAt& position_at, const MeshBuffer<Triangle>& tris) {
+MeshMeasures measure(std::size_t n, const PositionAt& position_at, const MeshBuffer<Triangle>& tris,
+                     const ProgressCallback& progress = {}) {
+  auto tell = [&](double fraction) {
+    if (progress) progress(fraction);
+  };
   const std::size_t m = tris.size();
   if (n > std::size_t(std::numeric_limits<std::uint32_t>::max())) {
     throw std::length_error("measure_mesh: 2^32 vertices or more");
@@ -511,6 +515,7 @@ MeshMeasures measure(std::size_t n, const PositionAt& position_at, const MeshBuf
     out.volume += info.volume;
   }
   out.volume /= 6.0;
+  tell(0.2);
 
   // B. One word per vertex: the union-find's parents, later the hashes of D.
   std::unique_ptr<std::atomic<std::uint32_t>[]> words(new std::atomic<std::uint32_t>[std::max<std::size_t>(n, 1)]);
@@ -518,11 +523,13 @@ MeshMeasures measure(std::size_t n, const PositionAt& position_at, const MeshBuf
   tbb::enumerable_thread_specific<VertexScratch> scratch;
   const std::size_t blocks = vertex_block_count(n);
   const std::size_t block_size = (n + blocks - 1) / std::max<std::size_t>(1, blocks);
+  std::atomic<std::size_t> blocks_done{0};
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks, 1), [&](const auto& r) {
     VertexScratch& s = scratch.local();
     for (std::size_t b = r.begin(); b != r.end(); ++b) {
       const std::size_t v0 = std::min(n, b * block_size), v1 = std::min(n, v0 + block_size);
       if (v0 < v1) process_block(v0, v1, tris, n, chunks, s, components);
+      tell(0.2 + 0.6 * double(blocks_done.fetch_add(1, std::memory_order_relaxed) + 1) / double(blocks));
     }
   });
 
@@ -547,15 +554,16 @@ MeshMeasures measure(std::size_t n, const PositionAt& position_at, const MeshBuf
   // C, D.
   out.boundary_loops = count_boundary_loops(boundary);
   out.coincident_vertices = count_coincident(n, position_at, words.get());
+  tell(1.0);
   return out;
 }
 
 }  // namespace
 
-MeshMeasures measure_mesh(const IndexedMesh& mesh) {
+MeshMeasures measure_mesh(const IndexedMesh& mesh, const ProgressCallback& progress) {
   const MeshBuffer<Vec3>& positions = mesh.positions;
   return measure(
-      positions.size(), [&](std::size_t i) { return positions[i]; }, mesh.triangles);
+      positions.size(), [&](std::size_t i) { return positions[i]; }, mesh.triangles, progress);
 }
 
 MeshMeasures measure_mesh(const TriMesh& mesh) {

@@ -28,6 +28,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -183,6 +184,13 @@ class CellExtractor {
     return edges;
   }
 
+  // One more z-layer through a pass; the two passes are half the work each.
+  void layer_done() {
+    if (!options_.progress) return;
+    const std::size_t done = layers_done_.fetch_add(1, std::memory_order_relaxed) + 1;
+    options_.progress(double(done) / double(2 * nz_));
+  }
+
   void count(Index k0, Index k1) {
     std::int8_t edges[3 * kMaxCellTriangles];
     CellExtras extras;
@@ -215,6 +223,7 @@ class CellExtractor {
         }
         rows_[row_index(j, k)] = rc;
       }
+      layer_done();
     }
   }
 
@@ -380,6 +389,7 @@ class CellExtractor {
           }
         }
       }
+      layer_done();
     }
   }
 
@@ -395,6 +405,7 @@ class CellExtractor {
   std::vector<std::vector<std::uint8_t>> cell_cache_;  // per z-layer, see store_cell
   std::vector<std::uint64_t, BulkAllocator<std::uint64_t>> vertex_base_, triangle_base_;  // all written by run()
   IndexedMesh* out_ = nullptr;
+  std::atomic<std::size_t> layers_done_{0};
 };
 
 

@@ -41,6 +41,7 @@ MarchingCubesOptions marching_cubes_options(const MeshOptions& options) {
   o.compute_normals = options.compute_normals;
   o.min_edge_fraction = options.min_edge_fraction;
   o.blocks = options.blocks;
+  o.progress = options.progress;
   return o;
 }
 

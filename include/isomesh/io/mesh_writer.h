@@ -4,6 +4,7 @@
 // compressed; through vtk_polydata.h and VTK's XML writer, into memory). Every
 // byte goes through an OutputFile (see output_file.h): checked, synced,
 // renamed into place.
+#include "isomesh/core/progress.h"
 #include "isomesh/io/byte_sink.h"
 #include "isomesh/mesh/indexed_mesh.h"
 #include "isomesh/mesh/tri_mesh.h"
@@ -26,6 +27,7 @@ struct MeshWriteOptions {
   bool ascii = false;    // text PLY / STL / VTP instead of binary
   bool normals = true;   // write vertex normals where the format has them (PLY, OBJ, VTP)
   std::optional<MeshFormat> format;  // else from the extension (needed for "-", standard output)
+  ProgressCallback progress;  // PLY, STL, OBJ, OFF: the fraction of vertices and triangles written
 };
 
 // Throws InputError for an unknown format, OutputError if the target cannot

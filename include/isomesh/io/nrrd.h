@@ -16,6 +16,7 @@
 // anything is allocated: the product may not overflow or exceed 2^36
 // samples, raw data must be present in full, and gzip data must be able to
 // hold it at deflate's maximum ratio.
+#include "isomesh/core/progress.h"
 #include "isomesh/volume/dense_volume.h"
 #include "isomesh/volume/sample_volume.h"
 
@@ -62,8 +63,10 @@ DenseVolume read_nrrd(std::istream& in, const std::filesystem::path& source, Nrr
 
 // The same, with 8- and 16-bit integers kept at their type (read_nrrd is
 // these samples' float copy).
-SampleVolume read_nrrd_samples(const std::filesystem::path& path, NrrdInfo* info = nullptr);
-SampleVolume read_nrrd_samples(std::istream& in, const std::filesystem::path& source, NrrdInfo* info = nullptr);
+// `progress` hears the fraction of the data read.
+SampleVolume read_nrrd_samples(const std::filesystem::path& path, NrrdInfo* info = nullptr, const ProgressCallback& progress = {});
+SampleVolume read_nrrd_samples(std::istream& in, const std::filesystem::path& source, NrrdInfo* info = nullptr,
+                               const ProgressCallback& progress = {});
 
 // Writes a float32 NRRD (NRRD0004, little endian, space directions (axes
 // times spacing) and space origin from the volume's geometry, exact to the

@@ -23,6 +23,7 @@
 //
 // Every failure throws InputError with one line "<path>: <problem>"; sizes
 // are checked before anything big is allocated (at most 2^36 samples).
+#include "isomesh/core/progress.h"
 #include "isomesh/volume/dense_volume.h"
 #include "isomesh/volume/sample_volume.h"
 
@@ -58,6 +59,9 @@ struct RawLayout {
 struct ReadOptions {
   std::optional<RawLayout> raw;  // needed for .raw files; given, any file is read as raw
   std::string grid_name;         // .vdb: the grid to read (default: the first float grid)
+  // How far reading has come (core/progress.h); told by the raw, NRRD and
+  // NIfTI readers, which read samples in pieces.
+  ProgressCallback progress;
 };
 
 // What a file said, beyond the volume itself (for `isomesh info` and tests).

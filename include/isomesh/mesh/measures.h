@@ -22,6 +22,7 @@
 // The measures are of the indexed triangles as given: no vertex welding, so
 // two faces meeting at coincident but distinct vertices are not connected
 // (see `coincident_vertices`).
+#include "isomesh/core/progress.h"
 #include "isomesh/mesh/indexed_mesh.h"
 #include "isomesh/mesh/tri_mesh.h"
 
@@ -82,7 +83,8 @@ struct MeshMeasures {
 // (see ThreadLimit); the result does not depend on the thread count. Throws
 // std::length_error if the mesh has 2^32 vertices or more, or more than
 // (2^32 - 1) / 3 triangles.
-MeshMeasures measure_mesh(const IndexedMesh& mesh);
+// `progress` hears how far the passes have come (core/progress.h).
+MeshMeasures measure_mesh(const IndexedMesh& mesh, const ProgressCallback& progress = {});
 
 // Measures a TriMesh as its vertices and faces stand (faces OpenMesh refused
 // when the mesh was built are not in it). Deleted elements not yet garbage

@@ -7,6 +7,7 @@
 // and point outward (towards lower values), in agreement with the winding.
 // The work runs in two parallel passes over z-slabs: count per x-row, prefix
 // sums, then fill at known offsets, so output does not depend on thread count.
+#include "isomesh/core/progress.h"
 #include "isomesh/mesh/indexed_mesh.h"
 #include "isomesh/volume/dense_volume.h"
 #include "isomesh/volume/sample_volume.h"
@@ -29,6 +30,9 @@ struct MarchingCubesOptions {
   // identical; worth it when the ranges serve many thresholds (sweep, viewer)
   // and the volume is mostly empty, since building them reads every sample.
   const BlockRange* blocks = nullptr;
+  // Told the fraction of the volume's z-layers counted and filled (both
+  // passes), from the worker threads (core/progress.h).
+  ProgressCallback progress;
 };
 
 IndexedMesh marching_cubes(const DenseVolume& volume, double iso, const MarchingCubesOptions& options = {});

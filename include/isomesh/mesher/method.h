@@ -1,6 +1,7 @@
 #pragma once
 // The meshing methods by name, behind one entry point, so that commands and
 // tests can loop over them.
+#include "isomesh/core/progress.h"
 #include "isomesh/mesh/indexed_mesh.h"
 #include "isomesh/volume/dense_volume.h"
 #include "isomesh/volume/sample_volume.h"
@@ -24,6 +25,8 @@ struct MeshOptions {
   // Block ranges of this volume, to skip blocks far from iso (see
   // MarchingCubesOptions::blocks); the output is the same.
   const BlockRange* blocks = nullptr;
+  // How far meshing has come (see MarchingCubesOptions::progress).
+  ProgressCallback progress;
 };
 
 std::string to_string(MeshMethod method);
