@@ -7,6 +7,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+
 #include <cmath>
 #include <limits>
 
@@ -99,6 +104,42 @@ TEST(DenseVolume, RangeSkipsNanAndInfinity) {
   EXPECT_EQ(r.nan_count, 1);
   EXPECT_EQ(r.inf_count, 1);
   EXPECT_TRUE(r.has_finite);
+}
+
+// The parallel, vectorised range over many pieces agrees with a plain loop:
+// NaN and +-Inf anywhere (a piece's first and last sample too), negative zero,
+// the float extremes; a volume of only non-finite samples has no range.
+TEST(DenseVolume, RangeOverManyPiecesMatchesAPlainLoop) {
+  GridGeometry g;
+  g.dims = {1000, 70, 9};
+  DenseVolume v(g);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> value(-1e6f, 1e6f);
+  for (std::size_t n = 0; n < v.size(); ++n) v.data()[n] = value(rng);
+  const float specials[] = {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(),
+                            -std::numeric_limits<float>::infinity(), -0.0f, std::numeric_limits<float>::max(),
+                            -std::numeric_limits<float>::max(), std::numeric_limits<float>::denorm_min()};
+  for (std::size_t n : {std::size_t(0), std::size_t(65535), std::size_t(65536), v.size() - 1, std::size_t(123457), std::size_t(400000)})
+    v.data()[n] = specials[n % 7];
+  ValueRange expected;
+  float lo = INFINITY, hi = -INFINITY;
+  for (std::size_t n = 0; n < v.size(); ++n) {
+    const float x = v.data()[n];
+    if (std::isnan(x)) ++expected.nan_count;
+    else if (std::isinf(x)) ++expected.inf_count;
+    else lo = std::min(lo, x), hi = std::max(hi, x);
+  }
+  const ValueRange r = v.range();
+  EXPECT_EQ(r.min, lo);
+  EXPECT_EQ(r.max, hi);
+  EXPECT_EQ(r.nan_count, expected.nan_count);
+  EXPECT_EQ(r.inf_count, expected.inf_count);
+  EXPECT_TRUE(r.has_finite);
+
+  for (std::size_t n = 0; n < v.size(); ++n) v.data()[n] = specials[n % 3];
+  const ValueRange none = v.range();
+  EXPECT_FALSE(none.has_finite);
+  EXPECT_EQ(none.nan_count + none.inf_count, Index(v.size()));
 }
 
 }  // namespace
