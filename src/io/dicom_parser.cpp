@@ -2,6 +2,7 @@
 // reading the tags of an image slice and skipping everything else.
 #include "dicom_parser.h"
 
+#include "float_sample.h"
 #include "header_checks.h"
 
 #include "isomesh/core/error.h"
@@ -10,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <stdexcept>
 #include <string_view>
 #include <vector>
 
@@ -452,8 +454,12 @@ DicomSlice parse_dicom(const std::uint8_t* data, std::size_t size, const std::st
   return s;
 }
 
-void decode_dicom_pixels(const DicomSlice& s, const std::uint8_t* data, std::size_t size, float* out,
-                         const std::string& source) {
+namespace {
+
+// Calls out(n, stored) for every pixel n of the slice, stored the pixel's
+// BitsStored bits, sign-extended for pixel representation 1.
+template <class Out>
+void for_each_stored(const DicomSlice& s, const std::uint8_t* data, std::size_t size, const std::string& source, Out&& out) {
   if (!s.has_pixel_data || s.pixel_offset > size || size - s.pixel_offset < s.pixel_bytes_needed() ||
       (s.bits_allocated != 8 && s.bits_allocated != 16 && s.bits_allocated != 32) || s.bits_stored == 0 ||
       s.bits_stored > s.bits_allocated || !s.high_bit || *s.high_bit >= s.bits_allocated ||
@@ -465,8 +471,6 @@ void decode_dicom_pixels(const DicomSlice& s, const std::uint8_t* data, std::siz
   const std::uint64_t mask = (std::uint64_t(1) << s.bits_stored) - 1;
   const std::uint64_t sign = std::uint64_t(1) << (s.bits_stored - 1);
   const bool is_signed = s.pixel_representation == 1;
-  const double slope = s.rescale_slope.value_or(1.0);
-  const double intercept = s.rescale_intercept.value_or(0.0);
   const std::size_t bytes = s.bits_allocated / 8u;
   for (std::size_t n = 0; n < count; ++n) {
     std::uint64_t raw = 0;
@@ -477,9 +481,41 @@ void decode_dicom_pixels(const DicomSlice& s, const std::uint8_t* data, std::siz
       for (std::size_t b = 0; b < bytes; ++b) raw |= std::uint64_t(q[s.big_endian ? bytes - 1 - b : b]) << (8 * b);
     }
     const std::uint64_t bits = (raw >> shift) & mask;
-    const double stored = is_signed && (bits & sign) ? double(std::int64_t(bits) - std::int64_t(mask) - 1) : double(bits);
-    out[n] = float(slope * stored + intercept);
+    out(n, is_signed && (bits & sign) ? std::int64_t(bits) - std::int64_t(mask) - 1 : std::int64_t(bits));
   }
+}
+
+template <typename T>
+void decode_stored(const DicomSlice& s, const std::uint8_t* data, std::size_t size, T* out, const std::string& source) {
+  for_each_stored(s, data, size, source, [out](std::size_t n, std::int64_t stored) { out[n] = T(stored); });
+}
+
+}  // namespace
+
+void decode_dicom_pixels(const DicomSlice& s, const std::uint8_t* data, std::size_t size, float* out,
+                         const std::string& source) {
+  const double slope = s.rescale_slope.value_or(1.0);
+  const double intercept = s.rescale_intercept.value_or(0.0);
+  for_each_stored(s, data, size, source,
+                  [&](std::size_t n, std::int64_t stored) { out[n] = to_float_sample(slope * double(stored) + intercept); });
+}
+
+StoredType dicom_stored_type(const DicomSlice& s) {
+  const bool is_signed = s.pixel_representation == 1;
+  if (s.bits_allocated == 8) return is_signed ? StoredType::int8 : StoredType::uint8;
+  if (s.bits_allocated == 16) return is_signed ? StoredType::int16 : StoredType::uint16;
+  return StoredType::float32;
+}
+
+void decode_dicom_stored(const DicomSlice& s, const std::uint8_t* data, std::size_t size, void* out, const std::string& source) {
+  switch (dicom_stored_type(s)) {
+    case StoredType::uint8: return decode_stored(s, data, size, static_cast<std::uint8_t*>(out), source);
+    case StoredType::int8: return decode_stored(s, data, size, static_cast<std::int8_t*>(out), source);
+    case StoredType::uint16: return decode_stored(s, data, size, static_cast<std::uint16_t*>(out), source);
+    case StoredType::int16: return decode_stored(s, data, size, static_cast<std::int16_t*>(out), source);
+    case StoredType::float32: break;
+  }
+  throw std::logic_error("decode_dicom_stored: " + source + " has no kept type");
 }
 
 }  // namespace isomesh::detail

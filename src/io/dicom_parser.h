@@ -13,6 +13,8 @@
 // items of undefined length are walked (not searched for delimiters) with a
 // nesting bound, and nothing is allocated from a field that was not checked
 // against the buffer. Failures throw InputError "<source>: <problem>".
+#include "isomesh/volume/sample_volume.h"
+
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -84,6 +86,14 @@ DicomSlice parse_dicom(const std::uint8_t* data, std::size_t size, const std::st
 // `data` and `size` are the buffer the slice was parsed from.
 void decode_dicom_pixels(const DicomSlice& slice, const std::uint8_t* data, std::size_t size, float* out,
                          const std::string& source);
+
+// The same pixels as stored (masked and sign-extended, not rescaled), into
+// integers of 8 or 16 bits that hold BitsStored (dicom_stored_type tells).
+void decode_dicom_stored(const DicomSlice& slice, const std::uint8_t* data, std::size_t size, void* out,
+                         const std::string& source);
+// uint8, int8, uint16 or int16 for a slice of at most 16 allocated bits;
+// float32 (not kept) otherwise.
+StoredType dicom_stored_type(const DicomSlice& slice);
 
 // A name for a transfer syntax UID ("JPEG Baseline (Process 1)"), or the UID.
 std::string transfer_syntax_name(const std::string& uid);

@@ -83,7 +83,9 @@ glm::dmat3 slice_axes(const fs::path& file, const std::array<double, 6>& o) {
 
 }  // namespace
 
-DenseVolume read_dicom_series(const fs::path& folder, VolumeInfo* info) {
+DenseVolume read_dicom_series(const fs::path& folder, VolumeInfo* info) { return read_dicom_series_samples(folder, info).to_dense(); }
+
+SampleVolume read_dicom_series_samples(const fs::path& folder, VolumeInfo* info) {
   std::error_code ec;
   if (!fs::exists(folder, ec)) fail(folder, "no such folder");
   if (!fs::is_directory(folder, ec)) fail(folder, "not a folder (a DICOM series is read from a folder of slices)");
@@ -275,11 +277,26 @@ DenseVolume read_dicom_series(const fs::path& folder, VolumeInfo* info) {
   g.spacing = spacing;
   g.axes = axes;
   if (h0.position) g.origin = Vec3((*slices.front().header.position)[0], (*slices.front().header.position)[1], (*slices.front().header.position)[2]);
-  DenseVolume volume(g);
+  // Slices that agree on their pixel type and rescaling are kept as stored
+  // (8 or 16 bits), with the rescaling as the volume's value table.
+  bool uniform = detail::dicom_stored_type(h0) != StoredType::float32;
+  for (const Slice& s : slices)
+    uniform = uniform && detail::dicom_stored_type(s.header) == detail::dicom_stored_type(h0) &&
+              s.header.rescale_slope.value_or(1.0) == h0.rescale_slope.value_or(1.0) &&
+              s.header.rescale_intercept.value_or(0.0) == h0.rescale_intercept.value_or(0.0);
   const std::size_t per_slice = std::size_t(h0.rows) * std::size_t(h0.columns);
-  for (std::size_t k = 0; k < n; ++k)
-    detail::decode_dicom_pixels(slices[k].header, slices[k].pixels.data(), slices[k].pixels.size(),
-                                volume.data() + k * per_slice, slices[k].file.string());
+  SampleVolume volume = uniform ? SampleVolume(g, detail::dicom_stored_type(h0), h0.rescale_slope.value_or(1.0),
+                                               h0.rescale_intercept.value_or(0.0))
+                                : SampleVolume(DenseVolume(g));
+  for (std::size_t k = 0; k < n; ++k) {
+    const Slice& s = slices[k];
+    if (uniform)
+      detail::decode_dicom_stored(s.header, s.pixels.data(), s.pixels.size(),
+                                  static_cast<unsigned char*>(volume.stored_data()) + k * per_slice * stored_bytes(volume.type()),
+                                  s.file.string());
+    else
+      detail::decode_dicom_pixels(s.header, s.pixels.data(), s.pixels.size(), volume.floats().data() + k * per_slice, s.file.string());
+  }
 
   if (info) {
     VolumeInfo out;

@@ -827,7 +827,7 @@ std::uint64_t read_into(std::istream& in, std::uint64_t limit, const Sink& sink)
 SampleVolume allocate(const GridGeometry& geometry, const ScalarType& type, const fs::path& source) {
   if (const std::optional<RawSampleType> kept = kept_type(type)) return detail::allocate_samples(geometry, *kept, 1.0, 0.0, source);
   try {
-    return SampleVolume(DenseVolume(geometry));
+    return SampleVolume(DenseVolume(geometry, DenseVolume::Uninitialized{}));
   } catch (const std::bad_alloc&) {
     fail(source, "not enough memory for " + std::to_string(geometry.sample_count()) + " samples");
   } catch (const std::length_error&) {

@@ -153,7 +153,7 @@ InflateResult inflate_file(const fs::path& file, std::uint64_t offset, std::uint
 
 DenseVolume allocate_volume(const GridGeometry& geometry, const fs::path& source) {
   try {
-    return DenseVolume(geometry);
+    return DenseVolume(geometry, DenseVolume::Uninitialized{});
   } catch (const std::bad_alloc&) {
     fail(source, "not enough memory for " + std::to_string(geometry.sample_count()) + " samples");
   } catch (const std::length_error&) {

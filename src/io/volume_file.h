@@ -4,6 +4,8 @@
 #include "isomesh/core/grid_geometry.h"
 #include "isomesh/volume/dense_volume.h"
 
+#include "float_sample.h"
+
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -15,13 +17,6 @@
 
 namespace isomesh::detail {
 
-// A sample as float: beyond float's range it is infinity with its sign,
-// explicitly (the cast itself would be undefined).
-inline float to_float_sample(double v) {
-  if (std::isfinite(v) && std::abs(v) > double(std::numeric_limits<float>::max()))
-    return std::signbit(v) ? -std::numeric_limits<float>::infinity() : std::numeric_limits<float>::infinity();
-  return static_cast<float>(v);
-}
 
 // Deflate expands data at most this many times (zlib's technical notes:
 // 1032:1), so compressed data of n bytes cannot hold more than 1032 n.
@@ -73,7 +68,8 @@ InflateResult inflate_file(const std::filesystem::path& file, std::uint64_t offs
                            std::uint64_t enough, const std::filesystem::path& source, const std::string& what,
                            const InflateSink& sink);
 
-// A volume of this geometry, or "not enough memory for N samples".
+// A volume of this geometry, its samples not yet written (the reader writes
+// every one), or "not enough memory for N samples".
 DenseVolume allocate_volume(const GridGeometry& geometry, const std::filesystem::path& source);
 
 }  // namespace isomesh::detail

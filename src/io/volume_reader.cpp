@@ -91,7 +91,7 @@ SampleVolume read_volume_samples(const fs::path& path, const ReadOptions& option
     return detail::read_raw(path, *options.raw, out, options.progress);
   }
   if (fs::is_directory(status)) {
-    return SampleVolume(read_dicom_series(path, &out));
+    return read_dicom_series_samples(path, &out);
   }
   const std::string ext = volume_file_extension(path);
   if (ext == ".nrrd" || ext == ".nhdr") return detail::read_nrrd_volume(path, out, options.progress);

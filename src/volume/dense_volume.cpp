@@ -14,6 +14,10 @@ namespace isomesh {
 DenseVolume::DenseVolume(const GridGeometry& geometry, float fill)
     : geometry_(geometry), values_(std::size_t(geometry.empty() ? 0 : geometry.sample_count()), fill) {}
 
+DenseVolume::DenseVolume(const GridGeometry& geometry, Uninitialized) : geometry_(geometry) {
+  values_.resize(std::size_t(geometry.empty() ? 0 : geometry.sample_count()));
+}
+
 namespace {
 
 struct Span {

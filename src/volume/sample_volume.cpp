@@ -183,7 +183,7 @@ ValueRange SampleVolume::range() const {
 
 DenseVolume SampleVolume::to_dense() && {
   if (is_float()) return std::move(floats_);
-  DenseVolume out(geometry_);
+  DenseVolume out(geometry_, DenseVolume::Uninitialized{});
   float* dst = out.data();
   visit([&](const auto& reader) {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, size(), std::size_t(1) << 18), [&](const tbb::blocked_range<std::size_t>& r) {

@@ -213,6 +213,27 @@ TEST_F(Dicom, RescaleGivesHounsfieldUnitsExactly) {
   EXPECT_EQ(info.sample_type, "int16");
   EXPECT_EQ(info.rescale_slope, 0.5);
   EXPECT_EQ(info.rescale_intercept, -1024.0);
+  // Kept as stored int16, the rescaling in the value table: the same floats.
+  const SampleVolume stored = read_dicom_series_samples(dir);
+  ASSERT_EQ(stored.type(), StoredType::int16);
+  EXPECT_EQ(static_cast<const std::int16_t*>(stored.stored_data())[4 + 2], 2049);
+  for (Index k = 0; k < 3; ++k)
+    for (Index i = 0; i < 4; ++i) EXPECT_EQ(stored.value(i, 0, k), v.at(i, 0, k));
+  // Slices that rescale differently are read as floats, each its own.
+  TestSlice odd;
+  odd.modality = "CT";
+  odd.pixel_representation = 1;
+  odd.rows = 1;
+  odd.columns = 4;
+  odd.position = std::array<double, 3>{0, 0, 3.0};
+  odd.rescale_slope = 1.0;
+  odd.rescale_intercept = -1000.0;
+  odd.values = {0, 1, 2, 3};
+  write(dir / "ct3", test::encode_slice(odd));
+  const SampleVolume mixed = read_dicom_series_samples(dir);
+  EXPECT_TRUE(mixed.is_float());
+  EXPECT_EQ(mixed.value(1, 0, 3), -999.0f);
+  EXPECT_EQ(mixed.value(1, 0, 0), -1024.0f);
 }
 
 TEST_F(Dicom, BitLayouts) {
@@ -250,6 +271,20 @@ TEST_F(Dicom, BitLayouts) {
       std::vector<float> got(4);
       detail::decode_dicom_pixels(h, file.data(), file.size(), got.data(), "x.dcm");
       EXPECT_EQ(got, l.expected);
+      // As stored, in the type that holds them (8 and 16 bits).
+      if (l.allocated <= 16) {
+        std::int16_t words[4] = {};
+        std::int8_t bytes[4] = {};
+        void* out = l.allocated == 8 ? static_cast<void*>(bytes) : static_cast<void*>(words);
+        detail::decode_dicom_stored(h, file.data(), file.size(), out, "x.dcm");
+        for (std::size_t n = 0; n < 4; ++n) {
+          const double value = l.allocated == 8 ? (l.representation ? double(bytes[n]) : double(std::uint8_t(bytes[n])))
+                                                : (l.representation ? double(words[n]) : double(std::uint16_t(words[n])));
+          EXPECT_EQ(float(value), l.expected[n]) << n;
+        }
+      } else {
+        EXPECT_EQ(detail::dicom_stored_type(h), StoredType::float32);
+      }
     }
 }
 

@@ -34,5 +34,8 @@
 namespace isomesh {
 
 DenseVolume read_dicom_series(const std::filesystem::path& folder, VolumeInfo* info = nullptr);
+// The same, with 8- and 16-bit pixels kept as stored when every slice has the
+// same pixel type and rescaling (read_dicom_series is their float copy).
+SampleVolume read_dicom_series_samples(const std::filesystem::path& folder, VolumeInfo* info = nullptr);
 
 }  // namespace isomesh

@@ -88,8 +88,8 @@ bool is_volume_path(const std::filesystem::path& path);
 
 DenseVolume read_volume(const std::filesystem::path& path, const ReadOptions& options = {}, VolumeInfo* info = nullptr);
 
-// The same samples with 8- and 16-bit integers of raw, NRRD and NIfTI files
-// kept at their type (a quarter or half of a float copy's memory), other
+// The same samples with 8- and 16-bit integers of raw, NRRD, NIfTI and DICOM
+// files kept at their type (a quarter or half of a float copy's memory), other
 // files' as floats; read_volume gives their float copy. The meshers take
 // either (volume/sample_volume.h).
 SampleVolume read_volume_samples(const std::filesystem::path& path, const ReadOptions& options = {}, VolumeInfo* info = nullptr);

@@ -1,5 +1,6 @@
 #pragma once
 // A dense grid of float32 samples with its geometry, x fastest.
+#include "isomesh/core/bulk_allocator.h"
 #include "isomesh/core/grid_geometry.h"
 
 #include <cstddef>
@@ -17,8 +18,13 @@ struct ValueRange {
 
 class DenseVolume {
  public:
+  struct Uninitialized {};
+
   DenseVolume() = default;
   explicit DenseVolume(const GridGeometry& geometry, float fill = 0.0f);
+  // Samples not written yet (for readers that write every one): no fill pass,
+  // and large volumes on huge pages where the kernel allows.
+  DenseVolume(const GridGeometry& geometry, Uninitialized);
 
   const GridGeometry& geometry() const { return geometry_; }
   const Index3& dims() const { return geometry_.dims; }
@@ -34,7 +40,7 @@ class DenseVolume {
 
  private:
   GridGeometry geometry_;
-  std::vector<float> values_;
+  std::vector<float, BulkAllocator<float>> values_;
 };
 
 }  // namespace isomesh
