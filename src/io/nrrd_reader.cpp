@@ -637,66 +637,21 @@ void convert(const unsigned char* in, std::size_t count, bool swap, float* out) 
   }
 }
 
-// Turns a byte stream, in pieces of any length, into float samples.
-class Decoder {
- public:
-  Decoder(ScalarType type, bool swap, float* out, std::uint64_t samples)
-      : type_(type), swap_(swap), out_(out), samples_(samples) {}
-
-  bool done() const { return filled_ == samples_; }
-  std::uint64_t bytes_taken() const { return filled_ * type_.bytes + carried_; }
-
-  // Takes up to n bytes; returns how many it took (fewer only when done).
-  std::size_t feed(const unsigned char* p, std::size_t n) {
-    const std::size_t size = type_.bytes;
-    std::size_t taken = 0;
-    if (carried_ > 0) {
-      const std::size_t k = std::min(size - carried_, n);
-      std::memcpy(carry_ + carried_, p, k);
-      carried_ += k;
-      taken += k;
-      if (carried_ < size) return taken;
-      convert_run(carry_, 1);
-      carried_ = 0;
-    }
-    const std::uint64_t room = samples_ - filled_;
-    const std::size_t whole = std::size_t(std::min<std::uint64_t>((n - taken) / size, room));
-    convert_run(p + taken, whole);
-    taken += whole * size;
-    if (!done() && taken < n) {  // a partial sample at the end
-      carried_ = n - taken;
-      std::memcpy(carry_, p + taken, carried_);
-      taken = n;
-    }
-    return taken;
+// Float samples from `count` samples of `type` at p.
+void convert_run(const ScalarType& type, bool swap, const unsigned char* p, std::size_t count, float* out) {
+  switch (type.scalar) {
+    case Scalar::int8: convert<std::int8_t>(p, count, swap, out); break;
+    case Scalar::uint8: convert<std::uint8_t>(p, count, swap, out); break;
+    case Scalar::int16: convert<std::int16_t>(p, count, swap, out); break;
+    case Scalar::uint16: convert<std::uint16_t>(p, count, swap, out); break;
+    case Scalar::int32: convert<std::int32_t>(p, count, swap, out); break;
+    case Scalar::uint32: convert<std::uint32_t>(p, count, swap, out); break;
+    case Scalar::int64: convert<std::int64_t>(p, count, swap, out); break;
+    case Scalar::uint64: convert<std::uint64_t>(p, count, swap, out); break;
+    case Scalar::float32: convert<float>(p, count, swap, out); break;
+    case Scalar::float64: convert<double>(p, count, swap, out); break;
   }
-
- private:
-  void convert_run(const unsigned char* p, std::size_t count) {
-    float* out = out_ + filled_;
-    switch (type_.scalar) {
-      case Scalar::int8: convert<std::int8_t>(p, count, swap_, out); break;
-      case Scalar::uint8: convert<std::uint8_t>(p, count, swap_, out); break;
-      case Scalar::int16: convert<std::int16_t>(p, count, swap_, out); break;
-      case Scalar::uint16: convert<std::uint16_t>(p, count, swap_, out); break;
-      case Scalar::int32: convert<std::int32_t>(p, count, swap_, out); break;
-      case Scalar::uint32: convert<std::uint32_t>(p, count, swap_, out); break;
-      case Scalar::int64: convert<std::int64_t>(p, count, swap_, out); break;
-      case Scalar::uint64: convert<std::uint64_t>(p, count, swap_, out); break;
-      case Scalar::float32: convert<float>(p, count, swap_, out); break;
-      case Scalar::float64: convert<double>(p, count, swap_, out); break;
-    }
-    filled_ += count;
-  }
-
-  ScalarType type_;
-  bool swap_;
-  float* out_;
-  std::uint64_t samples_;
-  std::uint64_t filled_ = 0;
-  unsigned char carry_[8] = {};
-  std::size_t carried_ = 0;
-};
+}
 
 // 8- and 16-bit integers are kept at their type (sample_decoding.h).
 std::optional<RawSampleType> kept_type(const ScalarType& type) {
@@ -709,30 +664,16 @@ std::optional<RawSampleType> kept_type(const ScalarType& type) {
   }
 }
 
-// Fills a volume from the data's bytes: kept types as stored, the others
-// decoded into floats.
-class VolumeFiller {
- public:
-  VolumeFiller(const ScalarType& type, bool swap, SampleVolume& volume, const ProgressCallback& progress)
-      : progress_(progress), total_(std::uint64_t(volume.size()) * type.bytes) {
-    if (volume.is_float())
-      decoder_.emplace(type, swap, volume.floats().data(), volume.size());
-    else
-      stream_.emplace(*kept_type(type), swap, 1.0, 0.0, volume);
-  }
-  bool done() const { return stream_ ? stream_->done() : decoder_->done(); }
-  std::uint64_t bytes_taken() const { return stream_ ? stream_->bytes_taken() : decoder_->bytes_taken(); }
-  void feed(const unsigned char* p, std::size_t n) {
-    stream_ ? stream_->feed(p, n) : decoder_->feed(p, n);
-    if (progress_ && total_ > 0) progress_(double(bytes_taken()) / double(total_));
-  }
-
- private:
-  const ProgressCallback& progress_;
-  std::uint64_t total_;
-  std::optional<detail::SampleStream> stream_;
-  std::optional<Decoder> decoder_;
-};
+// A stream that fills the volume from the data's bytes: kept types as
+// stored, the others decoded into floats.
+detail::SampleStream volume_stream(const ScalarType& type, bool swap, SampleVolume& volume, const ProgressCallback& progress) {
+  if (!volume.is_float()) return detail::SampleStream(*kept_type(type), swap, 1.0, 0.0, volume, &progress);
+  float* out = volume.floats().data();
+  return detail::SampleStream(
+      type.bytes, volume.size(),
+      [type, swap, out](const unsigned char* p, std::size_t count, std::uint64_t first) { convert_run(type, swap, p, count, out + first); },
+      &progress);
+}
 
 // Bytes from the current position to the end, if the stream can tell.
 std::optional<std::uint64_t> remaining_bytes(std::istream& in) {
@@ -884,7 +825,7 @@ SampleVolume read_data(std::istream& in, const Layout& L, const fs::path& source
     if (!*data) fail(source, where + "cannot seek past the byte skip");
 
     volume = allocate(L.geometry, L.type, source);
-    VolumeFiller decoder(L.type, L.swap, volume, progress);
+    detail::SampleStream decoder = volume_stream(L.type, L.swap, volume, progress);
     const std::uint64_t got = read_into(*data, L.bytes, [&](const unsigned char* p, std::size_t n) {
       decoder.feed(p, n);
       return !decoder.done();
@@ -903,7 +844,7 @@ SampleVolume read_data(std::istream& in, const Layout& L, const fs::path& source
     fail(source, where + truncated(L.bytes, produced > skip ? produced - skip : 0));
   }
   volume = allocate(L.geometry, L.type, source);
-  VolumeFiller decoder(L.type, L.swap, volume, progress);
+  detail::SampleStream decoder = volume_stream(L.type, L.swap, volume, progress);
   std::uint64_t skipped = 0;
   inflate_into(
       *data,

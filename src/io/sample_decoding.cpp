@@ -79,13 +79,35 @@ SampleVolume allocate_samples(const GridGeometry& geometry, RawSampleType type, 
   }
 }
 
+SampleStream::SampleStream(std::size_t sample_bytes, std::uint64_t samples, DecodeRun decode, const ProgressCallback* progress)
+    : size_(sample_bytes), samples_(samples), decode_(std::move(decode)), progress_(progress && *progress ? progress : nullptr) {
+  if (size_ == 0 || size_ > sizeof carry_) throw std::logic_error("SampleStream: samples of 1 to 8 bytes");
+}
+
+namespace {
+
+SampleStream::DecodeRun decode_into(RawSampleType type, bool swap, double slope, double intercept, SampleVolume& out) {
+  if (out.type() != stored_type_of(type)) throw std::logic_error("SampleStream: the volume holds another type");
+  const std::size_t size = sample_bytes(type);
+  swap = swap && size > 1;
+  if (!out.is_float()) {
+    auto* stored = static_cast<unsigned char*>(out.stored_data());
+    return [stored, size, swap](const unsigned char* p, std::size_t count, std::uint64_t first) {
+      std::memcpy(stored + first * size, p, count * size);
+      if (swap) swap_pairs(stored + first * size, count);
+    };
+  }
+  float* floats = out.floats().data();
+  return [=](const unsigned char* p, std::size_t count, std::uint64_t first) {
+    decode(type, p, count, swap, slope, intercept, floats + first);
+  };
+}
+
+}  // namespace
+
 SampleStream::SampleStream(RawSampleType type, bool swap, double slope, double intercept, SampleVolume& out,
                            const ProgressCallback* progress)
-    : type_(type), swap_(swap && sample_bytes(type) > 1), slope_(slope), intercept_(intercept), size_(sample_bytes(type)),
-      stored_(out.is_float() ? nullptr : static_cast<unsigned char*>(out.stored_data())),
-      floats_(out.is_float() ? out.floats().data() : nullptr), samples_(out.size()), progress_(progress && *progress ? progress : nullptr) {
-  if (out.type() != stored_type_of(type)) throw std::logic_error("SampleStream: the volume holds another type");
-}
+    : SampleStream(sample_bytes(type), out.size(), decode_into(type, swap, slope, intercept, out), progress) {}
 
 std::size_t SampleStream::feed(const unsigned char* p, std::size_t n) {
   std::size_t taken = 0;
@@ -110,13 +132,7 @@ std::size_t SampleStream::feed(const unsigned char* p, std::size_t n) {
 }
 
 void SampleStream::decode_run(const unsigned char* p, std::size_t count) {
-  if (stored_) {
-    unsigned char* out = stored_ + filled_ * size_;
-    std::memcpy(out, p, count * size_);
-    if (swap_) swap_pairs(out, count);
-  } else {
-    decode(type_, p, count, swap_, slope_, intercept_, floats_ + filled_);
-  }
+  if (count > 0) decode_(p, count, filled_);
   filled_ += count;
   if (progress_ && samples_ > 0) (*progress_)(double(filled_) / double(samples_));
 }

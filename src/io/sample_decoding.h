@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 
 namespace isomesh::detail {
 
@@ -23,12 +24,17 @@ StoredType stored_type_of(RawSampleType type);
 SampleVolume allocate_samples(const GridGeometry& geometry, RawSampleType type, double slope, double intercept,
                               const std::filesystem::path& source);
 
-// Turns a stream of sample bytes, in pieces of any length, into `out`'s
-// samples from the first on (allocate_samples made `out` for this type and
-// scaling).
+// Turns a stream of sample bytes, in pieces of any length, into samples:
+// whole samples go to `decode` in runs, a sample cut between two pieces is
+// put together first. `progress`, if given, hears the fraction filled.
 class SampleStream {
  public:
-  // `progress`, if given, hears the fraction of the samples filled.
+  // Decodes `count` whole samples at p, the first of them sample `first`.
+  using DecodeRun = std::function<void(const unsigned char* p, std::size_t count, std::uint64_t first)>;
+
+  SampleStream(std::size_t sample_bytes, std::uint64_t samples, DecodeRun decode, const ProgressCallback* progress = nullptr);
+  // Samples of `type` into `out` (allocate_samples made it for this type and
+  // scaling), from its first sample on.
   SampleStream(RawSampleType type, bool swap, double slope, double intercept, SampleVolume& out,
                const ProgressCallback* progress = nullptr);
 
@@ -40,13 +46,9 @@ class SampleStream {
  private:
   void decode_run(const unsigned char* p, std::size_t count);
 
-  RawSampleType type_;
-  bool swap_;
-  double slope_, intercept_;
-  std::size_t size_;
-  unsigned char* stored_;  // kept types
-  float* floats_;          // converted types
+  std::size_t size_;  // bytes a sample, at most 8
   std::uint64_t samples_, filled_ = 0;
+  DecodeRun decode_;
   unsigned char carry_[8] = {};
   std::size_t carried_ = 0;
   const ProgressCallback* progress_;
