@@ -45,9 +45,9 @@ MarchingCubesOptions marching_cubes_options(const MeshOptions& options) {
   return o;
 }
 
-}  // namespace
-
-IndexedMesh extract_isosurface(const SampleVolume& volume, double iso, MeshMethod method, const MeshOptions& options) {
+// Float volumes and samples at their stored type alike.
+template <class Volume>
+IndexedMesh extract(const Volume& volume, double iso, MeshMethod method, const MeshOptions& options) {
   const MarchingCubesOptions o = marching_cubes_options(options);
   switch (method) {
     case MeshMethod::mc: return marching_cubes(volume, iso, o);
@@ -56,13 +56,14 @@ IndexedMesh extract_isosurface(const SampleVolume& volume, double iso, MeshMetho
   throw std::logic_error("extract_isosurface: unknown method");
 }
 
+}  // namespace
+
+IndexedMesh extract_isosurface(const SampleVolume& volume, double iso, MeshMethod method, const MeshOptions& options) {
+  return extract(volume, iso, method, options);
+}
+
 IndexedMesh extract_isosurface(const DenseVolume& volume, double iso, MeshMethod method, const MeshOptions& options) {
-  const MarchingCubesOptions o = marching_cubes_options(options);
-  switch (method) {
-    case MeshMethod::mc: return marching_cubes(volume, iso, o);
-    case MeshMethod::mc33: return marching_cubes_33(volume, iso, o);
-  }
-  throw std::logic_error("extract_isosurface: unknown method");
+  return extract(volume, iso, method, options);
 }
 
 }  // namespace isomesh

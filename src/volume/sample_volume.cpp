@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <type_traits>
 #include <utility>
 
 namespace isomesh {
@@ -127,13 +128,9 @@ float SampleVolume::value(Index i, Index j, Index k) const {
 const std::vector<std::uint64_t>& SampleVolume::stored_counts() const {
   if (is_float()) throw std::logic_error("SampleVolume::stored_counts: float samples have no stored codes");
   if (counts_.empty()) {
-    switch (type_) {
-      case StoredType::uint8: counts_ = count_codes(static_cast<const std::uint8_t*>(stored_data()), size()); break;
-      case StoredType::int8: counts_ = count_codes(static_cast<const std::int8_t*>(stored_data()), size()); break;
-      case StoredType::uint16: counts_ = count_codes(static_cast<const std::uint16_t*>(stored_data()), size()); break;
-      case StoredType::int16: counts_ = count_codes(static_cast<const std::int16_t*>(stored_data()), size()); break;
-      case StoredType::float32: break;
-    }
+    visit([&](const auto& reader) {
+      if constexpr (!std::is_same_v<std::remove_cvref_t<decltype(*reader.samples)>, float>) counts_ = count_codes(reader.samples, size());
+    });
   }
   return counts_;
 }
@@ -145,13 +142,9 @@ ValueRange SampleVolume::range() const {
   // The table is monotone, so the values span table[lowest code] to
   // table[highest code]; only infinities (a huge slope) need the counts.
   std::pair<int, int> span;
-  switch (type_) {
-    case StoredType::uint8: span = code_span(static_cast<const std::uint8_t*>(stored_data()), size()); break;
-    case StoredType::int8: span = code_span(static_cast<const std::int8_t*>(stored_data()), size()); break;
-    case StoredType::uint16: span = code_span(static_cast<const std::uint16_t*>(stored_data()), size()); break;
-    case StoredType::int16: span = code_span(static_cast<const std::int16_t*>(stored_data()), size()); break;
-    case StoredType::float32: break;
-  }
+  visit([&](const auto& reader) {
+    if constexpr (!std::is_same_v<std::remove_cvref_t<decltype(*reader.samples)>, float>) span = code_span(reader.samples, size());
+  });
   const float a = table_[std::size_t(span.first)], b = table_[std::size_t(span.second)];
   if (std::isfinite(a) && std::isfinite(b)) {
     r.min = std::min(a, b);
