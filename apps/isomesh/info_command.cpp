@@ -50,19 +50,23 @@ void run_info(const InfoArgs& args) {
   if (!args.stats.empty()) check_output(args.stats);
   ThreadLimit limit(args.grid.threads);
   args.grid.check_scene_grid(args.input, args.volume.read_options());
-  LoadedInput in = load_input(args.input, args.grid.voxelize(), args.volume.read_options());
+  // Integer scans stay at their stored type: the histogram comes from the
+  // count of each stored value.
+  const bool keep_stored_type = args.volume.roi.empty() && args.volume.downsample == 1;
+  LoadedInput in = load_input(args.input, args.grid.voxelize(), args.volume.read_options(), keep_stored_type);
   args.volume.reduce(in);
-  const GridGeometry& g = in.volume.geometry();
-  const ValueRange range = in.volume.range();
+  const GridGeometry g = in.geometry();
+  const ValueRange range = in.range();
+  auto histogram = [&](int bins) { return in.stored ? value_histogram(*in.stored, bins) : value_histogram(in.volume, bins); };
 
   Report r;
-  add_input(r, in);
+  add_input(r, in, g);
   r.add("samples", g.sample_count());
   r.add("value_range", {range.min, range.max}, range.has_finite ? "[" + format_number(range.min) + ", " + format_number(range.max) + "]" : "no finite sample");
   r.add("nan_samples", range.nan_count);
   r.add("inf_samples", range.inf_count);
 
-  const ValueHistogram fine = value_histogram(in.volume, 1024);
+  const ValueHistogram fine = histogram(1024);
   nlohmann::json pct = nlohmann::json::object();
   std::string pct_line;
   for (double q : {0.01, 0.05, 0.25, 0.5, 0.75, 0.95, 0.99}) {
@@ -72,7 +76,7 @@ void run_info(const InfoArgs& args) {
     pct_line += (pct_line.empty() ? "" : ", ") + name + " " + format_number(v, 5);
   }
   r.add("percentiles", pct, fine.total ? pct_line : "none");
-  const ValueHistogram coarse = value_histogram(in.volume, args.bins);
+  const ValueHistogram coarse = histogram(args.bins);
   r.add("histogram", {{"min", coarse.min}, {"max", coarse.max}, {"counts", coarse.counts}},
         std::to_string(coarse.counts.size()) + " bins" + (coarse.total ? histogram_lines(coarse) : std::string(" (no finite sample)")));
 

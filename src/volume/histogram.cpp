@@ -6,22 +6,52 @@
 
 namespace isomesh {
 
-ValueHistogram value_histogram(const DenseVolume& volume, int bins) {
+namespace {
+
+// The histogram's bins over a range, and the bin of a finite value.
+ValueHistogram empty_histogram(const ValueRange& r, int bins) {
   if (bins < 1) throw std::invalid_argument("value_histogram: bins must be at least 1");
   ValueHistogram h;
   h.counts.assign(std::size_t(bins), 0);
-  const ValueRange r = volume.range();
-  if (!r.has_finite) return h;
-  h.min = r.min;
-  h.max = r.max;
+  if (r.has_finite) {
+    h.min = r.min;
+    h.max = r.max;
+  }
+  return h;
+}
+
+std::size_t bin_of(const ValueHistogram& h, double v) {
   const double span = h.max - h.min;
+  if (!(span > 0.0)) return 0;
+  return std::min(h.counts.size() - 1, std::size_t((v - h.min) / span * double(h.counts.size())));
+}
+
+}  // namespace
+
+ValueHistogram value_histogram(const DenseVolume& volume, int bins) {
+  const ValueRange r = volume.range();
+  ValueHistogram h = empty_histogram(r, bins);
+  if (!r.has_finite) return h;
   const float* v = volume.data();
   for (std::size_t i = 0; i < volume.size(); ++i) {
     if (!std::isfinite(v[i])) continue;
-    std::size_t b = 0;
-    if (span > 0.0) b = std::min(std::size_t(bins - 1), std::size_t((double(v[i]) - h.min) / span * bins));
-    ++h.counts[b];
+    ++h.counts[bin_of(h, double(v[i]))];
     ++h.total;
+  }
+  return h;
+}
+
+ValueHistogram value_histogram(const SampleVolume& volume, int bins) {
+  if (volume.is_float()) return value_histogram(volume.floats(), bins);
+  const ValueRange r = volume.range();
+  ValueHistogram h = empty_histogram(r, bins);
+  if (!r.has_finite) return h;
+  const std::vector<std::uint64_t>& counts = volume.stored_counts();
+  const std::vector<float>& table = volume.value_table();
+  for (std::size_t s = 0; s < counts.size(); ++s) {
+    if (counts[s] == 0 || !std::isfinite(table[s])) continue;
+    h.counts[bin_of(h, double(table[s]))] += counts[s];
+    h.total += counts[s];
   }
   return h;
 }

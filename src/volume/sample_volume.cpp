@@ -51,17 +51,27 @@ int lowest_code(StoredType type) {
   return 0;
 }
 
+// Four interleaved counters per code, so that runs of one value (most of a
+// scan is air) do not wait on one counter's increments.
 template <typename T>
 std::vector<std::uint64_t> count_codes(const T* samples, std::size_t n) {
   constexpr std::size_t kCodes = std::size_t(1) << (8 * sizeof(T));
-  tbb::combinable<std::vector<std::uint64_t>> local([] { return std::vector<std::uint64_t>(kCodes, 0); });
+  tbb::combinable<std::vector<std::uint64_t>> local([] { return std::vector<std::uint64_t>(4 * kCodes, 0); });
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, std::size_t(1) << 18), [&](const tbb::blocked_range<std::size_t>& r) {
-    std::vector<std::uint64_t>& c = local.local();
-    for (std::size_t i = r.begin(); i < r.end(); ++i) ++c[std::size_t(int(samples[i]) - lowest<T>())];
+    std::uint64_t* c = local.local().data();
+    auto code = [&](std::size_t i) { return std::size_t(int(samples[i]) - lowest<T>()); };
+    std::size_t i = r.begin();
+    for (; i + 4 <= r.end(); i += 4) {
+      ++c[code(i)];
+      ++c[kCodes + code(i + 1)];
+      ++c[2 * kCodes + code(i + 2)];
+      ++c[3 * kCodes + code(i + 3)];
+    }
+    for (; i < r.end(); ++i) ++c[code(i)];
   });
   std::vector<std::uint64_t> total(kCodes, 0);
   local.combine_each([&](const std::vector<std::uint64_t>& c) {
-    for (std::size_t s = 0; s < kCodes; ++s) total[s] += c[s];
+    for (std::size_t s = 0; s < 4 * kCodes; ++s) total[s % kCodes] += c[s];
   });
   return total;
 }

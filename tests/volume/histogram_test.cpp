@@ -98,4 +98,35 @@ TEST(ThresholdSuggestions, HounsfieldBoundariesOnlyForCtValues) {
   EXPECT_EQ(suggest_thresholds(m, true).size(), 1u);
 }
 
+// Stored integers give their float copy's histogram, bin for bin: every kept
+// type, with and without scaling (a negative slope and infinities too), runs
+// of one value and scattered ones, several bin counts.
+TEST(Histogram, StoredSamplesGiveTheirFloatCopysHistogram) {
+  GridGeometry g;
+  g.dims = {301, 17, 5};
+  std::mt19937 rng(11);
+  int compared = 0;
+  for (StoredType type : {StoredType::uint8, StoredType::int8, StoredType::uint16, StoredType::int16})
+    for (const auto& [slope, intercept] : std::vector<std::pair<double, double>>{{1.0, 0.0}, {0.5, -1024.0}, {-3.0, 7.0}, {1e37, 0.0}}) {
+      SampleVolume v(g, type, slope, intercept);
+      auto* bytes = static_cast<unsigned char*>(v.stored_data());
+      std::uniform_int_distribution<int> byte(0, 255);
+      for (std::size_t n = 0; n < v.bytes(); ++n) bytes[n] = (n / 97) % 3 == 0 ? 0 : (unsigned char)byte(rng);  // runs of zeros
+      const DenseVolume floats = SampleVolume(v).to_dense();
+      for (int bins : {1, 7, 256, 1024}) {
+        const ValueHistogram a = value_histogram(v, bins), b = value_histogram(floats, bins);
+        EXPECT_EQ(a.min, b.min);
+        EXPECT_EQ(a.max, b.max);
+        EXPECT_EQ(a.total, b.total);
+        EXPECT_EQ(a.counts, b.counts) << to_string(type) << " slope " << slope << " bins " << bins;
+        ++compared;
+      }
+      // The counts add up to every sample.
+      std::uint64_t all = 0;
+      for (std::uint64_t c : v.stored_counts()) all += c;
+      EXPECT_EQ(all, v.size());
+    }
+  EXPECT_EQ(compared, 64);
+}
+
 }  // namespace

@@ -3,6 +3,7 @@
 // percentiles, and Otsu's two-class threshold (for `isomesh info` and for
 // picking a threshold when none is given).
 #include "isomesh/volume/dense_volume.h"
+#include "isomesh/volume/sample_volume.h"
 
 #include <cstdint>
 #include <vector>
@@ -24,6 +25,9 @@ struct ValueHistogram {
 // Histogram of the finite samples in `bins` bins (bins >= 1); NaN and Inf
 // are left out. A volume with one distinct value puts every sample in bin 0.
 ValueHistogram value_histogram(const DenseVolume& volume, int bins = 256);
+// The same histogram as of the samples' float copy; for stored integers from
+// the count of each stored value (one pass over the samples, none per bin).
+ValueHistogram value_histogram(const SampleVolume& volume, int bins = 256);
 
 // Otsu's threshold (Otsu 1979): the bin boundary that maximises the
 // between-class variance of the two classes it separates. Returns the
