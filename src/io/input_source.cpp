@@ -58,12 +58,6 @@ InputKind classify_input(const std::string& input, const ReadOptions& read) {
   throw InputError(input + (ext.empty() ? ": no such file or folder" : ": no such file"));
 }
 
-void LoadedInput::to_float() {
-  if (!stored) return;
-  volume = std::move(*stored).to_dense();
-  stored.reset();
-}
-
 LoadedInput load_input(const std::string& input, const VoxelizeOptions& voxelize_options, const ReadOptions& read,
                        bool keep_stored_type) {
   LoadedInput out;

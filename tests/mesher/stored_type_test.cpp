@@ -56,13 +56,18 @@ SampleVolume random_samples(const Index3& dims, ValueMap map, bool smooth, std::
   return v;
 }
 
+// Byte for byte (an empty buffer has no data pointer to compare).
+template <typename Buffer>
+bool same_bytes(const Buffer& a, const Buffer& b) {
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(a[0])) == 0);
+}
+
 void expect_same_mesh(const IndexedMesh& a, const IndexedMesh& b) {
   ASSERT_EQ(a.positions.size(), b.positions.size());
   ASSERT_EQ(a.triangles.size(), b.triangles.size());
-  ASSERT_EQ(a.normals.size(), b.normals.size());
-  EXPECT_EQ(std::memcmp(a.positions.data(), b.positions.data(), a.positions.size() * sizeof(a.positions[0])), 0);
-  EXPECT_EQ(std::memcmp(a.normals.data(), b.normals.data(), a.normals.size() * sizeof(a.normals[0])), 0);
-  EXPECT_EQ(std::memcmp(a.triangles.data(), b.triangles.data(), a.triangles.size() * sizeof(a.triangles[0])), 0);
+  EXPECT_TRUE(same_bytes(a.positions, b.positions));
+  EXPECT_TRUE(same_bytes(a.normals, b.normals));
+  EXPECT_TRUE(same_bytes(a.triangles, b.triangles));
 }
 
 // Thresholds: every distinct value of the volume (ties), midpoints between

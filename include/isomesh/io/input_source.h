@@ -24,14 +24,12 @@ struct LoadedInput {
   std::optional<VolumeInfo> volume_info;  // volume files only
   DenseVolume volume;
   // With load_input's keep_stored_type, a volume file's 8- and 16-bit
-  // integer samples at their type; `volume` is then empty until to_float().
+  // integer samples at their type; `volume` is then empty.
   std::optional<SampleVolume> stored;
   double seconds = 0.0;      // voxelizing or reading
 
   const GridGeometry& geometry() const { return stored ? stored->geometry() : volume.geometry(); }
   ValueRange range() const { return stored ? stored->range() : volume.range(); }
-  // Makes `volume` the float copy of `stored` (nothing when there is none).
-  void to_float();
 };
 
 // Which kind of input `input` names; throws InputError naming the problem
