@@ -69,7 +69,8 @@ class SampleVolume {
   // stored value, the table being monotone; from the count of each stored
   // value (stored_counts) where some values are infinite.
   ValueRange range() const;
-  // How many samples hold each stored value (integers only; index s - lowest).
+  // How many samples hold each stored value (integers only; index s - lowest),
+  // counted on the first call: not to be called from two threads at once.
   const std::vector<std::uint64_t>& stored_counts() const;
 
   // The float copy (moved out for float32). Leaves this volume empty.
