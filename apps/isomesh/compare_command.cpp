@@ -87,7 +87,7 @@ void run_compare(const CompareArgs& args) {
   args.volume.reduce(in);
   const GridGeometry& g = in.volume.geometry();
   const ValueRange range = in.volume.range();
-  const NonFinitePlan non_finite = plan_non_finite(args.input, in.volume, args.non_finite);
+  const NonFinitePlan non_finite = plan_non_finite(args.input, in.volume, range, args.non_finite);
 
   const ChosenThreshold chosen = choose_threshold(args.iso, in, range);
   const double iso = chosen.iso;

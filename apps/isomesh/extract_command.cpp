@@ -132,7 +132,7 @@ void run_extract(const ExtractArgs& args) {
   if (args.refine && !in.scene)
     throw InputError("--refine: " + args.input + " is not a procedural scene: there is no exact surface to refine onto");
   const ValueRange range = sparse ? sparse->volume.range() : in.range();
-  const NonFinitePlan non_finite = plan_non_finite(args.input, in.volume, args.non_finite);
+  const NonFinitePlan non_finite = plan_non_finite(args.input, in.volume, range, args.non_finite);
 
   const ChosenThreshold chosen = choose_threshold(args.iso, in, range);
   const double iso = chosen.iso;

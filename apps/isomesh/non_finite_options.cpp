@@ -32,8 +32,9 @@ void add_non_finite_options(CLI::App& cmd, NonFiniteArgs& args) {
       ->check(CLI::IsMember({"sign", "outside", "inside"}));
 }
 
-NonFinitePlan plan_non_finite(const std::string& input, const DenseVolume& volume, const NonFiniteArgs& args) {
+NonFinitePlan plan_non_finite(const std::string& input, const DenseVolume& volume, const ValueRange& range, const NonFiniteArgs& args) {
   NonFinitePlan plan;
+  if (range.nan_count == 0 && range.inf_count == 0) return plan;
   plan.found = find_non_finite(volume);
   const NonFiniteSamples& f = plan.found;
   if (!f.any()) return plan;

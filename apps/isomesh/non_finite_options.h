@@ -36,7 +36,8 @@ struct NonFinitePlan {
 };
 
 // Scans the volume; throws InputError "<input>: ..." when it holds non-finite
-// samples the options give no rule for.
-NonFinitePlan plan_non_finite(const std::string& input, const DenseVolume& volume, const NonFiniteArgs& args);
+// samples the options give no rule for. `range` is the volume's own: when it
+// counted no NaN or Inf, the volume is not scanned again.
+NonFinitePlan plan_non_finite(const std::string& input, const DenseVolume& volume, const ValueRange& range, const NonFiniteArgs& args);
 
 }  // namespace isomesh::cli

@@ -37,8 +37,6 @@ class ProgressLine {
   // "done in N s", if any line was printed.
   void done();
 
-  bool shown() const { return show_; }
-
  private:
   using Clock = std::chrono::steady_clock;
   bool due(Clock::time_point now) const;

@@ -155,7 +155,7 @@ void run_sweep(const SweepArgs& args) {
 
   args.volume.reduce(in);
   const ValueRange range = in.volume.range();
-  const NonFinitePlan non_finite = plan_non_finite(args.input, in.volume, args.non_finite);
+  const NonFinitePlan non_finite = plan_non_finite(args.input, in.volume, range, args.non_finite);
   if ((!args.from || !args.to) && !range.has_finite)
     throw InputError(args.input + ": the volume has no finite sample; give --from and --to");
   const double from = args.from ? *args.from : double(range.min);

@@ -61,7 +61,7 @@ void run_view(const ViewArgs& args) {
   LoadedInput in = load_input(args.input, args.grid.voxelize(), args.volume.read_options());
   args.volume.reduce(in);
   const ValueRange range = in.volume.range();
-  const NonFinitePlan non_finite = plan_non_finite(args.input, in.volume, args.non_finite);
+  const NonFinitePlan non_finite = plan_non_finite(args.input, in.volume, range, args.non_finite);
   const ChosenThreshold chosen = choose_threshold(args.iso, in, range);
   // Non-finite samples are replaced once, for the starting threshold.
   non_finite.apply(in.volume, chosen.iso);

@@ -2,7 +2,7 @@
 // reading the tags of an image slice and skipping everything else.
 #include "dicom_parser.h"
 
-#include "float_sample.h"
+#include "isomesh/volume/float_sample.h"
 #include "header_checks.h"
 
 #include "isomesh/core/error.h"

@@ -3,8 +3,8 @@
 // layer). Every failure throws InputError "<source>: <problem>".
 #include "isomesh/core/grid_geometry.h"
 #include "isomesh/volume/dense_volume.h"
+#include "isomesh/volume/float_sample.h"
 
-#include "float_sample.h"
 
 #include <array>
 #include <cmath>

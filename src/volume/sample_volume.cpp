@@ -1,5 +1,7 @@
 #include "isomesh/volume/sample_volume.h"
 
+#include "isomesh/volume/float_sample.h"
+
 #include <tbb/blocked_range.h>
 #include <tbb/combinable.h>
 #include <tbb/parallel_for.h>
@@ -19,14 +21,9 @@ constexpr int lowest() {
   return int(std::numeric_limits<T>::lowest());
 }
 
-// The value a reader's float conversion gives a stored integer (io's
-// to_float_sample: beyond float's range, infinity with its sign).
+// The value a reader's float conversion gives a stored integer.
 float stored_value(int s, double slope, double intercept) {
-  if (slope == 1.0 && intercept == 0.0) return float(s);
-  const double v = slope * double(s) + intercept;
-  if (std::isfinite(v) && std::abs(v) > double(std::numeric_limits<float>::max()))
-    return std::signbit(v) ? -std::numeric_limits<float>::infinity() : std::numeric_limits<float>::infinity();
-  return float(v);
+  return slope == 1.0 && intercept == 0.0 ? float(s) : to_float_sample(slope * double(s) + intercept);
 }
 
 std::size_t codes(StoredType type) {

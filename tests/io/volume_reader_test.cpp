@@ -1,5 +1,6 @@
 // The dispatcher: extensions, folders (DICOM series), the hooks for formats read elsewhere,
 // and NRRD through read_volume.
+#include "isomesh/io/input_source.h"
 #include "isomesh/io/nrrd.h"
 
 #include "volume_test_util.h"
@@ -68,6 +69,34 @@ TEST_F(Dispatch, NrrdThroughReadVolumeFillsTheInfo) {
   ASSERT_EQ(info.notes.size(), 1u);
   EXPECT_EQ(info.notes[0], "world frame: 3D-right-handed (the file's space)");
   expect_error(file("bad.nrrd", "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 2 2 0\nencoding: raw\n\n"), "axis 2 has size 0");
+}
+
+// load_input keeps 8- and 16-bit integer files at their type only when asked
+// (then the float volume stays empty), and gives floats otherwise; float
+// files are floats either way.
+TEST_F(Dispatch, LoadInputKeepsIntegersAtTheirTypeWhenAsked) {
+  RawLayout layout;
+  layout.dims = {3, 2, 1};
+  layout.type = RawSampleType::int16;
+  ReadOptions read;
+  read.raw = layout;
+  const std::string p = file("s.raw", bytes_of(std::vector<std::int16_t>{-5, 0, 7, 300, -300, 1})).string();
+  const LoadedInput kept = load_input(p, {}, read, true);
+  ASSERT_TRUE(kept.stored.has_value());
+  EXPECT_EQ(kept.stored->type(), StoredType::int16);
+  EXPECT_EQ(kept.volume.size(), 0u);
+  EXPECT_EQ(kept.geometry().dims, layout.dims);
+  EXPECT_EQ(kept.range().min, -300.0f);
+  const LoadedInput floats = load_input(p, {}, read, false);
+  EXPECT_FALSE(floats.stored.has_value());
+  ASSERT_EQ(floats.volume.size(), 6u);
+  EXPECT_EQ(floats.volume.at(0, 1, 0), 300.0f);
+
+  read.raw->type = RawSampleType::float32;
+  const std::string f = file("f.raw", bytes_of(std::vector<float>{1, 2, 3, 4, 5, 6})).string();
+  const LoadedInput f_kept = load_input(f, {}, read, true);
+  EXPECT_FALSE(f_kept.stored.has_value());
+  EXPECT_EQ(f_kept.volume.size(), 6u);
 }
 
 }  // namespace

@@ -1,10 +1,11 @@
 #pragma once
-// A sample as float (internal to the io layer): beyond float's range it is
-// infinity with its sign, explicitly (the cast itself would be undefined).
+// A sample value as float, as every reader converts and SampleVolume's value
+// tables hold it: beyond float's range it is infinity with its sign,
+// explicitly (the cast itself would be undefined).
 #include <cmath>
 #include <limits>
 
-namespace isomesh::detail {
+namespace isomesh {
 
 inline float to_float_sample(double v) {
   if (std::isfinite(v) && std::abs(v) > double(std::numeric_limits<float>::max()))
@@ -12,4 +13,4 @@ inline float to_float_sample(double v) {
   return static_cast<float>(v);
 }
 
-}  // namespace isomesh::detail
+}  // namespace isomesh
