@@ -52,7 +52,7 @@ int lowest_code(StoredType type) {
 // scan is air) do not wait on one counter's increments.
 template <typename T>
 std::vector<std::uint64_t> count_codes(const T* samples, std::size_t n) {
-  constexpr std::size_t kCodes = std::size_t(1) << (8 * sizeof(T));
+  static constexpr std::size_t kCodes = std::size_t(1) << (8 * sizeof(T));
   tbb::combinable<std::vector<std::uint64_t>> local([] { return std::vector<std::uint64_t>(4 * kCodes, 0); });
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, std::size_t(1) << 18), [&](const tbb::blocked_range<std::size_t>& r) {
     std::uint64_t* c = local.local().data();
