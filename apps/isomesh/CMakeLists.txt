@@ -1,18 +1,25 @@
-# The commands and their shared option handling, as a library that both
-# executables link: isomesh (every command but view) and isomesh-view
-# (apps/viewer). Linked --as-needed, each executable loads only the shared
-# libraries it calls.
+# The commands and their shared option handling, as a library that the
+# three executables link (forwarding.h): isomesh, the front end; isomesh-full,
+# every command but view; isomesh-view (apps/viewer). Linked --as-needed, each
+# loads only the shared libraries it calls.
 add_library(isomesh_cli STATIC cli_main.cpp extract_command.cpp sweep_command.cpp info_command.cpp render_command.cpp chart.cpp report.cpp
   non_finite_options.cpp grid_options.cpp volume_options.cpp bench_command.cpp bench_methods.cpp bench_raymarch.cpp peak_memory.cpp
   compare_command.cpp image_size_option.cpp threshold_choice.cpp resolution_goal.cpp sparse_input.cpp option_checks.cpp progress.cpp
-  view_forward.cpp)
+  forwarding.cpp)
 target_include_directories(isomesh_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(isomesh_cli PUBLIC CLI11::CLI11 isomesh_io isomesh_render isomesh_mesher isomesh_mesh isomesh_volume isomesh_field
   isomesh_core PRIVATE isomesh_peers isomesh_peers_vdb isomesh_peers_cgal nlohmann_json::nlohmann_json isomesh_build_options)
 
-add_executable(isomesh main.cpp)
+add_executable(isomesh-full main.cpp)
+set_target_properties(isomesh-full PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+target_link_libraries(isomesh-full PRIVATE isomesh_cli isomesh_build_options)
+target_link_options(isomesh-full PRIVATE -Wl,--as-needed)
+
+# The front end. The io layer's stand-ins come first on its link line, so
+# that the linker takes none of the archive members that call VTK or OpenVDB.
+add_executable(isomesh front_main.cpp $<TARGET_OBJECTS:isomesh_io_without_libraries>)
 set_target_properties(isomesh PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 target_link_libraries(isomesh PRIVATE isomesh_cli isomesh_build_options)
 target_link_options(isomesh PRIVATE -Wl,--as-needed)
-# `isomesh view` runs it from the same folder.
-add_dependencies(isomesh isomesh-view)
+# It runs both from the same folder.
+add_dependencies(isomesh isomesh-full isomesh-view)

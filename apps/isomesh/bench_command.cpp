@@ -8,6 +8,8 @@
 // the hit points of one image rendered from the same volume.
 #include "bench_command.h"
 
+#include "command_summaries.h"
+
 #include "bench_methods.h"
 #include "bench_raymarch.h"
 #include "chart.h"
@@ -339,7 +341,7 @@ void run_bench(const BenchArgs& args) {
 
 void add_bench_command(CLI::App& app) {
   auto args = std::make_shared<BenchArgs>();
-  CLI::App* cmd = app.add_subcommand("bench", "Speed against accuracy: every method on analytic scenes, timed and measured");
+  CLI::App* cmd = app.add_subcommand("bench", command_description("bench"));
   cmd->footer(
       "For each scene and resolution the scene is voxelized once; every method then meshes that\n"
       "same volume at the same thread count (TBB's limit, and vtkSMPTools for VTK's filters):\n"

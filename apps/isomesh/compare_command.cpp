@@ -7,6 +7,8 @@
 // figures of how far apart they are.
 #include "compare_command.h"
 
+#include "command_summaries.h"
+
 #include "grid_options.h"
 #include "image_size_option.h"
 #include "non_finite_options.h"
@@ -162,7 +164,7 @@ void run_compare(const CompareArgs& args) {
 
 void add_compare_command(CLI::App& app) {
   auto args = std::make_shared<CompareArgs>();
-  CLI::App* cmd = app.add_subcommand("compare", "Compare the mesh of a volume with its ray-marched iso surface");
+  CLI::App* cmd = app.add_subcommand("compare", command_description("compare"));
   cmd->footer(std::string(
       "Meshes INPUT at the threshold, ray-casts the mesh (CGAL's AABB tree), and ray-marches\n"
       "the iso surface of the same voxels (trilinear values, the meshers' smooth gradient)\n"

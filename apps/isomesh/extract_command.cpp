@@ -3,6 +3,8 @@
 //                 [--raw] [--nan-as outside|inside] [--inf-as sign|outside|inside]
 #include "extract_command.h"
 
+#include "command_summaries.h"
+
 #include "non_finite_options.h"
 #include "grid_options.h"
 #include "option_checks.h"
@@ -271,7 +273,7 @@ void run_extract(const ExtractArgs& args) {
 
 void add_extract_command(CLI::App& app) {
   auto args = std::make_shared<ExtractArgs>();
-  CLI::App* cmd = app.add_subcommand("extract", "Extract an isosurface mesh from a scene or a volume");
+  CLI::App* cmd = app.add_subcommand("extract", command_description("extract"));
   cmd->footer(std::string(
       "INPUT is a built-in scene name, a scene file (.json) or a volume file.\n") + volume_help + std::string(
       "Inside is where the value is at or above the threshold; distance fields are stored\n"

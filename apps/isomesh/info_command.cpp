@@ -2,6 +2,8 @@
 // (grid, orientation, values, their distribution) and thresholds to try.
 #include "info_command.h"
 
+#include "command_summaries.h"
+
 #include "grid_options.h"
 #include "option_checks.h"
 #include "volume_options.h"
@@ -98,7 +100,7 @@ void run_info(const InfoArgs& args) {
 
 void add_info_command(CLI::App& app) {
   auto args = std::make_shared<InfoArgs>();
-  CLI::App* cmd = app.add_subcommand("info", "Describe a volume: grid, orientation, values, histogram, thresholds to try");
+  CLI::App* cmd = app.add_subcommand("info", command_description("info"));
   cmd->footer(std::string(
       "INPUT is anything extract takes; scenes are voxelized first (--resolution).\n"
       "Suggested thresholds: Otsu's two-class threshold; for CT numbers in Hounsfield\n"

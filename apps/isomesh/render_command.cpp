@@ -3,6 +3,8 @@
 //                [--background R,G,B] [--pfm OUT.pfm] [--depth OUT.pfm] [--normals OUT.pfm] [--no-skip] [--threads N]
 #include "render_command.h"
 
+#include "command_summaries.h"
+
 #include "grid_options.h"
 #include "image_size_option.h"
 #include "option_checks.h"
@@ -402,7 +404,7 @@ void run_render(const RenderArgs& args) {
 
 void add_render_command(CLI::App& app) {
   auto args = std::make_shared<RenderArgs>();
-  CLI::App* cmd = app.add_subcommand("render", "Ray-march a scene or a volume into an image");
+  CLI::App* cmd = app.add_subcommand("render", command_description("render"));
   cmd->footer(std::string(
       "INPUT is a built-in scene name, a scene file (.json) or a volume file. Scenes are marched\n"
       "directly (no voxels); volumes through their trilinear interpolant.\n"

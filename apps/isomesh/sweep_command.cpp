@@ -7,6 +7,8 @@
 // breaks (boundaries, non-manifold edges, degenerate triangles).
 #include "sweep_command.h"
 
+#include "command_summaries.h"
+
 #include "chart.h"
 #include "non_finite_options.h"
 #include "grid_options.h"
@@ -256,7 +258,7 @@ void run_sweep(const SweepArgs& args) {
 
 void add_sweep_command(CLI::App& app) {
   auto args = std::make_shared<SweepArgs>();
-  CLI::App* cmd = app.add_subcommand("sweep", "Mesh and measure at many thresholds, with each method: a table, CSV and a chart");
+  CLI::App* cmd = app.add_subcommand("sweep", command_description("sweep"));
   cmd->footer(std::string(
       "For each threshold (--count values from --from to --to inclusive, evenly spaced;\n"
       "--from may exceed --to for a descending sweep; with --count 1 only --from) and each\n"

@@ -12,7 +12,7 @@ target_link_libraries(isomesh_viewer
 vtk_module_autoinit(TARGETS isomesh_viewer MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType
   VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle)
 
-# isomesh-view: `isomesh view` (apps/isomesh/view_forward.h), beside isomesh.
+# isomesh-view: `isomesh view` (apps/isomesh/forwarding.h), beside isomesh.
 add_executable(isomesh-view view_main.cpp view_command.cpp)
 set_target_properties(isomesh-view PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 target_link_libraries(isomesh-view PRIVATE isomesh_viewer isomesh_cli isomesh_io isomesh_build_options)

@@ -2,6 +2,8 @@
 //              [--size WxH] [--no-volume] [--screenshot OUT.png]
 #include "view_command.h"
 
+#include "command_summaries.h"
+
 #include "grid_options.h"
 #include "image_size_option.h"
 #include "non_finite_options.h"
@@ -88,7 +90,7 @@ void run_view(const ViewArgs& args) {
 
 void add_view_command(CLI::App& app) {
   auto args = std::make_shared<ViewArgs>();
-  CLI::App* cmd = app.add_subcommand("view", "Open a VTK window on the mesh of a scene or a volume, beside the volume itself");
+  CLI::App* cmd = app.add_subcommand("view", command_description("view"));
   cmd->footer(std::string("INPUT is a built-in scene name, a scene file (.json) or a volume file, as for extract.\n") + volume_help +
               "\nThe left viewport shows the mesh made by isomesh's own mesher, the right one the volume\n"
               "(VTK's vtkSmartVolumeMapper, opacity rising above the threshold); both share one camera.\n"

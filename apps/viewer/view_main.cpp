@@ -1,4 +1,4 @@
-// isomesh-view: the `isomesh view` command (isomesh runs it; view_forward.h),
+// isomesh-view: the `isomesh view` command (isomesh runs it; forwarding.h),
 // an executable of its own so that only it loads VTK's rendering libraries.
 #include "cli_main.h"
 #include "view_command.h"

@@ -19,6 +19,8 @@ add_library(isomesh_io
   vti_reader.cpp
   vtk_legacy_reader.cpp
   nifti_reader.cpp
+  nifti_vtk_decoding.cpp
+  library_formats.cpp
   image_writer.cpp
   vtk_polydata.cpp
 )
@@ -30,3 +32,8 @@ target_link_libraries(isomesh_io PUBLIC isomesh_core isomesh_field isomesh_volum
 # and OpenVDB files through OpenVDB's own IO.
 target_sources(isomesh_io PRIVATE inrimage_header.cpp inrimage_reader.cpp openvdb_reader.cpp openvdb_writer.cpp reading_child.cpp)
 target_link_libraries(isomesh_io PRIVATE CGAL::CGAL_ImageIO OpenVDB::openvdb)
+
+# Stand-ins for the code above that calls VTK or OpenVDB
+# (isomesh/io/without_libraries.h), for the front end isomesh.
+add_library(isomesh_io_without_libraries OBJECT without_libraries.cpp)
+target_link_libraries(isomesh_io_without_libraries PRIVATE isomesh_core isomesh_field isomesh_volume isomesh_mesh isomesh_build_options)

@@ -1,15 +1,12 @@
 // NIfTI-1 single files (.nii, .nii.gz): this project reads and checks the
 // 348-byte header (byte order from sizeof_hdr, magic "n+1", dims, datatype,
-// vox_offset, and the data's size, inflating gzip data once to count it),
-// and reads uncompressed samples itself (the raw reader's decoding); gzip
-// data and 64-bit integers go through VTK's vtkNIFTIImageReader.
-//
-// Orientation: VTK keeps the samples in file order except when qfac is -1
-// (or, without a qform, the sform mirrors), where it reverses the slices to
-// keep its matrices proper rotations (vtkNIFTIImageReader::GetQFac() < 0).
-// This reader undoes that, so sample (i, j, k) is the file's voxel (i, j, k),
-// and takes the geometry from the header itself: the sform if sform_code > 0,
-// else the qform if qform_code > 0, else pixdim alone (NIfTI's "method 1");
+// vox_offset, and the data's size), and decodes the samples of 8- to 32-bit
+// and float types itself, uncompressed or inflated straight into the volume;
+// 64-bit integers, and gzip data compressed beyond kMaxDeflateRatio, go
+// through VTK (nifti_vtk_decoding.cpp). Sample (i, j, k) is the file's voxel
+// (i, j, k). The geometry comes from the header itself: the sform if
+// sform_code > 0, else the qform if qform_code > 0, else pixdim alone
+// (NIfTI's "method 1");
 // world = M (i, j, k) + offset in the file's RAS+ frame, in millimetres
 // (xyzt_units: metres and micrometres are converted).
 #include "volume_formats.h"
@@ -18,13 +15,6 @@
 #include "index_axes.h"
 #include "sample_decoding.h"
 #include "volume_file.h"
-#include "vtk_reading.h"
-
-#include <vtkDataArray.h>
-#include <vtkImageData.h>
-#include <vtkNIFTIImageReader.h>
-#include <vtkPointData.h>
-#include <vtkSmartPointer.h>
 
 #include <glm/geometric.hpp>
 
@@ -314,36 +304,12 @@ SampleVolume read_nifti(const fs::path& path, VolumeInfo& info, const ProgressCa
     return volume;
   }
 
-  // Decode with VTK (gzip data, 64-bit integers).
-  VtkReadGuard guard(path);
-  auto reader = vtkSmartPointer<vtkNIFTIImageReader>::New();
-  guard.watch(reader);
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  // VTK warns when the sform and the qform differ in handedness: this reader
-  // takes the sform, in file order, whatever VTK does with its matrices.
-  guard.throw_if_failed("vtkNIFTIImageReader", {"SFormMatrix is flipped"});
-  vtkImageData* image = reader->GetOutput();
-  vtkDataArray* scalars = image ? image->GetPointData()->GetScalars() : nullptr;
-  int vtk_dims[3] = {0, 0, 0};
-  if (image) image->GetDimensions(vtk_dims);
-  if (!scalars || std::uint64_t(vtk_dims[0]) != dims[0] || std::uint64_t(vtk_dims[1]) != dims[1] ||
-      std::uint64_t(vtk_dims[2]) != dims[2] || scalars->GetNumberOfComponents() != 1 ||
-      std::uint64_t(scalars->GetNumberOfTuples()) != samples || vtk_sample_bytes(scalars->GetDataType()) != type->bytes) {
-    fail(path, "VTK's vtkNIFTIImageReader did not read the " + std::to_string(dims[0]) + " x " + std::to_string(dims[1]) +
-                   " x " + std::to_string(dims[2]) + " " + type->name + " samples the header states");
-  }
-
-  DenseVolume volume = allocate_volume(g, path);
-  const bool reversed = reader->GetQFac() < 0.0;  // VTK stored slice k at nz - 1 - k
-  const std::size_t slice = std::size_t(dims[0] * dims[1]);
-  for (std::size_t k = 0; k < dims[2]; ++k) {
-    copy_to_float(scalars, (reversed ? dims[2] - 1 - k : k) * slice, slice, volume.data() + k * slice,
-                  info.rescale_slope, info.rescale_intercept);
-  }
-  if (reversed) info.notes.push_back("VTK reversed the slices (qfac -1); read back in file order");
+  // The rest (64-bit integers; gzip data too compressed to inflate into
+  // the volume unchecked) VTK decodes.
+  std::vector<std::string> vtk_warnings;
+  DenseVolume volume = decode_nifti_with_vtk(path, g, type->name, type->bytes, info, vtk_warnings);
   note_scaling();
-  for (const std::string& w : guard.warnings()) info.notes.push_back("VTK: " + w);
+  for (const std::string& w : vtk_warnings) info.notes.push_back("VTK: " + w);
   return SampleVolume(std::move(volume));
 }
 

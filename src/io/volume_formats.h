@@ -3,10 +3,16 @@
 // .cpp per format). Each fills every field of `info` it knows and throws
 // InputError "<path>: <problem>" on any failure. Raw, NRRD and NIfTI keep
 // 8- and 16-bit integers at their type (sample_decoding.h).
+//
+// What VTK or OpenVDB decode sits in two files of its own (library_formats.cpp,
+// nifti_vtk_decoding.cpp), which the front end `isomesh` replaces at link time
+// (without_libraries.cpp) so that it starts without loading either library.
 #include "isomesh/io/volume_reader.h"
 
 #include <cstdint>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 namespace isomesh::detail {
 
@@ -15,6 +21,15 @@ DenseVolume read_metaimage(const std::filesystem::path& path, VolumeInfo& info);
 DenseVolume read_vtk_xml_image(const std::filesystem::path& path, VolumeInfo& info);        // .vti
 DenseVolume read_vtk_legacy_image(const std::filesystem::path& path, VolumeInfo& info);     // .vtk
 SampleVolume read_nifti(const std::filesystem::path& path, VolumeInfo& info, const ProgressCallback& progress = {});                // .nii .nii.gz
+// The samples of a NIfTI file whose header read_nifti has checked, decoded by
+// vtkNIFTIImageReader in file order (nifti_vtk_decoding.cpp); notes a slice
+// reversal VTK made and undone, and returns VTK's warnings.
+DenseVolume decode_nifti_with_vtk(const std::filesystem::path& path, const GridGeometry& grid, const char* type_name,
+                                  std::size_t type_bytes, VolumeInfo& info, std::vector<std::string>& vtk_warnings);
+// The formats decoded by VTK or OpenVDB (.mha .mhd .vti .vtk .vdb), given
+// their extension (library_formats.cpp).
+SampleVolume read_library_format(const std::filesystem::path& path, const std::string& extension, const ReadOptions& options,
+                                 VolumeInfo& info);
 SampleVolume read_raw(const std::filesystem::path& path, const RawLayout& layout, VolumeInfo& info,
                       const ProgressCallback& progress = {});  // .raw .bin
 

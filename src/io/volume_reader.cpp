@@ -5,7 +5,6 @@
 #include "isomesh/core/error.h"
 #include "isomesh/io/dicom.h"
 #include "isomesh/io/inrimage.h"
-#include "isomesh/io/openvdb_volume.h"
 #include "isomesh/io/nrrd.h"
 
 #include "volume_file.h"
@@ -95,9 +94,9 @@ SampleVolume read_volume_samples(const fs::path& path, const ReadOptions& option
   }
   const std::string ext = volume_file_extension(path);
   if (ext == ".nrrd" || ext == ".nhdr") return detail::read_nrrd_volume(path, out, options.progress);
-  if (ext == ".mha" || ext == ".mhd") return SampleVolume(detail::read_metaimage(path, out));
-  if (ext == ".vti") return SampleVolume(detail::read_vtk_xml_image(path, out));
-  if (ext == ".vtk") return SampleVolume(detail::read_vtk_legacy_image(path, out));
+  if (ext == ".mha" || ext == ".mhd" || ext == ".vti" || ext == ".vtk" || ext == ".vdb") {
+    return detail::read_library_format(path, ext, options, out);
+  }
   if (ext == ".nii" || ext == ".nii.gz") return detail::read_nifti(path, out, options.progress);
   if (ext == ".raw" || ext == ".bin") {
     detail::fail(path, "a raw volume needs its layout (dims, sample type, byte order; on the command line "
@@ -105,9 +104,6 @@ SampleVolume read_volume_samples(const fs::path& path, const ReadOptions& option
   }
   if (ext == ".inr" || ext == ".inr.gz") {
     return SampleVolume(read_inrimage(path, &out));
-  }
-  if (ext == ".vdb") {
-    return SampleVolume(read_openvdb(path, options.grid_name, &out));
   }
   detail::fail(path, "unknown volume file type " + (ext.empty() ? std::string("(no extension)") : "'" + ext + "'") +
                          " (known: " + extension_list() + ")");

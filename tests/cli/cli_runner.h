@@ -32,9 +32,10 @@ class CliTest : public ::testing::Test {
   void TearDown() override { std::filesystem::remove_all(dir_); }
 
   // Runs `isomesh ARGS` with `env` (NAME=value ...) set for it.
-  CliResult run(const std::string& args, const std::string& env = "") const {
+  CliResult run(const std::string& args, const std::string& env = "") const { return run_executable(ISOMESH_EXE, args, env); }
+  CliResult run_executable(const std::string& executable, const std::string& args, const std::string& env = "") const {
     const std::filesystem::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string cmd = (env.empty() ? "" : "env " + env + " ") + std::string(ISOMESH_EXE) + " " + args + " >" + out.string() +
+    const std::string cmd = (env.empty() ? "" : "env " + env + " ") + executable + " " + args + " >" + out.string() +
                             " 2>" + err.string();
     const int status = std::system(cmd.c_str());
     CliResult r;
