@@ -6,6 +6,9 @@
 #
 #   scripts/sanitize.sh [ctest arguments...]
 #
+# -O1 with line tables only: half the compile time of -O2 -g (measured on a
+# test file: 10.7 s against 23 s) with stack traces that still name lines.
+#
 # Tests labelled "heavy" (tests/CMakeLists.txt) run in full in the normal
 # suite; here on a bounded subset of their cases (ISOMESH_HEAVY_STRIDE).
 set -euo pipefail
@@ -21,6 +24,7 @@ generator=()
 command -v ninja >/dev/null && generator=(-G Ninja)
 if [[ ! -f $build/CMakeCache.txt ]]; then
   cmake -S . -B "$build" "${generator[@]}" "${launcher[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
     -DISOMESH_SANITIZE=address,undefined -DISOMESH_BUILD_BENCH=OFF
 fi
 cmake --build "$build" -j "$(nproc)"
