@@ -15,9 +15,10 @@ set_target_properties(isomesh-full PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_B
 target_link_libraries(isomesh-full PRIVATE isomesh_cli isomesh_build_options)
 target_link_options(isomesh-full PRIVATE -Wl,--as-needed)
 
-# The front end. The io layer's stand-ins come first on its link line, so
-# that the linker takes none of the archive members that call VTK or OpenVDB.
-add_executable(isomesh front_main.cpp $<TARGET_OBJECTS:isomesh_io_without_libraries>)
+# The front end. Its stand-ins (the io layer's and front_stand_ins.cpp) come
+# first on its link line, so that the linker takes none of the archive
+# members that call VTK or OpenVDB.
+add_executable(isomesh front_main.cpp front_stand_ins.cpp $<TARGET_OBJECTS:isomesh_io_without_libraries>)
 set_target_properties(isomesh PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 target_link_libraries(isomesh PRIVATE isomesh_cli isomesh_build_options)
 target_link_options(isomesh PRIVATE -Wl,--as-needed)

@@ -26,7 +26,6 @@
 #include "isomesh/mesh/surface_refinement.h"
 #include "isomesh/mesh/tri_mesh.h"
 #include "isomesh/mesher/method.h"
-#include "isomesh/mesher/sparse_marching_cubes.h"
 
 #include <algorithm>
 #include <chrono>
@@ -83,12 +82,13 @@ void run_extract(const ExtractArgs& args) {
     throw InputError(output_name(args.output) + ": unknown mesh format '" + std::filesystem::path(args.output).extension().string() +
                      "' (use " + mesh_format_list() + (written_in_place(args.output) ? ", or --format" : "") + ")");
   }
+  check_mesh_format_writable(*format);
   check_output(args.output);
   if (!args.stats.empty()) check_output(args.stats);
   if (!args.save_volume.empty()) {
     if (std::filesystem::path(args.save_volume).extension() != ".vdb")
       throw InputError(args.save_volume + ": --save-volume writes OpenVDB files (.vdb)");
-    check_output(args.save_volume);
+    check_openvdb_output(args.save_volume);
   }
   if (args.smooth < 0 || args.smooth > 10000) throw InputError("--smooth: the number of iterations must lie in 0..10000");
   if (!(args.max_error >= 0.0) || !std::isfinite(args.max_error)) throw InputError("--max-error: must be a number of voxels >= 0");
@@ -130,17 +130,17 @@ void run_extract(const ExtractArgs& args) {
     in.volume = std::move(searched->volume);
   }
   if (!sparse) args.volume.reduce(in);
-  const GridGeometry grid = sparse ? sparse->volume.geometry() : in.geometry();
+  const GridGeometry grid = sparse ? sparse->geometry() : in.geometry();
   if (args.refine && !in.scene)
     throw InputError("--refine: " + args.input + " is not a procedural scene: there is no exact surface to refine onto");
-  const ValueRange range = sparse ? sparse->volume.range() : in.range();
+  const ValueRange range = sparse ? sparse->range() : in.range();
   const NonFinitePlan non_finite = plan_non_finite(args.input, in.volume, range, args.non_finite);
 
   const ChosenThreshold chosen = choose_threshold(args.iso, in, range);
   const double iso = chosen.iso;
   if (sparse) {
     // The range is the band's, not the scene's: no warning from it.
-    if (sparse->volume.active_blocks().empty())
+    if (!sparse->has_active_blocks())
       std::cerr << "isomesh extract: warning: no block of the lattice holds threshold " << iso << ": the mesh is empty\n";
   } else if (!range.has_finite || iso < double(range.min) || iso > double(range.max))
     std::cerr << "isomesh extract: warning: threshold " << iso << " lies outside the value range ["
@@ -159,7 +159,7 @@ void run_extract(const ExtractArgs& args) {
   // The search's mesh is of these very samples unless non-finite ones were replaced.
   const bool searched_mesh = searched && !non_finite.rule;
   IndexedMesh indexed = searched_mesh ? std::move(searched->mesh)
-                        : sparse      ? sparse_extract_isosurface(sparse->volume, iso, method, {mopt, {}})
+                        : sparse      ? sparse->mesh(iso, method, mopt)
                         : in.stored   ? extract_isosurface(*in.stored, iso, method, mopt)
                                       : extract_isosurface(in.volume, iso, method, mopt);
   const double mesh_seconds = searched_mesh ? search_seconds : seconds_since(t);
@@ -209,7 +209,7 @@ void run_extract(const ExtractArgs& args) {
   // The samples as meshed (after --roi, --downsample and any --nan-as/--inf-as replacement).
   if (!args.save_volume.empty()) {
     if (sparse)
-      write_openvdb(args.save_volume, sparse->volume);  // the sparse grid itself
+      sparse->save(args.save_volume);  // the sparse grid itself
     else
       write_openvdb(args.save_volume, in.volume);
   }
@@ -223,7 +223,7 @@ void run_extract(const ExtractArgs& args) {
 
   Report r;
   add_input(r, in, grid);
-  if (sparse) add_sparse(r, *sparse);
+  if (sparse) sparse->add_to(r);
   r.add("value_range", {range.min, range.max}, "[" + format_number(range.min) + ", " + format_number(range.max) + "]");
   non_finite.report(r);
   r.add("method", args.method);

@@ -1,10 +1,13 @@
-// isomesh, the front end (forwarding.h): answers --help, --version and info
-// itself, linked without VTK and OpenVDB (isomesh_io_without_libraries), so
-// that it starts in a few milliseconds; hands every other command, and info
-// on an input that needs either library, to isomesh-full or isomesh-view.
+// isomesh, the front end (forwarding.h): runs --help, --version, info and
+// extract itself, linked without VTK and OpenVDB (the stand-ins of
+// isomesh_io_without_libraries and front_stand_ins.cpp), so that it starts in
+// a few milliseconds and a few megabytes; hands every other command, and
+// info or extract where an input, output or option needs either library, to
+// isomesh-full or isomesh-view.
 #include "cli_main.h"
 #include "command_summaries.h"
 #include "forwarding.h"
+#include "extract_command.h"
 #include "info_command.h"
 
 #include "isomesh/io/without_libraries.h"
@@ -15,7 +18,8 @@ int main(int argc, char** argv) {
   using namespace isomesh::cli;
   const std::string command = command_name(argc, argv);
   if (command == "view") run_sibling("isomesh-view", argv);
-  if (command != "info") {
+  const bool runs_here = command == "info" || command == "extract";
+  if (!runs_here) {
     for (const CommandSummary& c : kCommandSummaries) {
       if (command == c.name) run_sibling("isomesh-full", argv);
     }
@@ -23,15 +27,18 @@ int main(int argc, char** argv) {
   try {
     return run_cli(argc, argv, [](CLI::App& app) {
       for (const CommandSummary& c : kCommandSummaries) {
-        if (c.name == std::string("info")) {
+        const std::string name = c.name;
+        if (name == "info") {
           add_info_command(app);
+        } else if (name == "extract") {
+          add_extract_command(app);
         } else {
           add_forwarded_command(app, c.name);
         }
       }
     });
   } catch (const isomesh::LibraryNeeded&) {
-    // Nothing was written yet: the full executable runs the command afresh.
+    // Thrown before any work or output: the full executable runs the command afresh.
     run_sibling("isomesh-full", argv);
   }
 }

@@ -3,6 +3,9 @@
 #include "progress.h"
 
 #include "isomesh/core/error.h"
+#include "isomesh/io/openvdb_volume.h"
+#include "isomesh/mesher/sparse_marching_cubes.h"
+#include "isomesh/volume/sparse_voxelizer.h"
 
 #include <chrono>
 #include <filesystem>
@@ -10,10 +13,29 @@
 
 namespace isomesh::cli {
 
+struct SparseInput::Grid {
+  SparseVolume volume;
+  SparseVoxelizeReport report;
+};
+
+SparseInput::SparseInput(std::unique_ptr<Grid> grid) : grid_(std::move(grid)) {}
+SparseInput::SparseInput(SparseInput&&) noexcept = default;
+SparseInput::~SparseInput() = default;
+
+const GridGeometry& SparseInput::geometry() const { return grid_->volume.geometry(); }
+ValueRange SparseInput::range() const { return grid_->volume.range(); }
+bool SparseInput::has_active_blocks() const { return !grid_->volume.active_blocks().empty(); }
+
+IndexedMesh SparseInput::mesh(double iso, MeshMethod method, const MeshOptions& options) const {
+  return sparse_extract_isosurface(grid_->volume, iso, method, {options, {}});
+}
+
+void SparseInput::save(const std::string& path) const { write_openvdb(path, grid_->volume); }
+
 SparseInput load_sparse_input(const std::string& input, const VoxelizeOptions& voxelize, const std::optional<double>& iso,
                               bool quiet) {
-  SparseInput out;
-  LoadedInput& in = out.input;
+  auto grid_out = std::make_unique<SparseInput::Grid>();
+  LoadedInput in;
   in.input = input;
   in.kind = classify_input(input);
   if (in.kind == InputKind::volume_file)
@@ -28,20 +50,22 @@ SparseInput load_sparse_input(const std::string& input, const VoxelizeOptions& v
   SparseVoxelizeOptions options;
   ProgressLine progress("extract", quiet);
   options.progress = progress.phase("sparse voxelizing", double(grid.sample_count()), "samples");
-  out.volume = voxelize_sparse(*scene.field, grid, iso.value_or(scene.iso), options, &out.report);
+  grid_out->volume = voxelize_sparse(*scene.field, grid, iso.value_or(scene.iso), options, &grid_out->report);
   in.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   in.scene = std::move(scene);
 
-  const ValueRange range = out.volume.range();
+  const ValueRange range = grid_out->volume.range();
   if (range.nan_count + range.inf_count > 0)
     throw InputError(input + ": " + std::to_string(range.nan_count) + " NaN and " + std::to_string(range.inf_count) +
                      " Inf samples in the band; drop --sparse and pass --nan-as outside or --nan-as inside");
+  SparseInput out(std::move(grid_out));
+  out.input = std::move(in);
   return out;
 }
 
-void add_sparse(Report& r, const SparseInput& in) {
-  const SparseVolume& v = in.volume;
-  const SparseVoxelizeReport& s = in.report;
+void SparseInput::add_to(Report& r) const {
+  const SparseVolume& v = grid_->volume;
+  const SparseVoxelizeReport& s = grid_->report;
   const double lattice = double(v.geometry().sample_count());
   const double share = lattice > 0.0 ? double(v.stored_sample_count()) / lattice : 0.0;
   const nlohmann::json j = {{"stored_samples", v.stored_sample_count()}, {"lattice_samples", v.geometry().sample_count()},

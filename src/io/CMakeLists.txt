@@ -7,6 +7,7 @@ add_library(isomesh_io
   output_file.cpp
   library_messages.cpp
   mesh_encoders.cpp
+  vtp_encoder.cpp
   input_source.cpp
   volume_reader.cpp
   volume_file.cpp

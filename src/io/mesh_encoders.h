@@ -20,4 +20,10 @@ void encode_stl(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e);
 void encode_obj(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e);
 void encode_off(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e);
 
+// VTK's XML polydata, encoded by VTK (vtp_encoder.cpp; its own file, for
+// which without_libraries.cpp has stand-ins): binary appended or ASCII.
+void encode_vtp(ByteSink& sink, const IndexedMesh& mesh, bool ascii, bool normals);
+// Returns if encode_vtp can run here; the stand-in throws LibraryNeeded.
+void check_vtp_encoder();
+
 }  // namespace isomesh::detail

@@ -4,12 +4,6 @@
 
 #include "isomesh/core/error.h"
 #include "isomesh/io/output_file.h"
-#include "isomesh/io/vtk_polydata.h"
-
-#include <vtkNew.h>
-#include <vtkPointData.h>
-#include <vtkPolyData.h>
-#include <vtkXMLPolyDataWriter.h>
 
 #include <algorithm>
 #include <cctype>
@@ -35,23 +29,9 @@ std::optional<MeshFormat> mesh_format_for(const std::filesystem::path& path) {
 
 std::string mesh_format_list() { return "ply, obj, stl, off, vtp"; }
 
-namespace {
-
-// VTK writes into memory; the bytes then go through the checked sink (VTK's
-// file writer does not report every short write).
-void write_vtp(ByteSink& sink, const IndexedMesh& mesh, const MeshWriteOptions& options) {
-  vtkSmartPointer<vtkPolyData> pd = to_polydata(mesh);
-  if (!options.normals) pd->GetPointData()->SetNormals(nullptr);
-  vtkNew<vtkXMLPolyDataWriter> writer;
-  writer->SetInputData(pd);
-  writer->WriteToOutputStringOn();
-  if (options.ascii) writer->SetDataModeToAscii();
-  else writer->SetDataModeToAppended();
-  if (writer->Write() != 1 || writer->GetErrorCode() != 0) throw std::runtime_error("VTK could not encode the polydata");
-  sink.write(writer->GetOutputString());
+void check_mesh_format_writable(MeshFormat format) {
+  if (format == MeshFormat::vtp) detail::check_vtp_encoder();
 }
-
-}  // namespace
 
 void write_mesh(ByteSink& sink, MeshFormat format, const IndexedMesh& mesh, const MeshWriteOptions& options) {
   const detail::MeshEncoding e{options.ascii, options.normals, options.progress};
@@ -60,7 +40,7 @@ void write_mesh(ByteSink& sink, MeshFormat format, const IndexedMesh& mesh, cons
     case MeshFormat::stl: return detail::encode_stl(sink, mesh, e);
     case MeshFormat::obj: return detail::encode_obj(sink, mesh, e);
     case MeshFormat::off: return detail::encode_off(sink, mesh, e);
-    case MeshFormat::vtp: return write_vtp(sink, mesh, options);
+    case MeshFormat::vtp: return detail::encode_vtp(sink, mesh, options.ascii, options.normals);
   }
 }
 

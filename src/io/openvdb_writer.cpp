@@ -29,6 +29,8 @@ void write_vdb_file(const fs::path& path, WriteArchive write_archive) {
 
 }  // namespace
 
+void check_openvdb_output(const fs::path& path) { check_output(path); }
+
 void write_openvdb(const fs::path& path, const DenseVolume& volume, const std::string& grid_name) {
   const GridGeometry& g = volume.geometry();
   if (g.empty()) throw std::invalid_argument("write_openvdb: empty volume");

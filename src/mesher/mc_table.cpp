@@ -16,9 +16,6 @@ using P = glm::dvec3;
 
 P corner_position(int c) { return P(c & 1, (c >> 1) & 1, (c >> 2) & 1); }
 
-// Corner offsets of the lower corner of each edge, and the edge axis.
-constexpr int kEdgeAxis[12] = {0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2};
-
 int edge_between(int a, int b) {
   for (int e = 0; e < 12; ++e) {
     const auto ec = edge_corners(e);
@@ -278,15 +275,6 @@ CellCase make_case(int index) {
 std::vector<std::array<int, 3>> triangulate_case_loop(int case_index, const std::vector<int>& loop) {
   std::vector<std::array<int, 3>> tris = vtk_loop_triangles(loop, vtk_case_triangles(case_index));
   return tris.empty() ? triangulate_loop(loop) : tris;
-}
-
-std::array<int, 2> edge_corners(int edge) {
-  const int axis = kEdgeAxis[edge];
-  const int slot = edge & 3;  // the two other coordinates, lower axis first
-  const int u = axis == 0 ? 1 : 0;
-  const int v = axis == 2 ? 1 : 2;
-  const int c0 = ((slot & 1) << u) | (((slot >> 1) & 1) << v);
-  return {c0, c0 | (1 << axis)};
 }
 
 const std::array<CellCase, 256>& case_table() {

@@ -1,7 +1,8 @@
 // The front end `isomesh` (apps/isomesh/forwarding.h): it loads neither VTK
-// nor OpenVDB, answers --help, --version and info itself where no library is
-// needed, and hands everything else to isomesh-full; either way the user sees
-// exactly what isomesh-full prints (stdout, stderr, exit code, files).
+// nor OpenVDB, runs --help, --version, info and extract itself where no
+// library is needed, and hands everything else to isomesh-full; either way
+// the user sees exactly what isomesh-full prints (stdout, stderr, exit code,
+// files).
 #include "isomesh/io/nrrd.h"
 #include "isomesh/volume/dense_volume.h"
 
@@ -19,6 +20,8 @@
 #include <vtkXMLImageDataWriter.h>
 
 #include <cmath>
+#include <limits>
+#include <sstream>
 #include <fstream>
 #include <filesystem>
 #include <string>
@@ -30,6 +33,7 @@ namespace fs = std::filesystem;
 using Result = isomesh::test::CliResult;
 
 std::string replace_all(const std::string& text, const std::string& from, const std::string& to);
+std::string without_timings(const std::string& summary);
 
 class FrontEnd : public isomesh::test::CliTest {
  protected:
@@ -44,8 +48,23 @@ class FrontEnd : public isomesh::test::CliTest {
     fs::remove_all(logs);
     return all;
   }
-  // The front end and isomesh-full print the same, up to the program's path.
-  void expect_same_as_full(const std::string& args) const {
+  // The front end and isomesh-full print the same, up to the program's path
+  // and the output file's name (written as OUT in `args`), and write the
+  // same bytes.
+  void expect_same_as_full(const std::string& args, const std::string& out_name = "") const {
+    if (!out_name.empty()) {
+      SCOPED_TRACE(args);
+      const Result front = run(replace_all(args, "OUT", path("front_" + out_name)));
+      const Result full = run_executable(ISOMESH_FULL_EXE, replace_all(args, "OUT", path("full_" + out_name)));
+      EXPECT_EQ(front.exit_code, full.exit_code) << front.err;
+      EXPECT_EQ(without_timings(replace_all(front.out, "front_", "full_")), without_timings(full.out));
+      EXPECT_EQ(replace_all(replace_all(front.err, "front_", "full_"), ISOMESH_EXE, ISOMESH_FULL_EXE), full.err);
+      EXPECT_EQ(fs::exists(path("front_" + out_name)), fs::exists(path("full_" + out_name)));
+      EXPECT_EQ(slurp(path("front_" + out_name)), slurp(path("full_" + out_name)));
+      fs::remove(path("front_" + out_name));
+      fs::remove(path("full_" + out_name));
+      return;
+    }
     SCOPED_TRACE(args);
     Result front = run(args);
     const Result full = run_executable(ISOMESH_FULL_EXE, args);
@@ -61,6 +80,16 @@ std::string replace_all(const std::string& text, const std::string& from, const 
   std::size_t start = 0;
   for (std::size_t at; (at = text.find(from, start)) != std::string::npos; start = at + from.size()) out += text.substr(start, at - start) + to;
   return out + text.substr(start);
+}
+
+// The summary less its "seconds" line, which differs from run to run.
+std::string without_timings(const std::string& summary) {
+  std::string out;
+  std::istringstream in(summary);
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("seconds ", 0) != 0) out += line + "\n";
+  }
+  return out;
 }
 
 bool loads_vtk_or_openvdb(const std::string& loader_log) {
@@ -83,16 +112,22 @@ TEST_F(FrontEnd, LoadsNeitherVtkNorOpenVdbForHelpAndInfo) {
   isomesh::DenseVolume v(g);
   for (std::size_t n = 0; n < v.size(); ++n) v.data()[n] = float(n % 17);
   isomesh::write_nrrd(path("v.nrrd"), v);
-  for (const std::string& args : {std::string("--help"), std::string("--version"), "info " + path("v.nrrd"), std::string("info sphere -r 16")}) {
+  for (const std::string& args : std::vector<std::string>{"--help", "--version", "info " + path("v.nrrd"), "info sphere -r 16",
+                                  "extract " + path("v.nrrd") + " --iso 8 -o " + path("v.ply"), "extract torus -r 20 --smooth 3 -o " + path("t.stl")}) {
     SCOPED_TRACE(args);
     const std::string log = libraries_loaded(args);
     EXPECT_NE(log.find("libstdc++"), std::string::npos) << "no loader log: " << log.substr(0, 400);
     EXPECT_FALSE(loads_vtk_or_openvdb(log)) << log;
   }
-  // The check can fail: every other command runs isomesh-full, which loads both.
-  const std::string log = libraries_loaded("extract sphere -r 16 -o " + path("s.ply"));
-  EXPECT_NE(log.find("libvtk"), std::string::npos);
-  EXPECT_NE(log.find("libopenvdb"), std::string::npos);
+  // The check can fail: the rest runs isomesh-full, which loads both.
+  for (const std::string& args : std::vector<std::string>{"render sphere -o " + path("s.png") + " --size 16x16", "extract sphere -r 16 -o " + path("s.vtp"),
+                                  "extract sphere -r 16 --sparse -o " + path("s.ply"),
+                                  "extract sphere -r 16 -o " + path("s.ply") + " --save-volume " + path("s.vdb")}) {
+    SCOPED_TRACE(args);
+    const std::string log = libraries_loaded(args);
+    EXPECT_NE(log.find("libvtk"), std::string::npos);
+    EXPECT_NE(log.find("libopenvdb"), std::string::npos);
+  }
 }
 
 TEST_F(FrontEnd, HelpVersionAndErrorsAreIsomeshFulls) {
@@ -171,6 +206,48 @@ TEST_F(FrontEnd, InfoOnEveryFormatIsIsomeshFulls) {
     EXPECT_EQ(run_executable(ISOMESH_FULL_EXE, "info " + c.input + " --stats " + path("full.json")).exit_code, 0);
     EXPECT_EQ(slurp(path("front.json")), slurp(path("full.json")));
     EXPECT_EQ(loads_vtk_or_openvdb(libraries_loaded("info " + c.input)), c.needs_a_library);
+  }
+}
+
+// extract run by the front end writes what isomesh-full writes, byte for
+// byte, with every output format, option and input kind; where an input,
+// output or option needs VTK or OpenVDB (.vtp, .vdb in or out, --sparse) it
+// is handed on before any work, and the result is still the same.
+TEST_F(FrontEnd, ExtractIsIsomeshFulls) {
+  isomesh::GridGeometry g;
+  g.dims = {14, 11, 9};
+  g.spacing = {0.5, 0.25, 1.0};
+  g.origin = {3, -1, 2};
+  isomesh::DenseVolume v(g);
+  for (std::size_t n = 0; n < v.size(); ++n) v.data()[n] = float((n * 37) % 101) - 20.0f + std::sin(float(n));
+  v.data()[17] = std::numeric_limits<float>::quiet_NaN();
+  isomesh::write_nrrd(path("v.nrrd"), v);
+  std::string raw(14 * 11 * 9, '\0');
+  for (std::size_t n = 0; n < raw.size(); ++n) raw[n] = char((n * 13) % 256);
+  std::ofstream(path("v.raw"), std::ios::binary) << raw;
+  auto nii = vtkSmartPointer<vtkNIFTIImageWriter>::New();
+  nii->SetInputData(ramp_image(VTK_SHORT));
+  nii->SetFileName(path("v.nii.gz").c_str());
+  nii->Write();
+  ASSERT_EQ(run("extract torus -r 24 -o " + path("t.ply") + " --save-volume " + path("t.vdb")).exit_code, 0);
+  const std::string raw_options = " --raw-dims 14,11,9 --raw-type uint8";
+  for (const char* out : {"m.ply", "m.obj", "m.stl", "m.off", "m.vtp"}) {
+    for (const char* style : {"", " --ascii"}) {
+      expect_same_as_full("extract " + path("v.nrrd") + " --iso 10 --nan-as outside -o OUT --quiet" + style, out);
+    }
+  }
+  for (const std::string& args : std::vector<std::string>{
+           "extract " + path("v.raw") + raw_options + " --iso 99.5 -o OUT --stats " + path("s.json"),
+           "extract " + path("v.raw") + raw_options + " --iso 128 --method mc33 -o OUT",
+           "extract " + path("v.raw") + raw_options + " --roi 1,1,1,10,8,6 --iso 100 -o OUT",
+           "extract " + path("v.raw") + raw_options + " --downsample 2 --iso 100 --threads 1 -o OUT",
+           "extract " + path("v.nii.gz") + " -o OUT", "extract " + path("v.nii.gz") + " --iso 40 --smooth 5 --max-error 0.2 -o OUT",
+           "extract " + path("t.vdb") + " -o OUT", "extract gyroid -r 24 --method mc33 -o OUT", "extract sphere --tolerance 0.01 -o OUT",
+           "extract torus -r 20 --refine -o OUT", "extract sphere -r 20 --sparse -o OUT",
+           "extract sphere -r 20 -o OUT --save-volume " + path("x.vdb"), "extract " + path("v.nrrd") + " --iso 10 -o OUT",
+           "extract no-such-scene -o OUT", "extract sphere -o OUT --iso nan", "extract sphere --sparse --roi 0,0,0,2,2,2 -o OUT",
+           "extract sphere -r 20 -o OUT --save-volume " + path("x.nrrd"), "extract sphere -o " + path("no/such/folder/m.ply")}) {
+    expect_same_as_full(args, "m.ply");
   }
 }
 

@@ -21,6 +21,9 @@ enum class MeshFormat { ply, obj, stl, off, vtp };
 std::optional<MeshFormat> mesh_format_for(const std::filesystem::path& path);
 // A format's name ("ply") and back; nullopt for an unknown name.
 std::optional<MeshFormat> mesh_format_named(const std::string& name);
+// Throws LibraryNeeded (without_libraries.h) if this program cannot write
+// the format: a program linked with io's stand-ins writes no VTP.
+void check_mesh_format_writable(MeshFormat format);
 std::string mesh_format_list();  // "ply, obj, stl, off, vtp" for messages
 
 struct MeshWriteOptions {

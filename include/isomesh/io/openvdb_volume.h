@@ -35,6 +35,10 @@ namespace isomesh {
 DenseVolume read_openvdb(const std::filesystem::path& path, const std::string& grid_name = "",
                          VolumeInfo* info = nullptr);
 
+// Checks, before any long work, that an OpenVDB file could be written to
+// `path` (check_output: throws OutputError). Where io's stand-ins are linked
+// (without_libraries.h), throws LibraryNeeded instead.
+void check_openvdb_output(const std::filesystem::path& path);
 void write_openvdb(const std::filesystem::path& path, const DenseVolume& volume,
                    const std::string& grid_name = "density");
 

@@ -1,3 +1,5 @@
+// VTK's case table in mc_table.h's numbering, derived from VTK itself at
+// build time by write_vtk_case_table (vtk_case_triangles.h).
 #include "vtk_case_triangles.h"
 
 #include "isomesh/mesher/mc_table.h"
@@ -50,7 +52,7 @@ std::array<int, 12> our_edge_of_vtk_edge() {
 
 }  // namespace
 
-std::vector<std::array<int, 3>> vtk_case_triangles(int case_index) {
+std::vector<std::array<int, 3>> vtk_case_triangles_from_vtk(int case_index) {
   static const std::array<int, 12> edge_map = our_edge_of_vtk_edge();
   int vtk_index = 0;
   for (int v = 0; v < 8; ++v)
