@@ -19,6 +19,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkXMLImageDataWriter.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -207,6 +208,26 @@ TEST_F(FrontEnd, InfoOnEveryFormatIsIsomeshFulls) {
     EXPECT_EQ(slurp(path("front.json")), slurp(path("full.json")));
     EXPECT_EQ(loads_vtk_or_openvdb(libraries_loaded("info " + c.input)), c.needs_a_library);
   }
+}
+
+// Copied alone into a folder, the front end still runs info and extract on
+// what needs no library; what needs isomesh-full fails in one line naming
+// it, exit code 1, with no output.
+TEST_F(FrontEnd, AloneItRunsItsOwnCommandsAndNamesTheMissingSibling) {
+  const fs::path alone = path("isomesh");
+  fs::copy_file(ISOMESH_EXE, alone);
+  EXPECT_EQ(run_executable(alone.string(), "info sphere -r 12").exit_code, 0);
+  EXPECT_EQ(run_executable(alone.string(), "extract sphere -r 12 -o " + path("s.ply")).exit_code, 0);
+  EXPECT_TRUE(fs::exists(path("s.ply")));
+  for (const std::string& args : {"extract sphere -r 12 -o " + path("s.vtp"), "render sphere -o " + path("s.png")}) {
+    SCOPED_TRACE(args);
+    const Result r = run_executable(alone.string(), args);
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find("isomesh-full"), std::string::npos) << r.err;
+  }
+  EXPECT_FALSE(fs::exists(path("s.vtp")));
+  EXPECT_FALSE(fs::exists(path("s.png")));
 }
 
 // extract run by the front end writes what isomesh-full writes, byte for
