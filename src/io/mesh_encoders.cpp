@@ -2,8 +2,11 @@
 
 #include "isomesh/core/error.h"
 
+#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -14,8 +17,17 @@
 namespace isomesh::detail {
 namespace {
 
-constexpr std::size_t kChunk = 1 << 15;      // elements per chunk
-constexpr std::size_t kWindow = 64;          // chunks encoded at once (bounds the memory held)
+constexpr std::size_t kChunk = 1 << 15;  // elements per chunk
+// Chunks encoded at once: enough to keep every thread busy, few enough that
+// the encoded bytes held stay small beside the mesh (64 chunks of binary PLY
+// vertices are 50 MB; at 2 threads, 8 are 6 MB).
+constexpr std::size_t kChunksPerThread = 4, kMaxWindow = 64;
+
+std::size_t window_chunks() {
+  const std::size_t threads = std::min<std::size_t>(std::size_t(tbb::this_task_arena::max_concurrency()),
+                                                    tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
+  return std::clamp<std::size_t>(kChunksPerThread * threads, kChunksPerThread, kMaxWindow);
+}
 
 // Encodes elements [0, count) in fixed chunks, in parallel, and writes the
 // chunks in order. `encode(begin, end, out)` appends the bytes of [begin, end).
@@ -29,15 +41,17 @@ struct Tally {
   }
 };
 
+// `bytes_per_element`, where known (binary), sizes each chunk's buffer once.
 template <typename Encode>
-void encode_chunks(ByteSink& sink, std::size_t count, Tally& tally, Encode encode) {
+void encode_chunks(ByteSink& sink, std::size_t count, Tally& tally, Encode encode, std::size_t bytes_per_element = 0) {
   const std::size_t chunks = (count + kChunk - 1) / kChunk;
-  std::vector<std::string> window(kWindow);
-  for (std::size_t first = 0; first < chunks; first += kWindow) {
-    const std::size_t n = std::min(kWindow, chunks - first);
+  std::vector<std::string> window(window_chunks());
+  for (std::size_t first = 0; first < chunks; first += window.size()) {
+    const std::size_t n = std::min(window.size(), chunks - first);
     tbb::parallel_for(std::size_t(0), n, [&](std::size_t c) {
       const std::size_t begin = (first + c) * kChunk, end = std::min(count, begin + kChunk);
       window[c].clear();
+      window[c].reserve(bytes_per_element * (end - begin));
       encode(begin, end, window[c]);
     });
     for (std::size_t c = 0; c < n; ++c) sink.write(window[c]);
@@ -133,7 +147,7 @@ void encode_ply(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e) 
           for (int a = 0; a < 3; ++a) put_binary(s, mesh.normals[v][a]);
       }
     }
-  });
+  }, e.ascii ? 0 : (normals ? 24 : 12));
   encode_chunks(sink, mesh.triangles.size(), tally, [&](std::size_t b, std::size_t end, std::string& s) {
     for (std::size_t f = b; f < end; ++f) {
       const Triangle& t = mesh.triangles[f];
@@ -144,7 +158,7 @@ void encode_ply(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e) 
         for (VertexId v : t) put_binary(s, std::int32_t(v));
       }
     }
-  });
+  }, e.ascii ? 0 : 13);
 }
 
 void encode_stl(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e) {
@@ -181,7 +195,7 @@ void encode_stl(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e) 
         put_binary(s, std::uint16_t(0));
       }
     }
-  });
+  }, e.ascii ? 0 : 50);
   if (e.ascii) sink.write("endsolid isomesh\n");
 }
 
