@@ -6,8 +6,8 @@
 // isomesh-full or isomesh-view.
 #include "cli_main.h"
 #include "command_summaries.h"
-#include "forwarding.h"
 #include "extract_command.h"
+#include "forwarding.h"
 #include "info_command.h"
 
 #include "isomesh/io/without_libraries.h"

@@ -22,8 +22,8 @@ DenseVolume read_vtk_xml_image(const std::filesystem::path& path, VolumeInfo& in
 DenseVolume read_vtk_legacy_image(const std::filesystem::path& path, VolumeInfo& info);     // .vtk
 SampleVolume read_nifti(const std::filesystem::path& path, VolumeInfo& info, const ProgressCallback& progress = {});                // .nii .nii.gz
 // The samples of a NIfTI file whose header read_nifti has checked, decoded by
-// vtkNIFTIImageReader in file order (nifti_vtk_decoding.cpp); notes a slice
-// reversal VTK made and undone, and returns VTK's warnings.
+// vtkNIFTIImageReader and put back in file order (nifti_vtk_decoding.cpp);
+// notes in `info` when VTK had reversed the slices, and returns its warnings.
 DenseVolume decode_nifti_with_vtk(const std::filesystem::path& path, const GridGeometry& grid, const char* type_name,
                                   std::size_t type_bytes, VolumeInfo& info, std::vector<std::string>& vtk_warnings);
 // The formats decoded by VTK or OpenVDB (.mha .mhd .vti .vtk .vdb), given
