@@ -3,6 +3,8 @@
 #include "isomesh/io/dicom.h"
 
 #include "dicom_parser.h"
+#include "volume_file.h"
+
 #include "isomesh/core/error.h"
 
 #include <glm/geometric.hpp>
@@ -30,9 +32,7 @@ constexpr double kOrientationTolerance = 1e-3;
 // Pixel spacings of the slices may differ by this fraction.
 constexpr double kPixelSpacingTolerance = 1e-3;
 
-[[noreturn]] void fail(const fs::path& where, const std::string& problem) {
-  throw InputError(where.string() + ": " + problem);
-}
+using detail::fail;
 
 std::string number(double v) {
   char buf[32];

@@ -5,6 +5,8 @@
 // (256-byte blocks, line lengths, text only) are checked.
 #include "isomesh/io/inrimage.h"
 
+#include "volume_file.h"
+
 #include "isomesh/core/error.h"
 
 #include <charconv>
@@ -22,18 +24,6 @@ namespace {
 constexpr std::string_view kMagic = "#INRIMAGE-4#{";
 constexpr std::size_t kMaxLine = 255;  // CGAL reads lines into 257 bytes
 constexpr std::uint64_t kMaxSamples = std::uint64_t(1) << 36;
-
-[[noreturn]] void fail(const fs::path& source, const std::string& problem) {
-  throw InputError(source.string() + ": " + problem);
-}
-
-// A piece of the header shown in a message: printable and short.
-std::string shown(std::string_view s) {
-  std::string out = "'";
-  for (char c : s.substr(0, 40)) out += (c >= 32 && c < 127) ? c : '?';
-  if (s.size() > 40) out += "...";
-  return out + "'";
-}
 
 std::string_view trim(std::string_view s) {
   auto space = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };

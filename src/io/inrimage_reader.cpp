@@ -3,6 +3,8 @@
 // and the samples are converted once to float32.
 #include "isomesh/io/inrimage.h"
 
+#include "volume_file.h"
+
 #include "isomesh/core/error.h"
 
 #include <CGAL/ImageIO.h>
@@ -34,9 +36,7 @@ namespace {
 
 constexpr std::size_t kChunk = std::size_t(1) << 18;
 
-[[noreturn]] void fail(const fs::path& path, const std::string& problem) {
-  throw InputError(path.string() + ": " + problem);
-}
+using detail::fail;
 
 std::ifstream open_file(const fs::path& path, std::uint64_t* size) {
   std::error_code ec;

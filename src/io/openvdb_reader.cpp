@@ -10,6 +10,7 @@
 
 #include "isomesh/core/error.h"
 
+#include "volume_file.h"
 #include "reading_child.h"
 
 #include <openvdb/io/File.h>
@@ -45,9 +46,7 @@ constexpr std::uint64_t kMaxDenseSamples = std::uint64_t(1) << 33;
 // Index axes whose directions' cosine is below this count as orthogonal.
 constexpr double kOrthogonalTolerance = 1e-8;
 
-[[noreturn]] void fail(const fs::path& path, const std::string& problem) {
-  throw InputError(path.string() + ": " + problem);
-}
+using detail::fail;
 
 void check_regular_file(const fs::path& path) {
   std::error_code ec;
