@@ -37,18 +37,10 @@ namespace {
 constexpr std::size_t kChunk = std::size_t(1) << 18;
 
 using detail::fail;
+using detail::regular_file_size;
 
 std::ifstream open_file(const fs::path& path, std::uint64_t* size) {
-  std::error_code ec;
-  const fs::file_status st = fs::status(path, ec);
-  if (ec || !fs::exists(st)) {
-    if (ec && ec != std::errc::no_such_file_or_directory) fail(path, "cannot access (" + ec.message() + ")");
-    fail(path, "no such file");
-  }
-  if (fs::is_directory(st)) fail(path, "is a directory");
-  if (!fs::is_regular_file(st)) fail(path, "not a regular file");
-  *size = fs::file_size(path, ec);
-  if (ec) fail(path, "cannot access (" + ec.message() + ")");
+  *size = regular_file_size(path, path, "");
   if (*size == 0) fail(path, "empty file");
   std::ifstream in(path, std::ios::binary);
   if (!in) fail(path, "cannot open (" + std::generic_category().message(errno) + ")");

@@ -47,17 +47,10 @@ constexpr std::uint64_t kMaxDenseSamples = std::uint64_t(1) << 33;
 constexpr double kOrthogonalTolerance = 1e-8;
 
 using detail::fail;
+using detail::regular_file_size;
 
 void check_regular_file(const fs::path& path) {
-  std::error_code ec;
-  const fs::file_status st = fs::status(path, ec);
-  if (ec || !fs::exists(st)) {
-    if (ec && ec != std::errc::no_such_file_or_directory) fail(path, "cannot access (" + ec.message() + ")");
-    fail(path, "no such file");
-  }
-  if (fs::is_directory(st)) fail(path, "is a directory");
-  if (!fs::is_regular_file(st)) fail(path, "not a regular file");
-  if (fs::file_size(path, ec) == 0 && !ec) fail(path, "empty file");
+  if (regular_file_size(path, path, "") == 0) fail(path, "empty file");
 }
 
 // OpenVDB's messages (and names in damaged files) can span lines or hold
