@@ -21,10 +21,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <sstream>
-#include <fstream>
-#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -49,23 +49,8 @@ class FrontEnd : public isomesh::test::CliTest {
     fs::remove_all(logs);
     return all;
   }
-  // The front end and isomesh-full print the same, up to the program's path
-  // and the output file's name (written as OUT in `args`), and write the
-  // same bytes.
-  void expect_same_as_full(const std::string& args, const std::string& out_name = "") const {
-    if (!out_name.empty()) {
-      SCOPED_TRACE(args);
-      const Result front = run(replace_all(args, "OUT", path("front_" + out_name)));
-      const Result full = run_executable(ISOMESH_FULL_EXE, replace_all(args, "OUT", path("full_" + out_name)));
-      EXPECT_EQ(front.exit_code, full.exit_code) << front.err;
-      EXPECT_EQ(without_timings(replace_all(front.out, "front_", "full_")), without_timings(full.out));
-      EXPECT_EQ(replace_all(replace_all(front.err, "front_", "full_"), ISOMESH_EXE, ISOMESH_FULL_EXE), full.err);
-      EXPECT_EQ(fs::exists(path("front_" + out_name)), fs::exists(path("full_" + out_name)));
-      EXPECT_EQ(slurp(path("front_" + out_name)), slurp(path("full_" + out_name)));
-      fs::remove(path("front_" + out_name));
-      fs::remove(path("full_" + out_name));
-      return;
-    }
+  // The front end and isomesh-full print the same, up to the program's path.
+  void expect_same_as_full(const std::string& args) const {
     SCOPED_TRACE(args);
     Result front = run(args);
     const Result full = run_executable(ISOMESH_FULL_EXE, args);
@@ -73,6 +58,22 @@ class FrontEnd : public isomesh::test::CliTest {
     EXPECT_EQ(front.exit_code, full.exit_code);
     EXPECT_EQ(front.out, full.out);
     EXPECT_EQ(front.err, full.err);
+  }
+  // The same for a command writing OUT (in `args`): each writes its own
+  // file, and the two files hold the same bytes; the summaries differ only
+  // in the file's name and the seconds taken.
+  void expect_same_output_as_full(const std::string& args, const std::string& out_name) const {
+    SCOPED_TRACE(args);
+    const std::string front_out = path("front_" + out_name), full_out = path("full_" + out_name);
+    const Result front = run(replace_all(args, "OUT", front_out));
+    const Result full = run_executable(ISOMESH_FULL_EXE, replace_all(args, "OUT", full_out));
+    EXPECT_EQ(front.exit_code, full.exit_code) << front.err;
+    EXPECT_EQ(without_timings(replace_all(front.out, "front_", "full_")), without_timings(full.out));
+    EXPECT_EQ(replace_all(replace_all(front.err, "front_", "full_"), ISOMESH_EXE, ISOMESH_FULL_EXE), full.err);
+    EXPECT_EQ(fs::exists(front_out), fs::exists(full_out));
+    EXPECT_EQ(slurp(front_out), slurp(full_out));
+    fs::remove(front_out);
+    fs::remove(full_out);
   }
 };
 
@@ -107,7 +108,7 @@ vtkSmartPointer<vtkImageData> ramp_image(int vtk_type) {
   return img;
 }
 
-TEST_F(FrontEnd, LoadsNeitherVtkNorOpenVdbForHelpAndInfo) {
+TEST_F(FrontEnd, LoadsNeitherVtkNorOpenVdbForHelpInfoAndExtract) {
   isomesh::GridGeometry g;
   g.dims = {8, 6, 5};
   isomesh::DenseVolume v(g);
@@ -254,7 +255,7 @@ TEST_F(FrontEnd, ExtractIsIsomeshFulls) {
   const std::string raw_options = " --raw-dims 14,11,9 --raw-type uint8";
   for (const char* out : {"m.ply", "m.obj", "m.stl", "m.off", "m.vtp"}) {
     for (const char* style : {"", " --ascii"}) {
-      expect_same_as_full("extract " + path("v.nrrd") + " --iso 10 --nan-as outside -o OUT --quiet" + style, out);
+      expect_same_output_as_full("extract " + path("v.nrrd") + " --iso 10 --nan-as outside -o OUT --quiet" + style, out);
     }
   }
   for (const std::string& args : std::vector<std::string>{
@@ -268,7 +269,7 @@ TEST_F(FrontEnd, ExtractIsIsomeshFulls) {
            "extract sphere -r 20 -o OUT --save-volume " + path("x.vdb"), "extract " + path("v.nrrd") + " --iso 10 -o OUT",
            "extract no-such-scene -o OUT", "extract sphere -o OUT --iso nan", "extract sphere --sparse --roi 0,0,0,2,2,2 -o OUT",
            "extract sphere -r 20 -o OUT --save-volume " + path("x.nrrd"), "extract sphere -o " + path("no/such/folder/m.ply")}) {
-    expect_same_as_full(args, "m.ply");
+    expect_same_output_as_full(args, "m.ply");
   }
 }
 
