@@ -17,6 +17,10 @@ int main(int argc, char** argv) {
   const std::string part = std::string(argv[1]) + ".part";
   {
     std::ofstream out(part);
+    if (!out) {
+      std::cerr << "write_vtk_case_table: cannot create " << part << '\n';
+      return 1;
+    }
     out << "// Written by write_vtk_case_table (src/mesher) from VTK's vtkMarchingCubesTriangleCases.\n"
            "#include \"vtk_case_triangles.h\"\n\n"
            "namespace isomesh::mc {\n"
@@ -46,8 +50,12 @@ int main(int argc, char** argv) {
            "  return out;\n"
            "}\n\n"
            "}  // namespace isomesh::mc\n";
-    if (!out.flush()) {
+    // Every write and the close checked: a full disk fails the build step
+    // instead of leaving a truncated table to compile.
+    out.close();
+    if (!out) {
       std::cerr << "write_vtk_case_table: cannot write " << part << '\n';
+      std::remove(part.c_str());
       return 1;
     }
   }
