@@ -63,12 +63,7 @@ bool has_normals(const IndexedMesh& mesh, const MeshEncoding& e) {
   return e.normals && !mesh.normals.empty() && mesh.normals.size() == mesh.positions.size();
 }
 
-// %.10g for positions (sub-micrometre detail at scanner origins of 1e6 mm),
-// the shortest exact text for float normals.
-void put(std::string& s, double v) {
-  char buf[32];
-  s.append(buf, std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 10).ptr);
-}
+// The shortest text that reads back as the same float (positions and normals).
 void put(std::string& s, float v) {
   char buf[32];
   s.append(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
@@ -124,16 +119,14 @@ void encode_ply(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e) 
   std::string h = "ply\nformat ";
   h += e.ascii ? "ascii 1.0\n" : "binary_little_endian 1.0\n";
   h += "comment isomesh\nelement vertex " + std::to_string(mesh.positions.size()) + "\n";
-  // Binary PLY stores float32 positions, as viewers expect; text keeps 10 digits.
-  const char* type = e.ascii ? "double" : "float";
-  for (const char* axis : {"x", "y", "z"}) h += std::string("property ") + type + " " + axis + "\n";
+  for (const char* axis : {"x", "y", "z"}) h += std::string("property float ") + axis + "\n";
   if (normals)
     for (const char* axis : {"nx", "ny", "nz"}) h += std::string("property float ") + axis + "\n";
   h += "element face " + std::to_string(mesh.triangles.size()) + "\nproperty list uchar int vertex_indices\nend_header\n";
   sink.write(h);
   encode_chunks(sink, mesh.positions.size(), tally, [&](std::size_t b, std::size_t end, std::string& s) {
     for (std::size_t v = b; v < end; ++v) {
-      const Vec3& p = mesh.positions[v];
+      const Vec3f& p = mesh.positions[v];
       if (e.ascii) {
         put3(s, p);
         if (normals) {
@@ -142,7 +135,7 @@ void encode_ply(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e) 
         }
         s += '\n';
       } else {
-        for (int a = 0; a < 3; ++a) put_binary(s, float(p[a]));
+        for (int a = 0; a < 3; ++a) put_binary(s, p[a]);
         if (normals)
           for (int a = 0; a < 3; ++a) put_binary(s, mesh.normals[v][a]);
       }
@@ -191,7 +184,7 @@ void encode_stl(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e) 
       } else {
         for (int a = 0; a < 3; ++a) put_binary(s, n[a]);
         for (VertexId v : t)
-          for (int a = 0; a < 3; ++a) put_binary(s, float(mesh.positions[v][a]));
+          for (int a = 0; a < 3; ++a) put_binary(s, mesh.positions[v][a]);
         put_binary(s, std::uint16_t(0));
       }
     }

@@ -17,11 +17,13 @@
 namespace isomesh {
 namespace {
 
-// Builds the polydata from per-vertex and per-triangle accessors.
+// Builds the polydata from per-vertex and per-triangle accessors; the points
+// at the source's own precision (VTK_FLOAT or VTK_DOUBLE).
 template <typename Point, typename Normal, typename Corner>
-vtkSmartPointer<vtkPolyData> make_polydata(std::size_t nv, std::size_t nt, bool normals, Point point, Normal normal, Corner corner) {
+vtkSmartPointer<vtkPolyData> make_polydata(std::size_t nv, std::size_t nt, int point_type, bool normals, Point point, Normal normal,
+                                           Corner corner) {
   vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
+  points->SetDataType(point_type);
   points->SetNumberOfPoints(vtkIdType(nv));
   vtkNew<vtkFloatArray> nrm;
   if (normals) {
@@ -57,8 +59,8 @@ vtkSmartPointer<vtkPolyData> make_polydata(std::size_t nv, std::size_t nt, bool 
 
 vtkSmartPointer<vtkPolyData> to_polydata(const IndexedMesh& mesh) {
   return make_polydata(
-      mesh.positions.size(), mesh.triangles.size(), mesh.normals.size() == mesh.positions.size() && !mesh.normals.empty(),
-      [&](std::size_t v) { return mesh.positions[v]; }, [&](std::size_t v) { return mesh.normals[v]; },
+      mesh.positions.size(), mesh.triangles.size(), VTK_FLOAT, mesh.normals.size() == mesh.positions.size() && !mesh.normals.empty(),
+      [&](std::size_t v) { return Vec3(mesh.positions[v]); }, [&](std::size_t v) { return mesh.normals[v]; },
       [&](std::size_t t, int c) { return mesh.triangles[t][std::size_t(c)]; });
 }
 
@@ -72,7 +74,7 @@ vtkSmartPointer<vtkPolyData> to_polydata(const TriMesh& mesh) {
     faces.push_back(tri);
   }
   return make_polydata(
-      mesh.n_vertices(), faces.size(), mesh.has_vertex_normals(),
+      mesh.n_vertices(), faces.size(), VTK_DOUBLE, mesh.has_vertex_normals(),
       [&](std::size_t v) {
         const auto& p = mesh.point(OpenMesh::VertexHandle(int(v)));
         return Vec3(p[0], p[1], p[2]);
@@ -91,7 +93,7 @@ IndexedMesh indexed_from_polydata(vtkPolyData& pd) {
   for (vtkIdType v = 0; v < np; ++v) {
     double p[3];
     pd.GetPoint(v, p);
-    mesh.positions[std::size_t(v)] = Vec3(p[0], p[1], p[2]);
+    mesh.positions[std::size_t(v)] = Vec3f(float(p[0]), float(p[1]), float(p[2]));
   }
   vtkDataArray* n = pd.GetPointData()->GetNormals();
   if (n && n->GetNumberOfComponents() == 3 && n->GetNumberOfTuples() == np) {

@@ -561,9 +561,9 @@ MeshMeasures measure(std::size_t n, const PositionAt& position_at, const MeshBuf
 }  // namespace
 
 MeshMeasures measure_mesh(const IndexedMesh& mesh, const ProgressCallback& progress) {
-  const MeshBuffer<Vec3>& positions = mesh.positions;
+  const MeshBuffer<Vec3f>& positions = mesh.positions;
   return measure(
-      positions.size(), [&](std::size_t i) { return positions[i]; }, mesh.triangles, progress);
+      positions.size(), [&](std::size_t i) { return Vec3(positions[i]); }, mesh.triangles, progress);
 }
 
 MeshMeasures measure_mesh(const TriMesh& mesh) {

@@ -12,22 +12,27 @@
 namespace isomesh {
 namespace {
 
-Vec3 triangle_normal(const MeshBuffer<Vec3>& p, const Triangle& t) { return glm::cross(p[t[1]] - p[t[0]], p[t[2]] - p[t[0]]); }
+// In double: the float positions' differences are exact there.
+template <typename Positions>
+Vec3 triangle_normal(const Positions& p, const Triangle& t) {
+  const Vec3 a(p[t[0]]);
+  return glm::cross(Vec3(p[t[1]]) - a, Vec3(p[t[2]]) - a);
+}
 
 }  // namespace
 
 RefineReport refine_to_surface(IndexedMesh& mesh, const Field& field, double iso, const RefineOptions& options) {
   const std::size_t nv = mesh.positions.size();
-  std::vector<Vec3> original(mesh.positions.begin(), mesh.positions.end());
+  const std::vector<Vec3f> original(mesh.positions.begin(), mesh.positions.end());
   std::vector<std::uint8_t> state(nv, 0);  // 0 moved, 1 too far, 2 would flip
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nv, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t v = r.begin(); v < r.end(); ++v) {
-      const Vec3 q = project_to_surface(field, iso, original[v], options.newton_steps);
-      if (options.max_move > 0.0 && !(glm::length(q - original[v]) <= options.max_move)) {
+      const Vec3 q = project_to_surface(field, iso, Vec3(original[v]), options.newton_steps);
+      if (options.max_move > 0.0 && !(glm::length(q - Vec3(original[v])) <= options.max_move)) {
         state[v] = 1;
         continue;
       }
-      mesh.positions[v] = q;
+      mesh.positions[v] = Vec3f(q);
     }
   });
   // Triangles turned over (or collapsed): put their moved corners back, and
@@ -38,7 +43,7 @@ RefineReport refine_to_surface(IndexedMesh& mesh, const Field& field, double iso
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.triangles.size(), 4096), [&](const tbb::blocked_range<std::size_t>& r) {
       for (std::size_t t = r.begin(); t < r.end(); ++t) {
         const Triangle& tri = mesh.triangles[t];
-        const Vec3 before = glm::cross(original[tri[1]] - original[tri[0]], original[tri[2]] - original[tri[0]]);
+        const Vec3 before = triangle_normal(original, tri);
         flipped[t] = glm::dot(before, before) > 0.0 && !(glm::dot(triangle_normal(mesh.positions, tri), before) > 0.0);
       }
     });
@@ -64,7 +69,7 @@ RefineReport refine_to_surface(IndexedMesh& mesh, const Field& field, double iso
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nv, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
       for (std::size_t v = r.begin(); v < r.end(); ++v) {
         if (state[v] != 0) continue;
-        const Vec3 g = field.gradient(mesh.positions[v]);
+        const Vec3 g = field.gradient(Vec3(mesh.positions[v]));
         const double len = glm::length(g);
         if (len > 0.0) mesh.normals[v] = Vec3f(-g / len);
       }

@@ -56,8 +56,8 @@ void copy_vertex_data(const IndexedMesh& mesh, TriMesh& out) {
   auto& normals = out.property(out.vertex_normals_pph()).data_vector();
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nv, kGrain), [&](const auto& r) {
     for (std::size_t i = r.begin(); i != r.end(); ++i) {
-      const Vec3& p = mesh.positions[i];
-      points[i] = TriMesh::Point(p.x, p.y, p.z);
+      const Vec3f& p = mesh.positions[i];
+      points[i] = TriMesh::Point(double(p.x), double(p.y), double(p.z));
       if (with_normals) {
         const Vec3f& n = mesh.normals[i];
         normals[i] = TriMesh::Normal(double(n.x), double(n.y), double(n.z));
@@ -339,7 +339,7 @@ IndexedMesh to_indexed(const TriMesh& mesh) {
   const TriMesh::Normal* normals = with_normals ? mesh.vertex_normals() : nullptr;
   auto copy_vertex = [&](std::size_t from, std::size_t to) {
     const TriMesh::Point& p = points[from];
-    out.positions[to] = Vec3(p[0], p[1], p[2]);
+    out.positions[to] = Vec3f(float(p[0]), float(p[1]), float(p[2]));
     if (normals) {
       const TriMesh::Normal& n = normals[from];
       out.normals[to] = Vec3f(float(n[0]), float(n[1]), float(n[2]));

@@ -20,6 +20,7 @@
 // the count pass's cache in place: no per-cell copy in the fill pass.
 #include "isomesh/mesher/inside_mask.h"
 #include "isomesh/mesher/marching_cubes.h"
+#include "vertex_placement.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -84,9 +85,9 @@ template <typename Cells, typename Samples>
 class CellExtractor {
  public:
   CellExtractor(const GridGeometry& geometry, Samples samples, InsideMask mask, double iso, const MarchingCubesOptions& options,
-                const Cells& cells)
-      : cells_(cells), samples_(samples), g_(geometry), iso_(iso), options_(options), nx_(g_.nx()), ny_(g_.ny()), nz_(g_.nz()),
-        mask_(std::move(mask)) {}
+                const Cells& cells, const VertexFrame& frame)
+      : cells_(cells), samples_(samples), g_(geometry), place_(frame.geometry ? *frame.geometry : geometry),
+        offset_(frame.offset), iso_(iso), options_(options), nx_(g_.nx()), ny_(g_.ny()), nz_(g_.nz()), mask_(std::move(mask)) {}
 
   IndexedMesh run() {
     IndexedMesh mesh;
@@ -227,18 +228,16 @@ class CellExtractor {
     }
   }
 
-  // Rotated or mirrored grids: the cells were meshed in the grid's own frame
-  // (origin + index * spacing); turn positions and normals into the world
-  // frame, and rewind the triangles if the axes mirror, so that they still
-  // wind counter-clockwise seen from outside.
+  // Rotated or mirrored grids: positions are placed in the world frame, but
+  // the normals come from the grid frame's gradients; turn them, and rewind
+  // the triangles if the axes mirror, so that they still wind
+  // counter-clockwise seen from outside.
   void orient(IndexedMesh& mesh) const {
     const glm::dmat3& r = g_.axes;
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.positions.size()), [&](const tbb::blocked_range<std::size_t>& b) {
-      for (std::size_t v = b.begin(); v < b.end(); ++v) {
-        mesh.positions[v] = g_.origin + r * (mesh.positions[v] - g_.origin);
-        if (!mesh.normals.empty()) mesh.normals[v] = Vec3f(r * Vec3(mesh.normals[v]));
-      }
-    });
+    if (!mesh.normals.empty())
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.normals.size()), [&](const tbb::blocked_range<std::size_t>& b) {
+        for (std::size_t v = b.begin(); v < b.end(); ++v) mesh.normals[v] = Vec3f(r * Vec3(mesh.normals[v]));
+      });
     if (glm::determinant(r) < 0.0)
       for (Triangle& t : mesh.triangles) std::swap(t[1], t[2]);
   }
@@ -268,9 +267,8 @@ class CellExtractor {
     // (in the limit); two opposite infinities cross in the middle.
     if (std::isnan(t)) t = std::isinf(a) && std::isinf(b) ? 0.5 : std::isinf(a) ? 1.0 : 0.0;
     t = std::clamp(t, options_.min_edge_fraction, 1.0 - options_.min_edge_fraction);
-    Vec3 grid{double(i), double(j), double(k)};
-    grid[axis] += t;
-    out_->positions[id] = g_.origin + grid * g_.spacing;
+    out_->positions[id] =
+        edge_vertex_position(place_, i + offset_[0], j + offset_[1], k + offset_[2], axis, t, options_.min_edge_fraction > 0.0);
     if (options_.compute_normals) {
       const Vec3 grad = (1.0 - t) * gradient(i, j, k) + t * gradient(i1, j1, k1);
       const double len = glm::length(grad);
@@ -295,7 +293,7 @@ class CellExtractor {
   // An extra vertex inside cell (i, j, k) at unit coordinates p; its normal
   // blends the corners' gradients trilinearly.
   void emit_interior_vertex(std::uint64_t id, Index i, Index j, Index k, const glm::dvec3& p) {
-    out_->positions[id] = g_.origin + (Vec3(double(i), double(j), double(k)) + p) * g_.spacing;
+    out_->positions[id] = cell_vertex_position(place_, i + offset_[0], j + offset_[1], k + offset_[2], p);
     if (!options_.compute_normals) return;
     Vec3 grad(0.0);
     for (int c = 0; c < 8; ++c) {
@@ -396,6 +394,8 @@ class CellExtractor {
   const Cells& cells_;
   Samples samples_;
   const GridGeometry& g_;
+  const GridGeometry& place_;  // where vertices go (VertexFrame)
+  Index3 offset_;
   double iso_;
   MarchingCubesOptions options_;
   Index nx_, ny_, nz_;
@@ -416,9 +416,10 @@ namespace isomesh::detail {
 // The extractor over a float volume, or over samples at their stored type
 // (the same mesh as over their float copy: both read the same values).
 template <typename Cells>
-IndexedMesh extract_cells(const DenseVolume& volume, double iso, const MarchingCubesOptions& options, const Cells& cells) {
+IndexedMesh extract_cells(const DenseVolume& volume, double iso, const MarchingCubesOptions& options, const Cells& cells,
+                          const VertexFrame& frame = {}) {
   return CellExtractor<Cells, SampleReader<float>>(volume.geometry(), {volume.data(), nullptr}, InsideMask(volume, iso, options.blocks),
-                                                   iso, options, cells)
+                                                   iso, options, cells, frame)
       .run();
 }
 
@@ -426,7 +427,7 @@ template <typename Cells>
 IndexedMesh extract_cells(const SampleVolume& volume, double iso, const MarchingCubesOptions& options, const Cells& cells) {
   if (volume.is_float()) return extract_cells(volume.floats(), iso, options, cells);
   return volume.visit([&](auto samples) {
-    return CellExtractor<Cells, decltype(samples)>(volume.geometry(), samples, InsideMask(volume, iso), iso, options, cells).run();
+    return CellExtractor<Cells, decltype(samples)>(volume.geometry(), samples, InsideMask(volume, iso), iso, options, cells, {}).run();
   });
 }
 

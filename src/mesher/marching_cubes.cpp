@@ -1,6 +1,7 @@
 #include "isomesh/mesher/marching_cubes.h"
 
 #include "cell_extractor.h"
+#include "framed_extraction.h"
 #include "isomesh/mesher/mc_table.h"
 
 namespace isomesh {
@@ -19,6 +20,11 @@ struct TableCells {
 
 IndexedMesh marching_cubes(const DenseVolume& volume, double iso, const MarchingCubesOptions& options) {
   return detail::extract_cells(volume, iso, options, TableCells{});
+}
+
+IndexedMesh detail::marching_cubes_in_frame(const DenseVolume& part, double iso, const MarchingCubesOptions& options,
+                                            const VertexFrame& frame) {
+  return detail::extract_cells(part, iso, options, TableCells{}, frame);
 }
 
 IndexedMesh marching_cubes(const SampleVolume& volume, double iso, const MarchingCubesOptions& options) {

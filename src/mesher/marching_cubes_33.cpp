@@ -12,6 +12,7 @@
 
 #include "cell_extractor.h"
 #include "cell_topology.h"
+#include "framed_extraction.h"
 #include "isomesh/mesher/mc_table.h"
 
 #include <glm/geometric.hpp>
@@ -218,7 +219,7 @@ bool neck_axis(const Trilinear& f, const glm::dvec3& c, glm::dvec3& axis) {
   return true;
 }
 
-int tube_cuffs(const double* g, double fraction, const std::int8_t* la, int na, const std::int8_t* lb, int nb, const std::array<glm::dvec3, 2>& crit,
+int tube_cuffs(const double* g, double fraction, double min_radius, const std::int8_t* la, int na, const std::int8_t* lb, int nb, const std::array<glm::dvec3, 2>& crit,
                int ncrit, std::int8_t* out, detail::CellExtras& extras) {
   if (extras.count + kRingVertices > detail::kMaxCellExtras) return -1;
   std::array<glm::dvec3, 12> pa, pb;
@@ -301,8 +302,10 @@ int tube_cuffs(const double* g, double fraction, const std::int8_t* la, int na, 
         const glm::dvec3 q = c + mid * d;
         ((f(q.x, q.y, q.z) >= 0.0) == (fc >= 0.0) ? lo : hi) = mid;
       }
-      // Strictly inside the cell, so that no ring vertex lies on a face.
-      ring[std::size_t(r)] = c + std::min(0.5 * (lo + hi), 0.98 * exit) * d;
+      // Strictly inside the cell, so that no ring vertex lies on a face; and
+      // no closer to c than min_radius, so that a neck pinched to a point
+      // (its critical value at iso) keeps 8 distinct vertices once rounded.
+      ring[std::size_t(r)] = c + std::min(std::max(0.5 * (lo + hi), min_radius), 0.98 * exit) * d;
     }
     const int base = 12 + extras.count;
     std::copy(ring.begin(), ring.end(), extras.position.begin() + extras.count);
@@ -381,6 +384,7 @@ int tube_cuffs(const double* g, double fraction, const std::int8_t* la, int na, 
 struct TopologyCells {
   const LoopTable& table = detail::loop_table();
   double min_edge_fraction = MarchingCubesOptions{}.min_edge_fraction;  // the extractor's, for placing inner vertices
+  double min_ring_radius = 0.0;  // cell units; see cells_for()
 
   bool needs_values(int cs) const { return table.needs_values(cs); }
   std::uint32_t triangle_count(int cs) const { return table.plain_triangle_count(cs); }
@@ -413,7 +417,7 @@ struct TopologyCells {
         }
       if (members == 2) {
         done[std::size_t(partner)] = true;
-        const int cuffs = tube_cuffs(g, min_edge_fraction, &s.loop_edges[s.loop_begin[std::size_t(l)]], s.loop_begin[std::size_t(l + 1)] - s.loop_begin[std::size_t(l)],
+        const int cuffs = tube_cuffs(g, min_edge_fraction, min_ring_radius, &s.loop_edges[s.loop_begin[std::size_t(l)]], s.loop_begin[std::size_t(l + 1)] - s.loop_begin[std::size_t(l)],
                                      &s.loop_edges[s.loop_begin[std::size_t(partner)]],
                                      s.loop_begin[std::size_t(partner + 1)] - s.loop_begin[std::size_t(partner)], crit, ncrit, out + 3 * t, extras);
         if (cuffs >= 0) {
@@ -457,18 +461,28 @@ struct TopologyCells {
   }
 };
 
+// The cells for vertices placed on `placement`: tube rings at least a few
+// float steps of its positions wide.
+TopologyCells cells_for(const GridGeometry& placement, const MarchingCubesOptions& options) {
+  TopologyCells cells;
+  cells.min_edge_fraction = options.min_edge_fraction;
+  cells.min_ring_radius = 8.0 * detail::float_step_in_cells(placement);
+  return cells;
+}
+
 }  // namespace
 
 IndexedMesh marching_cubes_33(const DenseVolume& volume, double iso, const MarchingCubesOptions& options) {
-  TopologyCells cells;
-  cells.min_edge_fraction = options.min_edge_fraction;
-  return detail::extract_cells(volume, iso, options, cells);
+  return detail::extract_cells(volume, iso, options, cells_for(volume.geometry(), options));
+}
+
+IndexedMesh detail::marching_cubes_33_in_frame(const DenseVolume& part, double iso, const MarchingCubesOptions& options,
+                                               const VertexFrame& frame) {
+  return detail::extract_cells(part, iso, options, cells_for(frame.geometry ? *frame.geometry : part.geometry(), options), frame);
 }
 
 IndexedMesh marching_cubes_33(const SampleVolume& volume, double iso, const MarchingCubesOptions& options) {
-  TopologyCells cells;
-  cells.min_edge_fraction = options.min_edge_fraction;
-  return detail::extract_cells(volume, iso, options, cells);
+  return detail::extract_cells(volume, iso, options, cells_for(volume.geometry(), options));
 }
 
 }  // namespace isomesh

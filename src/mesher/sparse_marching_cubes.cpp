@@ -1,7 +1,7 @@
 #include "isomesh/mesher/sparse_marching_cubes.h"
 
+#include "framed_extraction.h"
 #include "isomesh/mesher/marching_cubes.h"
-#include "isomesh/mesher/marching_cubes_33.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -29,7 +29,7 @@ constexpr std::uint64_t kInterior = std::numeric_limits<std::uint64_t>::max();
 // edge (kInterior for a cell's own vertices); `shared` marks edges on the
 // block's faces, which neighbouring blocks may mesh too.
 struct BlockMesh {
-  std::vector<Vec3> positions;
+  std::vector<Vec3f> positions;
   std::vector<Vec3f> normals;
   std::vector<std::uint64_t> keys;
   std::vector<std::uint8_t> shared;
@@ -71,7 +71,10 @@ class BlockMesher {
     MarchingCubesOptions mo;
     mo.compute_normals = false;
     mo.min_edge_fraction = options_.min_edge_fraction;
-    IndexedMesh m = method_ == MeshMethod::mc ? marching_cubes(sub, iso_, mo) : marching_cubes_33(sub, iso_, mo);
+    // Vertices placed on the whole lattice: the bits the dense mesh has.
+    const detail::VertexFrame frame{&g_, {lo[0], lo[1], lo[2]}};
+    IndexedMesh m = method_ == MeshMethod::mc ? detail::marching_cubes_in_frame(sub, iso_, mo, frame)
+                                              : detail::marching_cubes_33_in_frame(sub, iso_, mo, frame);
     if (m.triangles.empty()) return out;
 
     const std::size_t nv = m.positions.size();
@@ -105,7 +108,7 @@ class BlockMesher {
       if (!options_.compute_normals) return;
       // The corners' gradients blended trilinearly, as the dense mesher does
       // (continuous across cell faces, so the cell chosen does not matter).
-      const Vec3 c = sg.grid_coords(m.positions[v]);
+      const Vec3 c = g_.grid_coords(Vec3(m.positions[v])) - Vec3(double(lo[0]), double(lo[1]), double(lo[2]));
       Index cell[3];
       Vec3 t;
       for (int a = 0; a < 3; ++a) {
@@ -126,30 +129,23 @@ class BlockMesher {
     const auto inside = [&](Index i, Index j, Index k) { return double(sub.at(i, j, k)) >= iso_; };  // NaN: outside
     std::size_t cursor = 0;
     // The vertex of the crossed edge from local sample (i, j, k) along `axis`:
-    // the next one in the block's mesh, after any cell vertices before it.
+    // the next one in the block's mesh at the very position the dense mesher
+    // gives that edge, after any cell vertices before it.
     const auto edge = [&](Index i, Index j, Index k, int axis) {
       Index e[3] = {i, j, k};
       e[axis] += 1;
       const double va = sub.at(i, j, k), vb = sub.at(e[0], e[1], e[2]);
       const double t = std::clamp((iso_ - va) / (vb - va), mef, 1.0 - mef);
-      Vec3 expect{double(i), double(j), double(k)};
-      expect[axis] += t;
+      const Index I[3] = {lo[0] + i, lo[1] + j, lo[2] + k};
+      const Vec3f p = detail::edge_vertex_position(g_, I[0], I[1], I[2], axis, t, mef > 0.0);
       for (;; ++cursor) {
         if (cursor >= nv)
           throw std::logic_error("sparse marching cubes: a block's mesh lacks the vertex of a crossed edge "
                                  "(the mesher's vertex order is not the one expected)");
-        const Vec3 c = sg.grid_coords(m.positions[cursor]);
-        const Vec3 d = glm::abs(c - expect);
-        if (std::max({d.x, d.y, d.z}) <= 1e-7) break;
+        if (m.positions[cursor] == p) break;
         interior(cursor);
       }
       const std::size_t v = cursor++;
-      const Index I[3] = {lo[0] + i, lo[1] + j, lo[2] + k};
-      Vec3 grid{double(I[0]), double(I[1]), double(I[2])};
-      grid[axis] += t;
-      // Exactly the dense mesher's arithmetic: grid frame, then the axes.
-      Vec3 p = g_.origin + grid * g_.spacing;
-      if (!aligned) p = g_.origin + g_.axes * (p - g_.origin);
       out.positions[v] = p;
       out.keys[v] = ((std::uint64_t(I[2]) * std::uint64_t(g_.dims[1]) + std::uint64_t(I[1])) * std::uint64_t(g_.dims[0]) +
                      std::uint64_t(I[0])) * 3u + std::uint64_t(axis);

@@ -77,9 +77,9 @@ std::optional<SurfaceHit> MeshRaycaster::first_hit(const Ray& ray) const {
   const std::optional<std::size_t> index = first_triangle(ray);
   if (!index) return std::nullopt;
   const Triangle& tri = mesh_.triangles[*index];
-  const Vec3& a = mesh_.positions[tri[0]];
-  const Vec3& b = mesh_.positions[tri[1]];
-  const Vec3& c = mesh_.positions[tri[2]];
+  const Vec3 a(mesh_.positions[tri[0]]);
+  const Vec3 b(mesh_.positions[tri[1]]);
+  const Vec3 c(mesh_.positions[tri[2]]);
   double t = 0.0;
   Vec3 bary(0.0);
   if (!intersect(ray, a, b, c, t, bary)) {

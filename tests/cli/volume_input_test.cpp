@@ -161,12 +161,13 @@ TEST_F(VolumeInput, EveryFormatMeshesLikeTheNrrdOfTheSameVolume) {
       EXPECT_EQ(j[key], reference[key]) << key;
     }
   }
-  // Raw: the origin is not in the file; the mesh is the same up to that shift.
+  // Raw: the origin is not in the file; the mesh is the same up to that shift
+  // (and the float rounding of its positions at the other origin).
   for (const std::string& input : {path("ball.raw") + raw + " --raw-endian big", path("ball.dat") + raw + " --raw-header 4"}) {
     SCOPED_TRACE(input);
     const nlohmann::json j = stats(input + " --iso 600");
     for (const char* key : {"triangles", "vertices", "euler", "closed", "value_range"}) EXPECT_EQ(j[key], reference[key]) << key;
-    EXPECT_NEAR(j["area"].get<double>(), reference["area"].get<double>(), 1e-9 * reference["area"].get<double>());
+    EXPECT_NEAR(j["area"].get<double>(), reference["area"].get<double>(), 1e-6 * reference["area"].get<double>());
   }
 }
 

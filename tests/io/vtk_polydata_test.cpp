@@ -39,11 +39,11 @@ void expect_same(const IndexedMesh& a, const IndexedMesh& b, bool normals) {
 TEST(VtkPolyData, IndexedAndOpenMeshMeshesRoundTripExactly) {
   IndexedMesh m = torus_mesh();
   ASSERT_GT(m.triangles.size(), 500u);
-  m.positions[0] += Vec3(1e6);  // a scanner-sized coordinate keeps every bit (doubles)
+  m.positions[0] += Vec3f(1e6f);  // a large coordinate keeps every bit of its float
   vtkSmartPointer<vtkPolyData> pd = to_polydata(m);
   EXPECT_EQ(pd->GetNumberOfPoints(), vtkIdType(m.positions.size()));
   EXPECT_EQ(pd->GetNumberOfPolys(), vtkIdType(m.triangles.size()));
-  EXPECT_EQ(pd->GetPoints()->GetDataType(), VTK_DOUBLE);
+  EXPECT_EQ(pd->GetPoints()->GetDataType(), VTK_FLOAT);  // the positions as stored
   expect_same(m, indexed_from_polydata(*pd), true);
   // The OpenMesh mesh gives the same polydata.
   const TriMesh tm = to_trimesh(m);
@@ -82,7 +82,7 @@ TEST(VtkPolyData, VtpFilesReadBackThroughVtk) {
       for (std::size_t t = 0; t < m.triangles.size(); ++t) ASSERT_EQ(back.triangles[t], m.triangles[t]);
       for (std::size_t v = 0; v < m.positions.size(); ++v) {
         // Text keeps VTK's printed precision; binary every bit.
-        if (ascii) ASSERT_NEAR(glm::length(back.positions[v] - m.positions[v]), 0.0, 1e-9);
+        if (ascii) ASSERT_NEAR(glm::length(Vec3(back.positions[v]) - Vec3(m.positions[v])), 0.0, 1e-9);
         else ASSERT_EQ(back.positions[v], m.positions[v]);
       }
       EXPECT_EQ(back.normals.size(), normals ? m.positions.size() : 0u) << ascii;

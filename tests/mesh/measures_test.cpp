@@ -235,7 +235,8 @@ TEST(Measures, DegenerateTriangles) {
   EXPECT_EQ(r.invalid_triangles, 0u);
   // The repeated-index triangle is not a face: 4 faces, on 6 vertices.
   EXPECT_EQ(r.isolated_vertices, 0u);
-  EXPECT_NEAR(r.area, 0.5 * (2e-14 + 2e-6 + 1.0), 1e-15);
+  // The positions are float: 1e-14 and 1e-6 as their nearest floats.
+  EXPECT_NEAR(r.area, 0.5 * (2.0 * double(1e-14f) + 2.0 * double(1e-6f) + 1.0), 1e-15);
 }
 
 TEST(Measures, RepeatedIndexTriangleIsNotAFace) {
@@ -269,7 +270,7 @@ TEST(Measures, CoincidentVertices) {
       {1, 2, 3}, {1, 2, 3}, {4, 5, 6}, {1, 2, 3},  // three copies: 2
       {0.0, 0, 0}, {-0.0, 0, 0},                     // -0 == 0: 1
       {nan, 0, 0}, {nan, 0, 0},                      // NaN equals nothing: 0
-      {1, 2, 3.0000000000000004},                    // one ulp off: 0
+      {1, 2, std::nextafter(3.0f, 4.0f)},            // one float step off: 0
   };
   const MeshMeasures r = measure_mesh(m);
   EXPECT_EQ(r.coincident_vertices, 3u);

@@ -89,9 +89,10 @@ TEST(TaubinSmooth, SmoothsNoiseAndKeepsTheVolumeExactly) {
     return std::sqrt(std::max(0.0, sum2 / n - (sum / n) * (sum / n)));
   };
   const double rough0 = roughness();
-  const MeshMeasures m0 = measure_mesh(to_indexed(tm));
+  // Measured on OpenMesh's double points: the indexed mesh would round them to float.
+  const MeshMeasures m0 = measure_mesh(tm);
   taubin_smooth(tm, 10);
-  const MeshMeasures m1 = measure_mesh(to_indexed(tm));
+  const MeshMeasures m1 = measure_mesh(tm);
   EXPECT_NEAR(m1.volume, m0.volume, 1e-9 * std::abs(m0.volume));
   EXPECT_LT(roughness(), 0.5 * rough0);
   EXPECT_EQ(m1.euler, m0.euler);

@@ -13,7 +13,7 @@ using namespace isomesh;
 
 TEST(SurfaceError, OctahedronInASphereInClosedForm) {
   // The octahedron with vertices on the sphere of radius R, faces wound outwards.
-  const double R = 0.6;
+  const double R = 0.625;  // exact in the mesh's float positions
   IndexedMesh m;
   for (int a = 0; a < 3; ++a)
     for (int s : {1, -1}) {

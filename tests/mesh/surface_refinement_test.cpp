@@ -49,8 +49,8 @@ TEST(SurfaceRefinement, PutsSphereVerticesOnTheSphereAndKeepsTheTopology) {
   const RefineReport rep = refine_to_surface(m, *s.field, s.iso, {4, 0.2});
   EXPECT_EQ(rep.moved, m.positions.size());
   for (std::size_t i = 0; i < m.positions.size(); ++i) {
-    EXPECT_NEAR(glm::length(m.positions[i]), 0.6, 1e-12);
-    EXPECT_NEAR(glm::dot(Vec3(m.normals[i]), glm::normalize(m.positions[i])), 1.0, 1e-6);  // the field's normal
+    EXPECT_NEAR(glm::length(Vec3(m.positions[i])), 0.6, 1e-7);  // to the float rounding of the positions
+    EXPECT_NEAR(glm::dot(Vec3(m.normals[i]), glm::normalize(Vec3(m.positions[i]))), 1.0, 1e-6);  // the field's normal
   }
   ASSERT_EQ(m.triangles.size(), triangles.size());
   for (std::size_t t = 0; t < triangles.size(); ++t) EXPECT_EQ(m.triangles[t], triangles[t]);

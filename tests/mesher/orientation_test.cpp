@@ -65,7 +65,7 @@ TEST(GridOrientation, RotatedAndMirroredGridsMeshInWorldFrame) {
       ASSERT_GT(mesh.triangle_count(), 100u);
       double worst = 0.0, worst_normal = 1.0;
       for (std::size_t i = 0; i < mesh.vertex_count(); ++i) {
-        const Vec3 d = mesh.positions[i] - centre;
+        const Vec3 d = Vec3(mesh.positions[i]) - centre;
         worst = std::max(worst, std::abs(glm::length(d) - r));
         worst_normal = std::min(worst_normal, glm::dot(glm::normalize(d), Vec3(mesh.normals[i])));
       }

@@ -52,7 +52,7 @@ inline void expect_same_as_vtk(const DenseVolume& volume, double iso, bool same_
   };
   std::vector<Pair> pairs;
   for (std::size_t v = 0; v < ours.positions.size(); ++v) {
-    const Vec3& p = ours.positions[v];
+    const Vec3 p(ours.positions[v]);
     const double allowed = tol + std::ldexp(std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}), -23);
     const Key b = bucket(p);
     double nearest = std::numeric_limits<double>::infinity();
@@ -62,7 +62,7 @@ inline void expect_same_as_vtk(const DenseVolume& volume, double iso, bool same_
           auto it = bucket_ids.find(Key{b[0] + dx, b[1] + dy, b[2] + dz});
           if (it == bucket_ids.end()) continue;
           for (VertexId q : it->second) {
-            const double d = glm::length(theirs.positions[q] - p);
+            const double d = glm::length(Vec3(theirs.positions[q]) - p);
             nearest = std::min(nearest, d);
             if (d <= allowed) pairs.push_back({d, v, q});
           }

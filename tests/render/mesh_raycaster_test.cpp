@@ -99,7 +99,7 @@ TEST(MeshRaycaster, InterpolatedNormalIsTheBarycentricBlend) {
     EXPECT_NEAR(glm::length(hit->normal - glm::normalize(p)), 0.0, 1e-7);  // float vertex normals
     const auto tri = caster.first_triangle(ray);
     ASSERT_TRUE(tri);
-    for (VertexId v : m.triangles[*tri]) EXPECT_GE(glm::dot(m.positions[v], Vec3(1.0)), 1.0 - 1e-12);
+    for (VertexId v : m.triangles[*tri]) EXPECT_GE(glm::dot(Vec3(m.positions[v]), Vec3(1.0)), 1.0 - 1e-6);  // float positions
   }
 }
 

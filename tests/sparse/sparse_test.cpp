@@ -1,7 +1,7 @@
 // The sparse path (voxelize_sparse + sparse_extract_isosurface) against the
 // dense one (voxelize + marching_cubes / marching_cubes_33) on the same
 // lattice: the same triangles as triples of vertex positions with the same
-// winding, the same vertex positions (edge vertices to the bit), normals
+// winding, the same vertex positions to the bit (cell vertices too), normals
 // within 0.01 degree, the same counts; and the sparse grid's size.
 #include "isomesh/field/csg.h"
 #include "isomesh/field/hypertexture.h"
@@ -42,8 +42,8 @@ using Key = std::array<std::int64_t, 3>;
 // A vertex's lattice coordinates, quantized finely enough to tell vertices
 // apart (the meshers keep them 1e-6 of an edge from each other) and coarsely
 // enough that rounding in the last bits does not matter.
-Key key_of(const GridGeometry& g, const Vec3& p) {
-  const Vec3 c = g.grid_coords(p) * double(1 << 20);
+Key key_of(const GridGeometry& g, const Vec3f& p) {
+  const Vec3 c = g.grid_coords(Vec3(p)) * double(1 << 20);
   return {std::llround(c.x), std::llround(c.y), std::llround(c.z)};
 }
 
@@ -72,24 +72,18 @@ void expect_same_mesh(const IndexedMesh& dense, const IndexedMesh& sparse, const
     dense_keys[v] = key_of(g, dense.positions[v]);
     ASSERT_TRUE(dense_at.emplace(dense_keys[v], v).second) << "two dense vertices at one place";
   }
-  const double scale = glm::length(g.origin) + glm::length(Vec3(g.dims[0], g.dims[1], g.dims[2]) * g.spacing);
-  std::size_t bit_equal = 0;
   double worst_angle = 0.0;
   for (std::size_t v = 0; v < sparse.vertex_count(); ++v) {
     sparse_keys[v] = key_of(g, sparse.positions[v]);
     const auto it = dense_at.find(sparse_keys[v]);
     ASSERT_NE(it, dense_at.end()) << "sparse vertex " << v << " is not a dense vertex";
-    const Vec3& p = dense.positions[it->second];
-    ASSERT_LE(glm::length(sparse.positions[v] - p), 1e-12 * scale);
-    bit_equal += sparse.positions[v] == p;
+    ASSERT_EQ(sparse.positions[v], dense.positions[it->second]) << "vertex " << v;
     if (!dense.normals.empty()) {
       const Vec3 a(dense.normals[it->second]), b(sparse.normals[v]);
       worst_angle = std::max(worst_angle, std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)) * 180.0 / 3.14159265358979);
     }
   }
   EXPECT_LE(worst_angle, 0.01);
-  // Only mc33's vertices inside cells may differ in the last bits.
-  EXPECT_GE(double(bit_equal), 0.9 * double(dense.vertex_count()));
   EXPECT_TRUE(triangle_keys(dense, dense_keys) == triangle_keys(sparse, sparse_keys)) << "the triangles differ";
 }
 

@@ -39,9 +39,13 @@ TEST_P(EqualToIso, SingleSampleGivesATinyOctahedron) {
   EXPECT_EQ(m.triangles, 8u);
   EXPECT_EQ(m.components, 1u);
   EXPECT_EQ(m.euler, 2);
-  // An octahedron with vertices r = 1e-6 from its centre: area 4 sqrt(3) r^2, volume 4 r^3 / 3.
-  EXPECT_NEAR(m.area, 4.0 * std::sqrt(3.0) * 1e-12, 1e-18);
-  EXPECT_NEAR(m.volume, 4.0 / 3.0 * 1e-18, 1e-24);
+  // An octahedron with vertices r from its centre: area 4 sqrt(3) r^2, volume
+  // 4 r^3 / 3, where r is 1e-6 as the float positions round it at 2 (2^-20,
+  // the same on both sides of the sample).
+  const double r = double(float(2.0 + 1e-6)) - 2.0;
+  ASSERT_EQ(2.0 - double(float(2.0 - 1e-6)), r);
+  EXPECT_NEAR(m.area, 4.0 * std::sqrt(3.0) * r * r, 1e-18);
+  EXPECT_NEAR(m.volume, 4.0 / 3.0 * r * r * r, 1e-24);
 
   // Raw: all six vertices on the sample; all eight triangles have zero area.
   const MeshMeasures raw = measure(v, kIso, 0.0);

@@ -3,16 +3,24 @@
 //
 //  - Mesh positions are origin + (index + t along the edge) * spacing, so a
 //    volume meshed with another spacing or origin gives the same triangles,
-//    with positions scaled per axis and shifted (to rounding).
+//    with positions scaled per axis and shifted (to the float rounding of
+//    the stored positions: 2^-24 of a coordinate, relative).
 //  - With spacing (0.3, 1, 2.5) a sphere of radius 25 keeps its area and
 //    volume within the bounds below of 4 pi R^2 and 4/3 pi R^3.
-//  - At an origin of 1e6 the mesh is that at origin 0 shifted, to 1e-6 of a
-//    voxel (measured: 1.2e-10 voxel, double rounding at 1e6), closed, with
-//    the same triangles; area and volume agree to 1e-9 relative (measured:
-//    3e-12 and 2e-13).
+//  - At a scanner's origin, (-180.5, 240.25, 1350) mm, the mesh is that at
+//    origin 0 shifted, to a float step of the largest coordinate (1.2e-4 mm,
+//    1.7e-4 voxel), closed, with the same triangles; area and volume agree to
+//    1e-5 relative. (Positions are float32, as in VTK's and OpenVDB's meshes:
+//    at an origin of 1e6 a float step is 0.06, an eighth of these voxels.)
+//  - Integer samples at integer thresholds (ties everywhere) at a scanner's
+//    origin, axis-aligned and rotated: the float positions keep the vertices
+//    either side of a sample at iso apart (closed, no coincident vertex, no
+//    degenerate triangle), where 1e-6 of an edge is below a float step.
 //  - Samples 9.99946 +- 1e-5 (about 10 float steps apart) at iso 9.99946 or
 //    at a sample's exact value: closed, no degenerate triangle.
 #include "stability_support.h"
+
+#include <glm/gtc/matrix_transform.hpp>
 
 #include <iomanip>
 #include <numbers>
@@ -71,20 +79,20 @@ TEST_P(Geometry, SpacingScalesPositionsPerAxis) {
     double worst = 0.0;
     for (std::size_t n = 0; n < ma.vertex_count(); ++n)
       for (int c = 0; c < 3; ++c)
-        worst = std::max(worst, std::abs(mb.positions[n][c] - ma.positions[n][c] * aniso.spacing[c]) / aniso.spacing[c]);
-    EXPECT_LE(worst, 1e-12);
+        worst = std::max(worst, std::abs(double(mb.positions[n][c]) - double(ma.positions[n][c]) * aniso.spacing[c]) / aniso.spacing[c]);
+    EXPECT_LE(worst, 4e-6);  // two float steps at 23 voxels
     const MeshMeasures ra = measure_mesh(ma), rb = measure_mesh(mb);
     EXPECT_TRUE(clean_closed(ra));
     EXPECT_TRUE(clean_closed(rb));
     expect_same_topology(ra, rb);
-    EXPECT_NEAR(rb.volume, 0.75 * ra.volume, 1e-12 * ra.volume);
+    EXPECT_NEAR(rb.volume, 0.75 * ra.volume, 1e-6 * ra.volume);
   }
 }
 
 TEST_P(Geometry, LargeOriginShiftsTheSameMesh) {
   const GridGeometry near = cube_grid(21, 18, 16, Vec3(0.5, 0.5, 0.7));
   GridGeometry far = near;
-  far.origin = Vec3(1e6, -1e6, 1e6);
+  far.origin = Vec3(-180.5, 240.25, 1350.0);
   const DenseVolume a = wavy(near);
   DenseVolume b(far);
   std::copy(a.data(), a.data() + a.size(), b.data());
@@ -96,13 +104,35 @@ TEST_P(Geometry, LargeOriginShiftsTheSameMesh) {
     EXPECT_TRUE(std::equal(ma.triangles.begin(), ma.triangles.end(), mb.triangles.begin()));
     double worst = 0.0;
     for (std::size_t n = 0; n < ma.vertex_count(); ++n)
-      for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(mb.positions[n][c] - far.origin[c] - ma.positions[n][c]) / far.spacing[c]);
-    EXPECT_LE(worst, 1e-6);
+      for (int c = 0; c < 3; ++c)
+        worst = std::max(worst, std::abs(double(mb.positions[n][c]) - far.origin[c] - double(ma.positions[n][c])) / far.spacing[c]);
+    EXPECT_LE(worst, std::ldexp(1400.0, -23) / 0.5);  // a float step at the largest coordinate
     const MeshMeasures ra = measure_mesh(ma), rb = measure_mesh(mb);
     EXPECT_TRUE(clean_closed(rb));
     expect_same_topology(ra, rb);
-    EXPECT_NEAR(rb.area, ra.area, 1e-9 * ra.area);
-    EXPECT_NEAR(rb.volume, ra.volume, 1e-9 * ra.volume);
+    EXPECT_NEAR(rb.area, ra.area, 1e-5 * ra.area);
+    EXPECT_NEAR(rb.volume, ra.volume, 1e-5 * ra.volume);
+  }
+}
+
+TEST_P(Geometry, TiesAtAScannerOriginStayApartInFloat) {
+  GridGeometry aligned = cube_grid(26, 24, 22, Vec3(1.0), Vec3(-90.0, -126.0, -72.0));
+  GridGeometry rotated = aligned;
+  rotated.origin = Vec3(-250.0, 310.0, 1200.0);
+  rotated.spacing = Vec3(0.7, 0.7, 1.5);
+  rotated.axes = glm::dmat3(glm::rotate(glm::dmat4(1.0), 0.4, Vec3(1.0, -2.0, 0.5)));
+  for (const GridGeometry* g : {&aligned, &rotated}) {
+    // The float step at these coordinates is 30 to 60 times 1e-6 of an edge.
+    ASSERT_GT(std::ldexp(std::abs(g->origin.z), -24), 1e-6 * g->spacing.z);
+    std::mt19937 rng(7);
+    std::uniform_int_distribution<int> value(0, 3);
+    const DenseVolume v = make_volume(*g, [&](Index i, Index j, Index k) { return on_border(*g, i, j, k) ? -1.0 : double(value(rng)); });
+    for (double iso : {0.0, 1.0, 2.0, 3.0}) {
+      SCOPED_TRACE(testing::Message() << (g == &aligned ? "aligned" : "rotated") << " iso " << iso);
+      const MeshMeasures m = measure(v, iso);
+      EXPECT_GT(m.triangles, 100u);
+      EXPECT_TRUE(clean_closed(m));
+    }
   }
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // The one bridge between the project's meshes and VTK's vtkPolyData: the
-// .vtp writer and the viewer both use it. Points are stored as doubles (large
-// scanner origins keep their precision), triangles as one cell each in
+// .vtp writer and the viewer both use it. Points keep the source's precision
+// (float for the indexed mesh, double for OpenMesh's), triangles as one cell each in
 // vertex order, vertex normals (when the mesh has them) as the point data's
 // normals. Only vtkSmartPointer's header is pulled in here.
 #include "isomesh/mesh/indexed_mesh.h"

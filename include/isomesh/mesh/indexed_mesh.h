@@ -1,7 +1,9 @@
 #pragma once
 // A plain indexed triangle mesh: what the meshers fill directly, before any
-// half-edge structure is built. Positions in world coordinates (double, so
-// large scanner origins keep precision); unit vertex normals pointing outward.
+// half-edge structure is built. Positions in world coordinates, float32 as
+// every mesh format but text stores them and as VTK's and OpenVDB's meshers
+// give them (computed in double, rounded once when stored: 6e-5 mm at a
+// scanner origin of 1000 mm); unit vertex normals pointing outward.
 #include "isomesh/core/bulk_allocator.h"
 #include "isomesh/core/vec.h"
 
@@ -19,7 +21,7 @@ template <typename T>
 using MeshBuffer = std::vector<T, BulkAllocator<T>>;
 
 struct IndexedMesh {
-  MeshBuffer<Vec3> positions;
+  MeshBuffer<Vec3f> positions;
   MeshBuffer<Vec3f> normals;   // empty or one per position
   MeshBuffer<Triangle> triangles;
 
