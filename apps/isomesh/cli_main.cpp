@@ -49,6 +49,10 @@ int run_cli(int argc, char** argv, const std::function<void(CLI::App&)>& add_com
   } catch (const CLI::ParseError& e) {
     std::cerr << "isomesh: " << e.what() << " (see isomesh --help)\n";
     return 2;
+  } catch (const ParameterError& e) {
+    // The library names its parameter; the command line names the flag.
+    std::cerr << "isomesh: --" << e.parameter() << (e.value().empty() ? "" : " " + e.value()) << ": " << e.problem() << '\n';
+    return 2;
   } catch (const InputError& e) {
     std::cerr << "isomesh: " << e.what() << '\n';
     return 2;

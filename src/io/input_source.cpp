@@ -64,7 +64,7 @@ LoadedInput load_input(const std::string& input, const VoxelizeOptions& voxelize
   out.input = input;
   out.kind = classify_input(input, read);
   if (!read.grid_name.empty() && (out.kind != InputKind::volume_file || read.raw || volume_file_extension(input) != ".vdb")) {
-    throw InputError("--grid " + read.grid_name + ": " + input + " is not an OpenVDB file (.vdb): only those have named grids");
+    throw ParameterError("grid", read.grid_name, input + " is not an OpenVDB file (.vdb): only those have named grids");
   }
   const auto start = std::chrono::steady_clock::now();
   // No output of this run may replace what it reads (output_file.h).

@@ -46,9 +46,9 @@ void write_mesh(ByteSink& sink, MeshFormat format, const IndexedMesh& mesh, cons
 
 void write_mesh(const std::filesystem::path& path, const IndexedMesh& mesh, const MeshWriteOptions& options) {
   const auto format = options.format ? options.format : mesh_format_for(path);
+  if (!format && path == "-") throw ParameterError("format", "", "standard output needs a mesh format (" + mesh_format_list() + ")");
   if (!format)
-    throw InputError(output_name(path) + ": unknown mesh format '" + path.extension().string() + "' (use " + mesh_format_list() +
-                     (path == "-" ? "; standard output needs --format" : "") + ")");
+    throw InputError(output_name(path) + ": unknown mesh format '" + path.extension().string() + "' (use " + mesh_format_list() + ")");
   OutputFile out(path);
   write_mesh(out, *format, mesh, options);
   out.commit();

@@ -99,8 +99,8 @@ SampleVolume read_volume_samples(const fs::path& path, const ReadOptions& option
   }
   if (ext == ".nii" || ext == ".nii.gz") return detail::read_nifti(path, out, options.progress);
   if (ext == ".raw" || ext == ".bin") {
-    detail::fail(path, "a raw volume needs its layout (dims, sample type, byte order; on the command line "
-                       "--raw-dims X,Y,Z --raw-type TYPE)");
+    detail::fail(path, "a raw volume needs its layout (dims, sample type, byte order, header bytes), which the file does not "
+                       "hold: give it as the raw layout options");
   }
   if (ext == ".inr" || ext == ".inr.gz") {
     return SampleVolume(read_inrimage(path, &out));

@@ -75,7 +75,7 @@ SurfaceImages march_isosurface(const Field& field, const Camera& camera, const I
   if (!(options.voxel_size > 0.0) || !std::isfinite(options.voxel_size))
     throw InputError("iso mode: the voxel size must be a positive number");
   if (!(options.step_voxels > 0.0) || !std::isfinite(options.step_voxels))
-    throw InputError("--step: the step must be a positive number of voxels, got " + std::to_string(options.step_voxels));
+    throw ParameterError("step", "", "the step must be a positive number of voxels, got " + std::to_string(options.step_voxels));
   if (!(options.tolerance_voxels > 0.0)) throw InputError("iso mode: the refinement tolerance must be positive");
   if (!is_finite_box(field.bounds())) throw InputError("iso mode: the field has no finite bounds to march over");
   camera.validate();

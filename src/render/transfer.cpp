@@ -108,9 +108,9 @@ TransferFunction parse_transfer(const std::string& text) {
       ok = !part.empty() && ec == std::errc() && end == part.data() + part.size() && std::isfinite(v[n]);
     }
     if (ok && v[0] < v[1]) return ramp_transfer(v[0], v[1]);
-    throw InputError("--transfer " + text + ": expected ramp:LO:HI with numbers LO < HI" + forms);
+    throw ParameterError("transfer", text, "expected ramp:LO:HI with numbers LO < HI" + forms);
   }
-  throw InputError("--transfer " + text + ": unknown transfer function" + forms);
+  throw ParameterError("transfer", text, "unknown transfer function" + forms);
 }
 
 }  // namespace isomesh

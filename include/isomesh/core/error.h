@@ -4,6 +4,7 @@
 // output) and anything else, WriteError among them, to exit code 1.
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace isomesh {
 
@@ -12,6 +13,23 @@ namespace isomesh {
 class InputError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+};
+
+// A library parameter has a value it cannot take. The message names the
+// parameter as the library calls it ("transfer", "step"); a front end that
+// spells it otherwise (the command line's --transfer) rebuilds the message
+// from the three parts.
+class ParameterError : public InputError {
+ public:
+  ParameterError(std::string parameter, std::string value, std::string problem)
+      : InputError(parameter + (value.empty() ? "" : " " + value) + ": " + problem),
+        parameter_(std::move(parameter)), value_(std::move(value)), problem_(std::move(problem)) {}
+  const std::string& parameter() const { return parameter_; }
+  const std::string& value() const { return value_; }
+  const std::string& problem() const { return problem_; }
+
+ private:
+  std::string parameter_, value_, problem_;
 };
 
 // An output cannot be made as asked (its folder is missing or not writable,

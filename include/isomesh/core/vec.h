@@ -1,6 +1,7 @@
 #pragma once
-// Basic geometric types. Geometry is computed in double precision so that large
-// origins (scanner coordinates of 1e6 mm) keep sub-voxel accuracy; samples are float32.
+// Basic geometric types. Geometry is computed in double precision; meshes
+// store float32 positions (mesh/indexed_mesh.h) and samples are stored at
+// their scan's type.
 #include <glm/vec3.hpp>
 #include <glm/geometric.hpp>
 
