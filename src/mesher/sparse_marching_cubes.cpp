@@ -61,8 +61,7 @@ class BlockMesher {
     GridGeometry sg;
     sg.dims = {hi[0] - lo[0] + 1, hi[1] - lo[1] + 1, hi[2] - lo[2] + 1};
     sg.spacing = g_.spacing;
-    sg.axes = g_.axes;
-    sg.origin = g_.world(double(lo[0]), double(lo[1]), double(lo[2]));
+    sg.axes = g_.axes;  // for the winding; the vertices are placed by the frame below
     DenseVolume sub(sg);
     for (Index k = 0; k < sg.dims[2]; ++k)
       for (Index j = 0; j < sg.dims[1]; ++j)

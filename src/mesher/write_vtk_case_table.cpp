@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <string>
 
 int main(int argc, char** argv) {
   if (argc != 2) {
@@ -15,12 +16,16 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::string part = std::string(argv[1]) + ".part";
+  // Every failure removes the partial file: the build step fails, and no
+  // truncated table is left to compile.
+  const auto failed = [&part](const std::string& why) {
+    std::cerr << "write_vtk_case_table: " << why << '\n';
+    std::remove(part.c_str());
+    return 1;
+  };
   {
     std::ofstream out(part);
-    if (!out) {
-      std::cerr << "write_vtk_case_table: cannot create " << part << '\n';
-      return 1;
-    }
+    if (!out) return failed("cannot create " + part);
     out << "// Written by write_vtk_case_table (src/mesher) from VTK's vtkMarchingCubesTriangleCases.\n"
            "#include \"vtk_case_triangles.h\"\n\n"
            "namespace isomesh::mc {\n"
@@ -29,10 +34,7 @@ int main(int argc, char** argv) {
            "constexpr signed char kTriangles[256][16] = {\n";
     for (int c = 0; c < 256; ++c) {
       const auto triangles = isomesh::mc::vtk_case_triangles_from_vtk(c);
-      if (triangles.size() > 5) {
-        std::cerr << "write_vtk_case_table: case " << c << " has " << triangles.size() << " triangles\n";
-        return 1;
-      }
+      if (triangles.size() > 5) return failed("case " + std::to_string(c) + " has " + std::to_string(triangles.size()) + " triangles");
       out << "    {";
       int n = 0;
       for (const auto& t : triangles) {
@@ -50,18 +52,11 @@ int main(int argc, char** argv) {
            "  return out;\n"
            "}\n\n"
            "}  // namespace isomesh::mc\n";
-    // Every write and the close checked: a full disk fails the build step
-    // instead of leaving a truncated table to compile.
+    // The stream's error state is sticky: checked after the close (which
+    // flushes), it covers every write before it.
     out.close();
-    if (!out) {
-      std::cerr << "write_vtk_case_table: cannot write " << part << '\n';
-      std::remove(part.c_str());
-      return 1;
-    }
+    if (!out) return failed("cannot write " + part);
   }
-  if (std::rename(part.c_str(), argv[1]) != 0) {
-    std::cerr << "write_vtk_case_table: cannot rename " << part << '\n';
-    return 1;
-  }
+  if (std::rename(part.c_str(), argv[1]) != 0) return failed("cannot rename " + part + " to " + argv[1]);
   return 0;
 }

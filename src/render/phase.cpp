@@ -96,9 +96,8 @@ PhaseFunction parse_phase(const std::string& text) {
   const std::string name = text.substr(0, colon);
   const bool has_g = colon != std::string::npos;
   const std::string g_text = has_g ? text.substr(colon + 1) : std::string();
-  const auto fail = [&text](const std::string& problem) { phase_error(text, problem); };
 
-  PhaseFunction::Kind kind = PhaseFunction::Kind::isotropic;
+  PhaseFunction::Kind kind;
   bool takes_g = false;
   if (name == "isotropic") kind = PhaseFunction::Kind::isotropic;
   else if (name == "rayleigh") kind = PhaseFunction::Kind::rayleigh;
@@ -106,15 +105,15 @@ PhaseFunction parse_phase(const std::string& text) {
   else if (name == "mie-murky") kind = PhaseFunction::Kind::mie_murky;
   else if (name == "hg" || name == "henyey-greenstein") kind = PhaseFunction::Kind::henyey_greenstein, takes_g = true;
   else if (name == "cornette-shanks") kind = PhaseFunction::Kind::cornette_shanks, takes_g = true;
-  else fail("unknown phase function '" + name + "' (valid: " + valid_names + ")");
+  else phase_error(text, "unknown phase function '" + name + "' (valid: " + valid_names + ")");
 
   if (!has_g) return PhaseFunction(kind);
-  if (!takes_g) fail(name + " takes no parameter");
+  if (!takes_g) phase_error(text, name + " takes no parameter");
   double g = 0.0;
   const auto [end, ec] = std::from_chars(g_text.data(), g_text.data() + g_text.size(), g);
   if (g_text.empty() || ec != std::errc() || end != g_text.data() + g_text.size())
-    fail("g must be a number in (-1, 1), got '" + g_text + "'");
-  if (!(g > -1.0 && g < 1.0)) fail("g must lie in (-1, 1), got " + g_text);
+    phase_error(text, "g must be a number in (-1, 1), got '" + g_text + "'");
+  if (!(g > -1.0 && g < 1.0)) phase_error(text, "g must lie in (-1, 1), got " + g_text);
   return PhaseFunction(kind, g);
 }
 
