@@ -13,6 +13,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(ISOMESH_BUILD_TESTS "Build the test suite" ON)
 option(ISOMESH_BUILD_BENCH "Build the benchmarks" ON)
+# The Python module (python/), when pybind11 and numpy are there. Off under
+# the sanitizers: an instrumented module cannot load into a plain python3.
+option(ISOMESH_BUILD_PYTHON "Build the Python module isomesh" ON)
 # Where scripts/fetch_data.sh puts the real scans the tests read (the same
 # ISOMESH_DATA_DIR environment variable steers both; set it before the first configure).
 if(DEFINED ENV{ISOMESH_DATA_DIR} AND NOT "$ENV{ISOMESH_DATA_DIR}" STREQUAL "")
@@ -81,6 +84,9 @@ add_subdirectory(src/io)
 add_subdirectory(peers)
 add_subdirectory(apps/viewer)
 add_subdirectory(apps/isomesh)
+if(ISOMESH_BUILD_PYTHON AND NOT ISOMESH_SANITIZE AND NOT ISOMESH_BUILD_FUZZERS)
+  add_subdirectory(python)
+endif()
 
 # Layering: nothing below apps/ links VTK's rendering or interaction modules.
 foreach(lib isomesh_core isomesh_field isomesh_volume isomesh_mesh isomesh_mesher isomesh_render isomesh_io)
@@ -97,6 +103,9 @@ if(ISOMESH_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)
+  if(ISOMESH_PYTHON_MODULE)
+    add_subdirectory(tests/python)
+  endif()
 endif()
 
 if(ISOMESH_BUILD_BENCH)

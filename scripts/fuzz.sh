@@ -28,7 +28,7 @@ if [[ ! -f $build/CMakeCache.txt ]]; then
   cmake -S . -B "$build" "${generator[@]}" "${launcher[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
     -DISOMESH_SANITIZE=address,undefined -DISOMESH_BUILD_FUZZERS=ON \
-    -DISOMESH_BUILD_TESTS=OFF -DISOMESH_BUILD_BENCH=OFF
+    -DISOMESH_BUILD_TESTS=OFF -DISOMESH_BUILD_BENCH=OFF -DISOMESH_BUILD_PYTHON=OFF
 fi
 cmake --build "$build" -j "$(nproc)" --target fuzzers
 

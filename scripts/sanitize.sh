@@ -25,7 +25,7 @@ command -v ninja >/dev/null && generator=(-G Ninja)
 if [[ ! -f $build/CMakeCache.txt ]]; then
   cmake -S . -B "$build" "${generator[@]}" "${launcher[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
-    -DISOMESH_SANITIZE=address,undefined -DISOMESH_BUILD_BENCH=OFF
+    -DISOMESH_SANITIZE=address,undefined -DISOMESH_BUILD_BENCH=OFF -DISOMESH_BUILD_PYTHON=OFF
 fi
 cmake --build "$build" -j "$(nproc)"
 

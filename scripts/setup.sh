@@ -10,6 +10,9 @@ packages=(
   # only recommended by xvfb) and Mesa's software OpenGL for VTK.
   xvfb xauth libgl1-mesa-dri
   gnuplot-nox
+  # The Python module (python/) and its tests: Debian's python3 with numpy,
+  # pybind11, pytest, and scikit-image as the peer the tests compare with.
+  python3-dev python3-numpy pybind11-dev python3-pytest python3-skimage
   # scripts/fuzz.sh: clang with libFuzzer and the sanitizer runtimes (only
   # recommended by clang, so not installed where recommends are off).
   clang libclang-rt-dev

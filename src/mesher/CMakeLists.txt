@@ -20,6 +20,7 @@ add_library(isomesh_mesher
   edge_corners.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/vtk_case_table.cpp
   inside_mask.cpp
+  cell_selection.cpp
   method.cpp
   marching_cubes.cpp
   loop_table.cpp

@@ -18,8 +18,11 @@
 // where g holds the cell's 8 samples minus iso, for the cases that need them.
 // Plain cases are read from the policy's table in place, and value cases from
 // the count pass's cache in place: no per-cell copy in the fill pass.
+#include "isomesh/mesh/unreferenced_vertices.h"
+#include "isomesh/mesher/cell_selection.h"
 #include "isomesh/mesher/inside_mask.h"
 #include "isomesh/mesher/marching_cubes.h"
+#include "isomesh/volume/array_view.h"
 #include "vertex_placement.h"
 
 #include <tbb/blocked_range.h>
@@ -78,16 +81,31 @@ struct EdgeLine {
   }
 };
 
+// Element strides of a reader's samples: its own (a view's StridedReader),
+// else the dense layout, x fastest.
+template <typename Samples>
+Index3 sample_strides(const Samples& samples, const GridGeometry& g) {
+  if constexpr (requires { samples.strides; })
+    return samples.strides;
+  else
+    return {1, g.nx(), g.nx() * g.ny()};
+}
+
 // `Samples` reads the volume's values (volume/sample_volume.h's
-// SampleReader<T>: floats, or stored integers through their value table);
-// `mask` classifies those same values.
+// SampleReader<T>: floats, or stored integers through their value table;
+// volume/array_view.h's StridedReader<T>: samples in place); `mask`
+// classifies those same values.
 template <typename Cells, typename Samples>
 class CellExtractor {
  public:
   CellExtractor(const GridGeometry& geometry, Samples samples, InsideMask mask, double iso, const MarchingCubesOptions& options,
                 const Cells& cells, const VertexFrame& frame)
       : cells_(cells), samples_(samples), g_(geometry), place_(frame.geometry ? *frame.geometry : geometry),
-        offset_(frame.offset), iso_(iso), options_(options), nx_(g_.nx()), ny_(g_.ny()), nz_(g_.nz()), mask_(std::move(mask)) {}
+        offset_(frame.offset), iso_(iso), options_(options), nx_(g_.nx()), ny_(g_.ny()), nz_(g_.nz()),
+        stride_(sample_strides(samples, geometry)), mask_(std::move(mask)) {
+    if (options.selection && options.selection->cells() != Index3{nx_ - 1, ny_ - 1, nz_ - 1})
+      throw std::invalid_argument("marching cubes: the cell selection is not of this volume's cells");
+  }
 
   IndexedMesh run() {
     IndexedMesh mesh;
@@ -116,24 +134,27 @@ class CellExtractor {
     out_ = &mesh;
     tbb::parallel_for(tbb::blocked_range<Index>(0, nz_), [&](const tbb::blocked_range<Index>& r) { fill(r.begin(), r.end()); });
     if (!g_.axis_aligned()) orient(mesh);
+    if (options_.selection) remove_unreferenced_vertices(mesh);  // on edges of cells left out
     return mesh;
   }
 
  private:
   std::size_t row_index(Index j, Index k) const { return std::size_t(j + ny_ * k); }
   const std::uint64_t* bits(Index j, Index k) const { return mask_->row(j, k); }
+  Index at(Index i, Index j, Index k) const { return i * stride_[0] + j * stride_[1] + k * stride_[2]; }
 
   // x-crossings of a sample row: sample i differs from sample i + 1.
   std::uint64_t x_crossings(const std::uint64_t* r, Index w) const { return (r[w] ^ next_sample(r, w)) & valid_below(nx_ - 1, w); }
 
-  // Cells of cell row (j, k) with surface: not all 8 corners alike. `a`..`d`
-  // are rows (j,k), (j+1,k), (j,k+1), (j+1,k+1).
+  // Cells of cell row (j, k) with surface, not all 8 corners alike, and
+  // selected. `a`..`d` are rows (j,k), (j+1,k), (j,k+1), (j+1,k+1).
   std::uint64_t active_cells(const std::uint64_t* a, const std::uint64_t* b, const std::uint64_t* c, const std::uint64_t* d,
-                             Index w) const {
+                             Index j, Index k, Index w) const {
     const std::uint64_t across = (a[w] ^ b[w]) | (a[w] ^ c[w]) | (a[w] ^ d[w]);
     const std::uint64_t across_next = (a[w + 1] ^ b[w + 1]) | (a[w + 1] ^ c[w + 1]) | (a[w + 1] ^ d[w + 1]);
     const std::uint64_t across_at_next = (across >> 1) | (across_next << 63);
-    return (across | across_at_next | (a[w] ^ next_sample(a, w))) & valid_below(nx_ - 1, w);
+    const std::uint64_t selected = options_.selection ? options_.selection->row(j, k)[w] : ~std::uint64_t(0);
+    return (across | across_at_next | (a[w] ^ next_sample(a, w))) & valid_below(nx_ - 1, w) & selected;
   }
 
   static int cell_case(const std::uint64_t* a, const std::uint64_t* b, const std::uint64_t* c, const std::uint64_t* d, Index i) {
@@ -148,9 +169,9 @@ class CellExtractor {
 
   // The 8 samples of cell (i, j, k) relative to iso, corner c = x + 2y + 4z.
   void cell_values(Index i, Index j, Index k, double* g) const {
-    const Index p = g_.linear(i, j, k);
-    const Index sy = nx_, sz = nx_ * ny_;
-    for (int c = 0; c < 8; ++c) g[c] = double(samples_.value(p + (c & 1) + ((c >> 1) & 1) * sy + ((c >> 2) & 1) * sz)) - iso_;
+    const Index p = at(i, j, k);
+    for (int c = 0; c < 8; ++c)
+      g[c] = double(samples_.value(p + (c & 1) * stride_[0] + ((c >> 1) & 1) * stride_[1] + ((c >> 2) & 1) * stride_[2])) - iso_;
   }
 
   int value_cell_triangles(int cs, Index i, Index j, Index k, std::int8_t* edges, CellExtras& extras) const {
@@ -208,7 +229,7 @@ class CellExtractor {
           if (b) rc.y += std::uint32_t(std::popcount(a[w] ^ b[w]));
           if (c) rc.z += std::uint32_t(std::popcount(a[w] ^ c[w]));
           if (d) {
-            for (std::uint64_t m = active_cells(a, b, c, d, w); m; m &= m - 1) {
+            for (std::uint64_t m = active_cells(a, b, c, d, j, k, w); m; m &= m - 1) {
               const Index i = w * 64 + std::countr_zero(m);
               const int cs = cell_case(a, b, c, d, i);
               if (cells_.needs_values(cs)) {
@@ -246,13 +267,12 @@ class CellExtractor {
   Vec3 gradient(Index i, Index j, Index k) const {
     const Index idx[3] = {i, j, k};
     const Index n[3] = {nx_, ny_, nz_};
-    const Index stride[3] = {1, nx_, nx_ * ny_};
-    const Index p = g_.linear(i, j, k);
+    const Index p = at(i, j, k);
     Vec3 g;
     for (int a = 0; a < 3; ++a) {
       const Index lo = idx[a] > 0 ? 1 : 0;
       const Index hi = idx[a] + 1 < n[a] ? 1 : 0;
-      g[a] = (double(samples_.value(p + hi * stride[a])) - double(samples_.value(p - lo * stride[a]))) /
+      g[a] = (double(samples_.value(p + hi * stride_[a])) - double(samples_.value(p - lo * stride_[a]))) /
              (double(lo + hi) * g_.spacing[a]);
     }
     return g;
@@ -261,7 +281,7 @@ class CellExtractor {
   void emit_vertex(std::uint64_t id, Index i, Index j, Index k, int axis) {
     Index i1 = i, j1 = j, k1 = k;
     (axis == 0 ? i1 : axis == 1 ? j1 : k1) += 1;
-    const double a = samples_.value(g_.linear(i, j, k)), b = samples_.value(g_.linear(i1, j1, k1));
+    const double a = samples_.value(at(i, j, k)), b = samples_.value(at(i1, j1, k1));
     double t = (iso_ - a) / (b - a);
     // An infinite end: the linear interpolant crosses iso at the finite end
     // (in the limit); two opposite infinities cross in the middle.
@@ -351,7 +371,7 @@ class CellExtractor {
         Triangle* tri = out_->triangles.data() + triangle_base_[row_index(j, k)];
         std::uint64_t next_interior = bz00 + rc.z;  // after this row's z-edge vertices
         for (Index w = 0; w < words_; ++w) {
-          for (std::uint64_t m = active_cells(a, b, c, d, w); m; m &= m - 1) {
+          for (std::uint64_t m = active_cells(a, b, c, d, j, k, w); m; m &= m - 1) {
             const Index i = w * 64 + std::countr_zero(m);
             const int cs = cell_case(a, b, c, d, i);
             int ntri;
@@ -399,6 +419,7 @@ class CellExtractor {
   double iso_;
   MarchingCubesOptions options_;
   Index nx_, ny_, nz_;
+  Index3 stride_;  // of the samples, in elements
   std::optional<InsideMask> mask_;
   Index words_ = 0;
   std::vector<RowCounts, BulkAllocator<RowCounts>> rows_;
@@ -428,6 +449,15 @@ IndexedMesh extract_cells(const SampleVolume& volume, double iso, const Marching
   if (volume.is_float()) return extract_cells(volume.floats(), iso, options, cells);
   return volume.visit([&](auto samples) {
     return CellExtractor<Cells, decltype(samples)>(volume.geometry(), samples, InsideMask(volume, iso), iso, options, cells, {}).run();
+  });
+}
+
+// Samples read in place (volume/array_view.h): the same mesh as from their
+// float copy.
+template <typename Cells>
+IndexedMesh extract_cells(const ArrayView& view, double iso, const MarchingCubesOptions& options, const Cells& cells) {
+  return visit(view, [&](auto samples) {
+    return CellExtractor<Cells, decltype(samples)>(view.geometry, samples, InsideMask(view, iso), iso, options, cells, {}).run();
   });
 }
 

@@ -171,6 +171,14 @@ std::uint64_t classify_partial_codes(const T* v, Index count, T bias, T width) {
 }
 
 
+// The value table of T's codes when a sample's value is float(s).
+template <typename T>
+std::vector<float> identity_table() {
+  std::vector<float> table(std::size_t(1) << (8 * sizeof(T)));
+  for (std::size_t c = 0; c < table.size(); ++c) table[c] = float(int(c) + int(std::numeric_limits<T>::lowest()));
+  return table;
+}
+
 }  // namespace
 
 InsideMask::InsideMask(const DenseVolume& volume, double iso, const BlockRange* blocks)
@@ -223,6 +231,57 @@ InsideMask::InsideMask(const SampleVolume& volume, double iso, const BlockRange*
       break;
     case StoredType::float32: break;
   }
+}
+
+InsideMask::InsideMask(const ArrayView& view, double iso)
+    : nx_(view.dims()[0]), ny_(view.dims()[1]), nz_(view.dims()[2]), words_(nx_ / 64 + 1) {
+  if (view.geometry.empty()) {
+    nx_ = ny_ = nz_ = 0;
+    return;
+  }
+  bits_.resize(std::size_t(words_ * ny_ * nz_) + 1);
+  bits_.back() = 0;
+  visit(view, [&](auto reader) { classify_view(reader, iso); });
+}
+
+template <typename Reader>
+void InsideMask::classify_view(const Reader& reader, double iso) {
+  using T = std::remove_cvref_t<decltype(*reader.samples)>;
+  const float threshold = float_threshold(iso);
+  const Index sx = reader.strides[0], sy = reader.strides[1], sz = reader.strides[2];
+  // Rows with x contiguous take the word-at-a-time classifiers of float
+  // volumes and of stored integers; others are read one sample at a time.
+  constexpr bool small_integer = std::is_integral_v<T> && sizeof(T) <= 2;
+  CodeInterval codes;
+  if constexpr (small_integer) codes = inside_codes(identity_table<T>(), threshold);
+  tbb::parallel_for(tbb::blocked_range<Index>(0, ny_ * nz_, 64), [&](const tbb::blocked_range<Index>& r) {
+    for (Index row = r.begin(); row < r.end(); ++row) {
+      const Index j = row % ny_, k = row / ny_;
+      const T* v = reader.samples + j * sy + k * sz;
+      std::uint64_t* out = bits_.data() + std::size_t(row * words_);
+      if constexpr (std::is_same_v<T, float>) {
+        if (sx == 1) {
+          classify_row(v, nx_, words_, threshold, nullptr, out);
+          continue;
+        }
+      } else if constexpr (small_integer) {
+        if (sx == 1) {
+          const T bias = T(int(codes.lo) + int(std::numeric_limits<T>::lowest())), width = T(codes.width);
+          for (Index w = 0; w < words_; ++w) {
+            const Index count = std::clamp<Index>(nx_ - 64 * w, 0, 64);
+            out[w] = count == 0 || codes.none ? 0 : classify_partial_codes(v + 64 * w, count, bias, width);
+          }
+          continue;
+        }
+      }
+      for (Index w = 0; w < words_; ++w) {
+        std::uint64_t m = 0;
+        const Index end = std::min(nx_, 64 * (w + 1));
+        for (Index i = 64 * w; i < end; ++i) m |= std::uint64_t(float(v[i * sx]) >= threshold) << (i & 63);
+        out[w] = m;
+      }
+    }
+  });
 }
 
 template <typename T>

@@ -31,4 +31,8 @@ IndexedMesh marching_cubes(const SampleVolume& volume, double iso, const Marchin
   return detail::extract_cells(volume, iso, options, TableCells{});
 }
 
+IndexedMesh marching_cubes(const ArrayView& volume, double iso, const MarchingCubesOptions& options) {
+  return detail::extract_cells(volume, iso, options, TableCells{});
+}
+
 }  // namespace isomesh

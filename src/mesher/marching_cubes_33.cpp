@@ -485,4 +485,8 @@ IndexedMesh marching_cubes_33(const SampleVolume& volume, double iso, const Marc
   return detail::extract_cells(volume, iso, options, cells_for(volume.geometry(), options));
 }
 
+IndexedMesh marching_cubes_33(const ArrayView& volume, double iso, const MarchingCubesOptions& options) {
+  return detail::extract_cells(volume, iso, options, cells_for(volume.geometry, options));
+}
+
 }  // namespace isomesh

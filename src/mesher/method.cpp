@@ -41,6 +41,7 @@ MarchingCubesOptions marching_cubes_options(const MeshOptions& options) {
   o.compute_normals = options.compute_normals;
   o.min_edge_fraction = options.min_edge_fraction;
   o.blocks = options.blocks;
+  o.selection = options.selection;
   o.progress = options.progress;
   return o;
 }
@@ -59,6 +60,10 @@ IndexedMesh extract(const Volume& volume, double iso, MeshMethod method, const M
 }  // namespace
 
 IndexedMesh extract_isosurface(const SampleVolume& volume, double iso, MeshMethod method, const MeshOptions& options) {
+  return extract(volume, iso, method, options);
+}
+
+IndexedMesh extract_isosurface(const ArrayView& volume, double iso, MeshMethod method, const MeshOptions& options) {
   return extract(volume, iso, method, options);
 }
 

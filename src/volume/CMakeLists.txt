@@ -1,6 +1,7 @@
 add_library(isomesh_volume
   dense_volume.cpp
   sample_volume.cpp
+  array_view.cpp
   voxelizer.cpp
   non_finite.cpp
   histogram.cpp

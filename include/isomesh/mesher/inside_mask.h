@@ -4,6 +4,7 @@
 // crossed edges and the cells that hold surface 64 at a time with bit
 // operations, and touch samples only where the surface is.
 #include "isomesh/core/bulk_allocator.h"
+#include "isomesh/volume/array_view.h"
 #include "isomesh/volume/block_range.h"
 #include "isomesh/volume/dense_volume.h"
 #include "isomesh/volume/sample_volume.h"
@@ -24,6 +25,9 @@ class InsideMask {
   // Samples at their stored type: the same bits as for their float copy.
   // Block ranges serve float samples only (they are built from floats).
   InsideMask(const SampleVolume& volume, double iso, const BlockRange* blocks = nullptr);
+  // Samples read in place (volume/array_view.h): the same bits as for their
+  // float copy.
+  InsideMask(const ArrayView& view, double iso);
 
   // Words of row (j, k); bit b of word w is sample i = 64 w + b. Bits at and
   // past nx are zero. Word w + 1 may be read for any w < words_per_row(): it
@@ -35,6 +39,8 @@ class InsideMask {
   bool inside(Index i, Index j, Index k) const { return (row(j, k)[i >> 6] >> (i & 63)) & 1u; }
 
  private:
+  template <typename Reader>
+  void classify_view(const Reader& reader, double iso);
   template <typename T>
   void classify_stored(const SampleVolume& volume, double iso);
 

@@ -9,12 +9,14 @@
 // sums, then fill at known offsets, so output does not depend on thread count.
 #include "isomesh/core/progress.h"
 #include "isomesh/mesh/indexed_mesh.h"
+#include "isomesh/volume/array_view.h"
 #include "isomesh/volume/dense_volume.h"
 #include "isomesh/volume/sample_volume.h"
 
 namespace isomesh {
 
-class BlockRange;  // volume/block_range.h
+class BlockRange;     // volume/block_range.h
+class CellSelection;  // mesher/cell_selection.h
 
 struct MarchingCubesOptions {
   bool compute_normals = true;
@@ -30,6 +32,9 @@ struct MarchingCubesOptions {
   // identical; worth it when the ranges serve many thresholds (sweep, viewer)
   // and the volume is mostly empty, since building them reads every sample.
   const BlockRange* blocks = nullptr;
+  // Optional: only these cells are meshed (mesher/cell_selection.h, of this
+  // volume's cells); the surface ends in an open boundary where they end.
+  const CellSelection* selection = nullptr;
   // Told the fraction of the volume's z-layers counted and filled (both
   // passes), from the worker threads (core/progress.h).
   ProgressCallback progress;
@@ -38,5 +43,8 @@ struct MarchingCubesOptions {
 IndexedMesh marching_cubes(const DenseVolume& volume, double iso, const MarchingCubesOptions& options = {});
 // Samples at their stored type: the same mesh as from their float copy.
 IndexedMesh marching_cubes(const SampleVolume& volume, double iso, const MarchingCubesOptions& options = {});
+// Samples read in place, in any layout (a numpy array): the same mesh as from
+// their float copy.
+IndexedMesh marching_cubes(const ArrayView& volume, double iso, const MarchingCubesOptions& options = {});
 
 }  // namespace isomesh

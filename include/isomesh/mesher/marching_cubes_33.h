@@ -12,5 +12,7 @@ namespace isomesh {
 IndexedMesh marching_cubes_33(const DenseVolume& volume, double iso, const MarchingCubesOptions& options = {});
 // Samples at their stored type: the same mesh as from their float copy.
 IndexedMesh marching_cubes_33(const SampleVolume& volume, double iso, const MarchingCubesOptions& options = {});
+// Samples read in place, in any layout: the same mesh as from their float copy.
+IndexedMesh marching_cubes_33(const ArrayView& volume, double iso, const MarchingCubesOptions& options = {});
 
 }  // namespace isomesh

@@ -3,6 +3,7 @@
 // tests can loop over them.
 #include "isomesh/core/progress.h"
 #include "isomesh/mesh/indexed_mesh.h"
+#include "isomesh/volume/array_view.h"
 #include "isomesh/volume/dense_volume.h"
 #include "isomesh/volume/sample_volume.h"
 
@@ -11,7 +12,8 @@
 
 namespace isomesh {
 
-class BlockRange;  // volume/block_range.h
+class BlockRange;     // volume/block_range.h
+class CellSelection;  // mesher/cell_selection.h
 
 // mc: classic marching cubes; mc33: topology-correct marching cubes.
 enum class MeshMethod { mc, mc33 };
@@ -25,6 +27,8 @@ struct MeshOptions {
   // Block ranges of this volume, to skip blocks far from iso (see
   // MarchingCubesOptions::blocks); the output is the same.
   const BlockRange* blocks = nullptr;
+  // Only these cells are meshed (see MarchingCubesOptions::selection).
+  const CellSelection* selection = nullptr;
   // How far meshing has come (see MarchingCubesOptions::progress).
   ProgressCallback progress;
 };
@@ -38,5 +42,7 @@ std::vector<std::string> mesh_method_names();
 IndexedMesh extract_isosurface(const DenseVolume& volume, double iso, MeshMethod method, const MeshOptions& options = {});
 // Samples at their stored type: the same mesh as from their float copy.
 IndexedMesh extract_isosurface(const SampleVolume& volume, double iso, MeshMethod method, const MeshOptions& options = {});
+// Samples read in place, in any layout (a numpy array).
+IndexedMesh extract_isosurface(const ArrayView& volume, double iso, MeshMethod method, const MeshOptions& options = {});
 
 }  // namespace isomesh

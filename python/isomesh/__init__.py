@@ -1,0 +1,153 @@
+"""isomesh: isosurfaces of volumes and density fields, fast and right.
+
+``isomesh.marching_cubes`` takes the arguments of scikit-image 0.19's
+``skimage.measure.marching_cubes`` and returns what it returns, so a script
+changes only its import line::
+
+    from isomesh import marching_cubes          # was: from skimage.measure import marching_cubes
+    verts, faces, normals, values = marching_cubes(volume, level, spacing=(0.5, 0.5, 1.0))
+
+The volume is read in place (C or Fortran order, strided views; uint8, int8,
+uint16, int16, uint32, int32, float32, float64), meshed on all cores with the
+GIL released, and the results are numpy arrays that own the mesher's buffers.
+"""
+
+import numpy as _np
+
+from . import _isomesh
+
+__all__ = ["marching_cubes"]
+
+_METHODS = {"lewiner": True, "lorensen": False, "_lorensen": False}
+
+
+def _thread_count(threads):
+    if threads is None:
+        return 0
+    threads = int(threads)
+    if threads < 1:
+        raise ValueError("threads must be at least one (or None for all cores).")
+    return threads
+
+
+def _without_degenerate_faces(verts, faces, normals, values):
+    """Merges vertices at equal positions and drops the faces that then name
+    a vertex twice (scikit-image's ``allow_degenerate=False``)."""
+    unique, first, inverse = _np.unique(verts, axis=0, return_index=True, return_inverse=True)
+    merged = inverse.reshape(-1)[faces]
+    keep = (merged[:, 0] != merged[:, 1]) & (merged[:, 1] != merged[:, 2]) & (merged[:, 0] != merged[:, 2])
+    return unique, merged[keep].astype(_np.int32), normals[first], values[first]
+
+
+def marching_cubes(volume, level=None, *, spacing=(1.0, 1.0, 1.0), gradient_direction="descent", step_size=1,
+                   allow_degenerate=True, method="lewiner", mask=None, threads=None, min_edge_fraction=1e-6):
+    """Isosurface of a 3-D array, as scikit-image's ``marching_cubes``.
+
+    Call-compatible with ``skimage.measure.marching_cubes`` (scikit-image
+    0.19): the same arguments, return values, dtypes, coordinate order and
+    errors. ``method='lewiner'`` runs isomesh's topology-correct marching
+    cubes (the surface of the trilinear interpolant of the samples, mc33),
+    ``method='lorensen'`` its classic one (mc).
+
+    Parameters
+    ----------
+    volume : (M, N, P) numpy.ndarray
+        The samples. uint8, int8, uint16, int16, uint32, int32, float32 and
+        float64 arrays in any memory order (and strided views) are read in
+        place; values are taken as float32, as scikit-image converts them.
+        Other dtypes are converted to float32 first.
+    level : float, optional
+        The isovalue. Default: the middle of the volume's range. Must lie
+        within the range. Samples at or above ``level`` are inside (where
+        scikit-image counts only those above, and so leaves holes where
+        samples equal the level).
+    spacing : length-3 sequence of float, optional
+        Sample spacing along the array's axes (M, N, P). Vertices are scaled
+        by it; normals are those of the unscaled array, as in scikit-image.
+    gradient_direction : {'descent', 'ascent'}, optional
+        'descent' (the object holds the higher values) winds the faces as
+        scikit-image does for it, 'ascent' the other way. Normals always
+        point towards lower values.
+    step_size : int, optional
+        Mesh every ``step_size``-th sample along each axis (a coarser mesh).
+    allow_degenerate : bool, optional
+        With False, faces with two vertices at one position are removed.
+        isomesh keeps vertices apart by default (``min_edge_fraction``), so
+        there are none to remove unless that is 0.
+    method : {'lewiner', 'lorensen'}, optional
+        'lewiner': topology-correct marching cubes (mc33); 'lorensen': the
+        classic table (mc). ('_lorensen' is taken as 'lorensen'.)
+    mask : (M, N, P) bool array, optional
+        Only cells whose far corner is True are meshed (scikit-image's rule);
+        the surface ends in an open boundary where the mask ends.
+    threads : int, optional
+        Threads to mesh with (isomesh only). Default: all cores.
+    min_edge_fraction : float, optional
+        Vertices are kept at least this fraction of an edge from its samples,
+        so that samples equal to ``level`` give no coincident vertices or
+        zero-area faces (isomesh only). 0 keeps the raw interpolation.
+
+    Returns
+    -------
+    verts : (V, 3) float32 array (float64 when spacing is not all ones)
+        Vertex positions in array index order (M, N, P), times ``spacing``.
+    faces : (F, 3) int32 array
+        Triangles as indices into ``verts``.
+    normals : (V, 3) float32 array
+        Unit vertex normals from the volume's central differences, pointing
+        towards lower values.
+    values : (V,) float32 array
+        scikit-image's measure of the data near each vertex: the largest
+        spread of samples (max - min, the level counted in both) over the
+        meshed cells holding the vertex.
+
+    Raises
+    ------
+    ValueError
+        The volume is not a 3-D array or is smaller than 2 x 2 x 2, the level
+        is outside the data range, ``spacing`` is not of length 3,
+        ``step_size`` is below 1, the mask's shape is not the volume's, or a
+        name (method, gradient_direction) is unknown.
+    RuntimeError
+        No surface was found at ``level``.
+    """
+    if method not in _METHODS:
+        raise ValueError("method should be one of 'lewiner', 'lorensen' or '_lorensen'.")
+    if not isinstance(volume, _np.ndarray) or volume.ndim != 3:
+        raise ValueError("Input volume should be a 3D numpy array.")
+    if volume.shape[0] < 2 or volume.shape[1] < 2 or volume.shape[2] < 2:
+        raise ValueError("Input array must be at least 2x2x2.")
+    if not _isomesh.readable_in_place(volume):
+        volume = _np.ascontiguousarray(volume, _np.float32)
+    low, high = _np.float32(volume.min()), _np.float32(volume.max())
+    if level is None:
+        level = 0.5 * (low + high)
+    else:
+        level = float(level)
+        if level < low or level > high:
+            raise ValueError("Surface level must be within volume data range.")
+    if len(spacing) != 3:
+        raise ValueError("`spacing` must consist of three floats.")
+    step_size = int(step_size)
+    if step_size < 1:
+        raise ValueError("step_size must be at least one.")
+    if mask is not None:
+        if not mask.shape == volume.shape:
+            raise ValueError("volume and mask must have the same shape.")
+        mask = _np.asarray(mask, dtype=bool)
+    if gradient_direction not in ("descent", "ascent"):
+        raise ValueError("Incorrect input %s in `gradient_direction`, see docstring." % (gradient_direction,))
+    min_edge_fraction = float(min_edge_fraction)
+    if not 0.0 <= min_edge_fraction < 0.5:
+        raise ValueError("min_edge_fraction must be in [0, 0.5).")
+
+    verts, faces, normals, values = _isomesh.marching_cubes_in_place(
+        volume, float(level), step_size, _METHODS[method], mask, _thread_count(threads), min_edge_fraction,
+        gradient_direction == "descent")
+    if not len(verts):
+        raise RuntimeError("No surface found at the given iso value.")
+    if not _np.array_equal(spacing, (1, 1, 1)):
+        verts = verts * _np.r_[spacing]
+    if not allow_degenerate:
+        return _without_degenerate_faces(verts, faces, normals, values)
+    return verts, faces, normals, values

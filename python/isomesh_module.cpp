@@ -1,0 +1,233 @@
+// The compiled half of the Python module `isomesh` (imported as
+// isomesh._isomesh; python/isomesh/__init__.py is the public face). Thin:
+// numpy arrays in, read in place; numpy arrays out, owning the mesher's own
+// buffers; the GIL released while the library works.
+#include "isomesh/core/error.h"
+#include "isomesh/core/parallel.h"
+#include "isomesh/mesher/cell_selection.h"
+#include "isomesh/mesher/method.h"
+#include "isomesh/volume/array_view.h"
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+
+namespace py = pybind11;
+using namespace isomesh;
+
+namespace {
+
+std::optional<ElementType> element_type(const py::dtype& d) {
+  if (d.is(py::dtype::of<std::uint8_t>())) return ElementType::uint8;
+  if (d.is(py::dtype::of<std::int8_t>())) return ElementType::int8;
+  if (d.is(py::dtype::of<std::uint16_t>())) return ElementType::uint16;
+  if (d.is(py::dtype::of<std::int16_t>())) return ElementType::int16;
+  if (d.is(py::dtype::of<std::uint32_t>())) return ElementType::uint32;
+  if (d.is(py::dtype::of<std::int32_t>())) return ElementType::int32;
+  if (d.is(py::dtype::of<float>())) return ElementType::float32;
+  if (d.is(py::dtype::of<double>())) return ElementType::float64;
+  return std::nullopt;
+}
+
+// Whether the array can be read in place: a dtype the library reads, native
+// byte order, strides whole elements.
+bool readable_in_place(const py::array& a) {
+  const auto type = element_type(a.dtype());
+  if (!type || a.ndim() != 3) return false;
+  if (a.dtype().attr("isnative").cast<bool>() == false) return false;
+  for (py::ssize_t d = 0; d < 3; ++d)
+    if (a.strides(d) % py::ssize_t(element_bytes(*type)) != 0) return false;
+  return true;
+}
+
+// A 3-D numpy array (axes 0, 1, 2), every `step`-th sample, as a grid whose x
+// is the array's axis of smallest stride (so that rows are read in memory
+// order whatever the layout). Grid axis g is array axis axis[g]; the grid's
+// axes matrix maps it there, so mesh coordinates come out in array axis
+// order, in units of samples of the original array.
+struct NumpyGrid {
+  ArrayView view;
+  std::array<int, 3> axis{0, 1, 2};
+};
+
+NumpyGrid numpy_grid(const void* data, ElementType type, const std::array<Index, 3>& shape, const std::array<Index, 3>& strides,
+                     Index step) {
+  NumpyGrid g;
+  // Stable, from the last array axis: C order keeps x = axis 2.
+  g.axis = {2, 1, 0};
+  std::stable_sort(g.axis.begin(), g.axis.end(),
+                   [&](int a, int b) { return std::abs(strides[std::size_t(a)]) < std::abs(strides[std::size_t(b)]); });
+  g.view.data = data;
+  g.view.type = type;
+  g.view.geometry.axes = glm::dmat3(0.0);
+  for (int c = 0; c < 3; ++c) {
+    const std::size_t a = std::size_t(g.axis[std::size_t(c)]);
+    g.view.geometry.dims[std::size_t(c)] = (shape[a] - 1) / step + 1;
+    g.view.geometry.spacing[c] = double(step);
+    g.view.strides[std::size_t(c)] = strides[a] * step;
+    g.view.geometry.axes[c][int(a)] = 1.0;
+  }
+  return g;
+}
+
+std::array<Index, 3> element_strides(const py::array& a) {
+  const auto bytes = py::ssize_t(a.itemsize());
+  return {Index(a.strides(0) / bytes), Index(a.strides(1) / bytes), Index(a.strides(2) / bytes)};
+}
+std::array<Index, 3> shape_of(const py::array& a) { return {Index(a.shape(0)), Index(a.shape(1)), Index(a.shape(2))}; }
+
+// A numpy array that owns a moved-in library buffer (no copy out).
+template <typename Buffer, typename Element>
+py::array owning_array(Buffer&& buffer, std::vector<py::ssize_t> shape) {
+  auto* owner = new Buffer(std::move(buffer));
+  py::capsule free_it(owner, [](void* p) { delete static_cast<Buffer*>(p); });
+  std::vector<py::ssize_t> strides(shape.size());
+  py::ssize_t s = sizeof(Element);
+  for (std::size_t d = shape.size(); d-- > 0;) {
+    strides[d] = s;
+    s *= shape[d];
+  }
+  return py::array(py::dtype::of<Element>(), std::move(shape), std::move(strides), reinterpret_cast<const Element*>(owner->data()),
+                   free_it);
+}
+
+// scikit-image's `values`: for each vertex, the largest spread of samples
+// (max - min, the level counted in both) over the meshed cells that hold
+// it. A coordinate on a sample plane puts the vertex in the cells on both
+// sides of it; the others in the one cell around them.
+template <typename Reader>
+void cell_spreads(const Reader& samples, const NumpyGrid& grid, double level, const MeshBuffer<Vec3f>& positions,
+                  const std::uint8_t* mask, const std::array<Index, 3>& mask_strides, float* out) {
+  const GridGeometry& g = grid.view.geometry;
+  // Per array axis: cell count and element stride of the stepped grid.
+  std::array<Index, 3> cells{}, stride{}, mstride{};
+  for (int c = 0; c < 3; ++c) {
+    const std::size_t a = std::size_t(grid.axis[std::size_t(c)]);
+    cells[a] = g.dims[std::size_t(c)] - 1;
+    stride[a] = grid.view.strides[std::size_t(c)];
+    mstride[a] = mask_strides[std::size_t(c)];
+  }
+  const double step = g.spacing.x;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, positions.size(), 4096), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t v = r.begin(); v < r.end(); ++v) {
+      std::array<Index, 3> lo{}, hi{};
+      for (std::size_t a = 0; a < 3; ++a) {
+        const double c = double(positions[v][int(a)]) / step, f = std::floor(c);
+        lo[a] = std::max<Index>(0, Index(f) - (c == f ? 1 : 0));
+        hi[a] = std::min<Index>(cells[a] - 1, Index(f));
+      }
+      double best = 0.0;
+      for (Index i = lo[0]; i <= hi[0]; ++i)
+        for (Index j = lo[1]; j <= hi[1]; ++j)
+          for (Index k = lo[2]; k <= hi[2]; ++k) {
+            // Cells are picked by the mask at their far corner, as scikit-image does.
+            if (mask && !mask[(i + 1) * mstride[0] + (j + 1) * mstride[1] + (k + 1) * mstride[2]]) continue;
+            const Index p = i * stride[0] + j * stride[1] + k * stride[2];
+            double mn = 0.0, mx = 0.0;
+            for (int corner = 0; corner < 8; ++corner) {
+              const double d = double(samples.value(p + (corner & 1) * stride[0] + ((corner >> 1) & 1) * stride[1] +
+                                                    ((corner >> 2) & 1) * stride[2])) - level;
+              mn = std::min(mn, d);
+              mx = std::max(mx, d);
+            }
+            best = std::max(best, mx - mn);
+          }
+      out[v] = float(best);
+    }
+  });
+}
+
+// isomesh.marching_cubes after its arguments are checked (in Python):
+// returns (verts, faces, normals, values) in array axis order, verts in
+// samples of the original array, faces wound as scikit-image winds them for
+// `descent` when `descent` is set.
+py::tuple marching_cubes_in_place(const py::array& volume, double level, Index step, bool topology_correct,
+                                  const std::optional<py::array>& mask, int threads, double min_edge_fraction, bool descent) {
+  if (!readable_in_place(volume)) throw std::invalid_argument("marching_cubes: the volume cannot be read in place");
+  const ElementType type = *element_type(volume.dtype());
+  const NumpyGrid grid = numpy_grid(volume.data(), type, shape_of(volume), element_strides(volume), step);
+  const GridGeometry& g = grid.view.geometry;
+
+  // The mask as flags per cell, read at each cell's far corner (as
+  // scikit-image does), in the volume's grid axis order.
+  std::optional<ArrayView> flags;
+  std::array<Index, 3> mask_strides{};  // per grid axis, stepped, in bytes
+  const std::uint8_t* mask_data = nullptr;
+  if (mask) {
+    if (mask->itemsize() != 1) throw std::invalid_argument("marching_cubes: the mask is not of bool");
+    mask_data = static_cast<const std::uint8_t*>(mask->data());
+    ArrayView f;
+    f.type = ElementType::uint8;
+    f.data = mask_data + step * (mask->strides(0) + mask->strides(1) + mask->strides(2));
+    for (std::size_t c = 0; c < 3; ++c) {
+      mask_strides[c] = Index(mask->strides(grid.axis[c])) * step;
+      f.strides[c] = mask_strides[c];
+      f.geometry.dims[c] = g.dims[c] - 1;
+    }
+    flags = f;
+  }
+
+  IndexedMesh mesh;
+  py::array_t<float> values;
+  {
+    py::gil_scoped_release unlocked;
+    ThreadLimit limit(threads);
+    std::optional<CellSelection> selection;
+    if (flags) selection.emplace(*flags);
+    MeshOptions options;
+    options.min_edge_fraction = min_edge_fraction;
+    options.selection = selection ? &*selection : nullptr;
+    mesh = extract_isosurface(grid.view, level, topology_correct ? MeshMethod::mc33 : MeshMethod::mc, options);
+    if (descent) {  // scikit-image's `descent` winds clockwise seen from outside
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.triangles.size(), 1 << 16),
+                        [&](const tbb::blocked_range<std::size_t>& r) {
+                          for (std::size_t t = r.begin(); t < r.end(); ++t) std::swap(mesh.triangles[t][1], mesh.triangles[t][2]);
+                        });
+    }
+  }
+  if (mesh.positions.size() > std::size_t(INT32_MAX))
+    throw std::length_error("marching_cubes: more than 2^31 vertices do not fit scikit-image's int32 faces");
+  const auto nv = py::ssize_t(mesh.positions.size()), nt = py::ssize_t(mesh.triangles.size());
+  values = py::array_t<float>(nv);
+  {
+    float* out = values.mutable_data();
+    py::gil_scoped_release unlocked;
+    ThreadLimit limit(threads);
+    visit(grid.view, [&](auto reader) { cell_spreads(reader, grid, level, mesh.positions, mask_data, mask_strides, out); });
+  }
+  py::array verts = owning_array<MeshBuffer<Vec3f>, float>(std::move(mesh.positions), {nv, 3});
+  py::array normals = owning_array<MeshBuffer<Vec3f>, float>(std::move(mesh.normals), {nv, 3});
+  // Vertex numbers below 2^31 read the same as int32 (scikit-image's dtype).
+  py::array faces = owning_array<MeshBuffer<Triangle>, std::int32_t>(std::move(mesh.triangles), {nt, 3});
+  return py::make_tuple(verts, faces, normals, values);
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_isomesh, m) {
+  m.doc() = "isomesh's compiled core; use the package isomesh.";
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const InputError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    } catch (const OutputError& e) {
+      PyErr_SetString(PyExc_OSError, e.what());
+    }
+  });
+  m.def("readable_in_place", &readable_in_place, py::arg("array"));
+  m.def("marching_cubes_in_place", &marching_cubes_in_place, py::arg("volume"), py::arg("level"), py::arg("step"),
+        py::arg("topology_correct"), py::arg("mask"), py::arg("threads"), py::arg("min_edge_fraction"), py::arg("descent"));
+  m.def("default_thread_count", &default_thread_count);
+}
