@@ -18,13 +18,12 @@
 #include "isomesh/io/output_file.h"
 #include "isomesh/io/image_writer.h"
 #include "isomesh/io/input_source.h"
+#include "isomesh/render/default_transfer.h"
 #include "isomesh/render/fog.h"
 #include "isomesh/render/iso_marcher.h"
 #include "isomesh/render/occupancy_grid.h"
 #include "isomesh/render/volume_marcher.h"
 #include "isomesh/volume/block_range.h"
-#include "isomesh/volume/histogram.h"
-#include "isomesh/volume/threshold_suggestions.h"
 #include "isomesh/volume/volume_field.h"
 
 #include <algorithm>
@@ -207,21 +206,8 @@ std::string mode_names() {
 
 // The transfer function for an input when --transfer is not given.
 TransferFunction default_transfer(const LoadedInput* loaded, const Scene* scene, const Field& field, const Box3& bounds) {
-  if (scene) {
-    if (scene->name == "fire") return fire_transfer();
-    if (scene->name == "cloud") return cloud_transfer();
-    // Dense from the threshold to a tenth of the way to the largest value.
-    const ValueRange r = voxelize(field, bounds, {32, 0.0}).range();
-    const double top = r.has_finite ? double(r.max) : scene->iso + 1.0;
-    return ramp_transfer(scene->iso, scene->iso + std::max(1e-6, 0.1 * (top - scene->iso)));
-  }
-  const ValueHistogram h = value_histogram(loaded->volume, 1024);
-  const bool said_hu = loaded->volume_info && loaded->volume_info->hounsfield;
-  if (looks_like_hounsfield(h, said_hu)) return bone_transfer();
-  const ValueRange r = loaded->volume.range();
-  if (!r.has_finite || r.min == r.max) throw InputError(loaded->input + ": the volume is constant or has no finite sample: nothing to render");
-  const double otsu = suggest_thresholds(h, false).front().value;
-  return ramp_transfer(otsu, otsu + 0.1 * (double(r.max) - otsu));
+  if (scene) return default_scene_transfer(*scene, field, bounds);
+  return default_volume_transfer(loaded->volume, loaded->volume_info && loaded->volume_info->hounsfield, loaded->input);
 }
 
 void run_render(const RenderArgs& args) {

@@ -10,13 +10,26 @@ changes only its import line::
 The volume is read in place (C or Fortran order, strided views; uint8, int8,
 uint16, int16, uint32, int32, float32, float64), meshed on all cores with the
 GIL released, and the results are numpy arrays that own the mesher's buffers.
+
+The library itself, numpy-first::
+
+    vol = isomesh.read_volume("head.nii.gz")      # vol.samples: the stored samples, no copy
+    mesh = isomesh.extract(vol, 49.1)             # mesh.vertices, mesh.faces, mesh.normals
+    mesh.measure()["closed"], mesh.write("head.ply")
+    fire = isomesh.scene("fire").sample(resolution=128)   # a float32 array
+    picture = isomesh.render("cloud", size=(256, 256))    # (256, 256, 4) uint8 RGBA
+
+Errors are Python exceptions with the command line's one-line messages
+(ValueError for bad input, OSError for outputs that cannot be written).
 """
 
 import numpy as _np
 
 from . import _isomesh
 
-__all__ = ["marching_cubes"]
+from ._isomesh import Mesh, Scene, Volume, read_volume, scene, scene_names
+
+__all__ = ["marching_cubes", "read_volume", "extract", "render", "scene", "scene_names", "Volume", "Mesh", "Scene"]
 
 _METHODS = {"lewiner": True, "lorensen": False, "_lorensen": False}
 
@@ -151,3 +164,86 @@ def marching_cubes(volume, level=None, *, spacing=(1.0, 1.0, 1.0), gradient_dire
     if not allow_degenerate:
         return _without_degenerate_faces(verts, faces, normals, values)
     return verts, faces, normals, values
+
+
+def extract(source, iso=None, *, method="mc", resolution=128, threads=None, min_edge_fraction=1e-6, normals=True,
+            spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0.0)):
+    """An isosurface as a Mesh, as ``isomesh extract`` makes it.
+
+    Parameters
+    ----------
+    source : Volume, Scene, numpy.ndarray, str or path
+        A volume (read_volume, Scene.voxelize), a scene (sampled at
+        ``resolution``), an array samples[k, j, i] (x fastest, read in place,
+        placed by ``spacing`` and ``origin``), or what the command takes as
+        INPUT: a volume file, a scene file or a built-in scene's name.
+    iso : float, optional
+        The threshold; inside is at or above it. Default: the scene's, else
+        the middle of the volume's value range (needed for arrays).
+    method : {'mc', 'mc33'}
+        Classic marching cubes (the command's default) or topology-correct
+        (the trilinear interpolant's surface).
+    resolution : int
+        Voxels across a scene's longest side.
+    threads : int, optional
+        Threads to use (default: all cores). The mesh does not depend on it.
+    min_edge_fraction : float
+        Vertices are kept this fraction of an edge from samples (0: raw).
+    normals : bool
+        Compute vertex normals.
+    spacing, origin : (x, y, z)
+        For arrays only: sample spacing and the position of samples[0, 0, 0].
+
+    Returns
+    -------
+    Mesh
+        ``vertices`` (V, 3) float32 in world coordinates (x, y, z),
+        ``faces`` (F, 3) uint32 counter-clockwise seen from outside,
+        ``normals`` (V, 3) float32 pointing outward; ``measure()``, ``write(path)``.
+    """
+    return _isomesh.extract(source, iso, method=method, resolution=int(resolution), threads=_optional_threads(threads),
+                            min_edge_fraction=float(min_edge_fraction), normals=bool(normals), spacing=list(spacing),
+                            origin=list(origin))
+
+
+def render(source, *, size=(512, 512), transfer=None, step=0.5, shadow_step=1.0, optical_depth=None, ambient=0.1,
+           resolution=128, threads=None):
+    """A ray-marched picture of the volume itself, as ``isomesh render`` makes it.
+
+    Parameters
+    ----------
+    source : Volume, Scene, str or path
+        A volume, a scene, or the command's INPUT (volume file, scene file,
+        built-in scene name). Scenes are marched through their field.
+    size : (width, height)
+        Pixels.
+    transfer : str, optional
+        'bone', 'skin', 'fire', 'cloud' or 'ramp:LO:HI'. Default: by source
+        (presets for fire and cloud, bone for CT, else a ramp from Otsu's
+        threshold or the scene's).
+    step, shadow_step : float
+        Ray and shadow-ray steps, in voxels.
+    optical_depth : float, optional
+        Optical depth of density 1 across the bounds' diagonal (default: the
+        transfer function's).
+    ambient : float
+        Unshadowed light scattered isotropically (the command's --ambient).
+    resolution : int
+        Voxels across a scene's longest side (sets the step's length).
+    threads : int, optional
+        Threads to use (default: all cores).
+
+    Returns
+    -------
+    numpy.ndarray
+        (height, width, 4) uint8, sRGB, row 0 at the top, alpha 255.
+    """
+    return _isomesh.render(source, size=(int(size[0]), int(size[1])), transfer=transfer, step=float(step),
+                           shadow_step=float(shadow_step), optical_depth=optical_depth, ambient=float(ambient),
+                           resolution=int(resolution),
+                           threads=_optional_threads(threads))
+
+
+def _optional_threads(threads):
+    n = _thread_count(threads)
+    return None if n == 0 else n

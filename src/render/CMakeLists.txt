@@ -10,6 +10,7 @@ add_library(isomesh_render
   occupancy_grid.cpp
   volume_marcher.cpp
   fog.cpp
+  default_transfer.cpp
   hit_accuracy.cpp
 )
 target_link_libraries(isomesh_render PUBLIC isomesh_core isomesh_field isomesh_volume isomesh_mesh PRIVATE TBB::tbb CGAL::CGAL isomesh_build_options)

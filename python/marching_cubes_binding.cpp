@@ -1,7 +1,7 @@
-// The compiled half of the Python module `isomesh` (imported as
-// isomesh._isomesh; python/isomesh/__init__.py is the public face). Thin:
-// numpy arrays in, read in place; numpy arrays out, owning the mesher's own
-// buffers; the GIL released while the library works.
+// isomesh.marching_cubes's compiled half: scikit-image's call on numpy
+// arrays read in place (python/isomesh/__init__.py checks the arguments as
+// scikit-image does, then calls marching_cubes_in_place).
+#include "bindings.h"
 #include "isomesh/core/error.h"
 #include "isomesh/core/parallel.h"
 #include "isomesh/mesher/cell_selection.h"
@@ -24,21 +24,9 @@
 #include <utility>
 
 namespace py = pybind11;
-using namespace isomesh;
 
+namespace isomesh::python {
 namespace {
-
-std::optional<ElementType> element_type(const py::dtype& d) {
-  if (d.is(py::dtype::of<std::uint8_t>())) return ElementType::uint8;
-  if (d.is(py::dtype::of<std::int8_t>())) return ElementType::int8;
-  if (d.is(py::dtype::of<std::uint16_t>())) return ElementType::uint16;
-  if (d.is(py::dtype::of<std::int16_t>())) return ElementType::int16;
-  if (d.is(py::dtype::of<std::uint32_t>())) return ElementType::uint32;
-  if (d.is(py::dtype::of<std::int32_t>())) return ElementType::int32;
-  if (d.is(py::dtype::of<float>())) return ElementType::float32;
-  if (d.is(py::dtype::of<double>())) return ElementType::float64;
-  return std::nullopt;
-}
 
 // Whether the array can be read in place: a dtype the library reads, native
 // byte order, strides whole elements.
@@ -86,21 +74,6 @@ std::array<Index, 3> element_strides(const py::array& a) {
   return {Index(a.strides(0) / bytes), Index(a.strides(1) / bytes), Index(a.strides(2) / bytes)};
 }
 std::array<Index, 3> shape_of(const py::array& a) { return {Index(a.shape(0)), Index(a.shape(1)), Index(a.shape(2))}; }
-
-// A numpy array that owns a moved-in library buffer (no copy out).
-template <typename Buffer, typename Element>
-py::array owning_array(Buffer&& buffer, std::vector<py::ssize_t> shape) {
-  auto* owner = new Buffer(std::move(buffer));
-  py::capsule free_it(owner, [](void* p) { delete static_cast<Buffer*>(p); });
-  std::vector<py::ssize_t> strides(shape.size());
-  py::ssize_t s = sizeof(Element);
-  for (std::size_t d = shape.size(); d-- > 0;) {
-    strides[d] = s;
-    s *= shape[d];
-  }
-  return py::array(py::dtype::of<Element>(), std::move(shape), std::move(strides), reinterpret_cast<const Element*>(owner->data()),
-                   free_it);
-}
 
 // scikit-image's `values`: for each vertex, the largest spread of samples
 // (max - min, the level counted in both) over the meshed cells that hold
@@ -215,19 +188,11 @@ py::tuple marching_cubes_in_place(const py::array& volume, double level, Index s
 
 }  // namespace
 
-PYBIND11_MODULE(_isomesh, m) {
-  m.doc() = "isomesh's compiled core; use the package isomesh.";
-  py::register_exception_translator([](std::exception_ptr p) {
-    try {
-      if (p) std::rethrow_exception(p);
-    } catch (const InputError& e) {
-      PyErr_SetString(PyExc_ValueError, e.what());
-    } catch (const OutputError& e) {
-      PyErr_SetString(PyExc_OSError, e.what());
-    }
-  });
+void add_marching_cubes(py::module_& m) {
   m.def("readable_in_place", &readable_in_place, py::arg("array"));
   m.def("marching_cubes_in_place", &marching_cubes_in_place, py::arg("volume"), py::arg("level"), py::arg("step"),
         py::arg("topology_correct"), py::arg("mask"), py::arg("threads"), py::arg("min_edge_fraction"), py::arg("descent"));
-  m.def("default_thread_count", &default_thread_count);
 }
+
+}  // namespace isomesh::python
+

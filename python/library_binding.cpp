@@ -1,0 +1,416 @@
+// The library in Python, numpy-first: volumes read from files (samples as an
+// array over the library's own buffer), scenes and their samples, meshes
+// (arrays over the mesher's buffers, their figures, their files) and volume
+// renders. Each call hands its work to the library with the GIL released.
+#include "bindings.h"
+#include "isomesh/core/error.h"
+#include "isomesh/core/parallel.h"
+#include "isomesh/field/scene.h"
+#include "isomesh/io/image_writer.h"
+#include "isomesh/io/input_source.h"
+#include "isomesh/io/mesh_writer.h"
+#include "isomesh/io/volume_reader.h"
+#include "isomesh/mesh/measures.h"
+#include "isomesh/mesher/method.h"
+#include "isomesh/render/camera.h"
+#include "isomesh/render/default_transfer.h"
+#include "isomesh/render/occupancy_grid.h"
+#include "isomesh/render/volume_marcher.h"
+#include "isomesh/volume/block_range.h"
+#include "isomesh/volume/volume_field.h"
+#include "isomesh/volume/voxelizer.h"
+
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <variant>
+
+namespace isomesh::python {
+namespace {
+
+// A volume and what its file said.
+struct Volume {
+  SampleVolume samples;
+  std::string name;                 // the path, or the scene's name
+  std::optional<VolumeInfo> info;   // files only
+};
+
+struct Mesh {
+  IndexedMesh mesh;
+};
+
+py::dtype stored_dtype(StoredType t) {
+  switch (t) {
+    case StoredType::uint8: return py::dtype::of<std::uint8_t>();
+    case StoredType::int8: return py::dtype::of<std::int8_t>();
+    case StoredType::uint16: return py::dtype::of<std::uint16_t>();
+    case StoredType::int16: return py::dtype::of<std::int16_t>();
+    case StoredType::float32: break;
+  }
+  return py::dtype::of<float>();
+}
+
+// samples[k, j, i], over the volume's own buffer (kept alive by `owner`).
+py::array sample_array(const py::object& owner) {
+  Volume& v = owner.cast<Volume&>();
+  const Index3 d = v.samples.dims();
+  const auto b = py::ssize_t(stored_bytes(v.samples.type()));
+  void* data = v.samples.is_float() ? static_cast<void*>(v.samples.floats().data()) : v.samples.stored_data();
+  return py::array(stored_dtype(v.samples.type()), {py::ssize_t(d[2]), py::ssize_t(d[1]), py::ssize_t(d[0])},
+                   {b * d[0] * d[1], b * d[0], b}, data, owner);
+}
+
+py::tuple triple(const Vec3& v) { return py::make_tuple(v.x, v.y, v.z); }
+
+// An array of shape (rows, 3) over a mesh buffer kept alive by `owner`.
+template <typename Element, typename Buffer>
+py::object rows_of_three(const Buffer& buffer, const py::object& owner) {
+  return py::array(py::dtype::of<Element>(), {py::ssize_t(buffer.size()), py::ssize_t(3)},
+                   {py::ssize_t(3 * sizeof(Element)), py::ssize_t(sizeof(Element))}, reinterpret_cast<const Element*>(buffer.data()),
+                   owner);
+}
+
+py::dict measures_dict(const MeshMeasures& m) {
+  py::dict d;
+  d["vertices"] = m.vertices;
+  d["triangles"] = m.triangles;
+  d["edges"] = m.edges;
+  d["area"] = m.area;
+  d["volume"] = m.volume;
+  d["euler"] = m.euler;
+  d["components"] = m.components;
+  d["boundary_edges"] = m.boundary_edges;
+  d["boundary_loops"] = m.boundary_loops;
+  d["non_manifold_edges"] = m.non_manifold_edges;
+  d["inconsistent_edges"] = m.inconsistent_edges;
+  d["non_manifold_vertices"] = m.non_manifold_vertices;
+  d["degenerate_triangles"] = m.degenerate_triangles;
+  d["invalid_triangles"] = m.invalid_triangles;
+  d["coincident_vertices"] = m.coincident_vertices;
+  d["isolated_vertices"] = m.isolated_vertices;
+  d["closed"] = m.closed();
+  d["manifold"] = m.manifold();
+  d["oriented"] = m.oriented();
+  return d;
+}
+
+MeshMethod method_named(const std::string& name) { return mesh_method_from_name(name); }
+
+MeshOptions mesh_options(double min_edge_fraction, bool normals) {
+  MeshOptions o;
+  o.min_edge_fraction = min_edge_fraction;
+  o.compute_normals = normals;
+  return o;
+}
+
+double middle(const ValueRange& r) { return r.has_finite ? 0.5 * (double(r.min) + double(r.max)) : 0.0; }
+
+std::shared_ptr<Volume> read(const std::filesystem::path& path) {
+  auto v = std::make_shared<Volume>();
+  v->name = path.string();
+  VolumeInfo info;
+  {
+    py::gil_scoped_release unlocked;
+    v->samples = read_volume_samples(path, {}, &info);
+  }
+  v->info = std::move(info);
+  return v;
+}
+
+std::shared_ptr<Volume> voxelized(const Scene& scene, Index resolution, int threads) {
+  auto v = std::make_shared<Volume>();
+  v->name = scene.name;
+  py::gil_scoped_release unlocked;
+  ThreadLimit limit(threads);
+  const Box3 box = scene.bounds.empty() ? scene.field->bounds() : scene.bounds;
+  v->samples = SampleVolume(voxelize(*scene.field, box, {resolution, 0.0}));
+  return v;
+}
+
+// A numpy array as samples[k, j, i] of a grid with this spacing and origin
+// (x, y, z), read in place.
+ArrayView array_view(const py::array& a, const std::vector<double>& spacing, const std::vector<double>& origin) {
+  const auto type = element_type(a.dtype());
+  if (!type || a.ndim() != 3 || !a.dtype().attr("isnative").cast<bool>())
+    throw InputError("volume: a 3-D array of uint8, int8, uint16, int16, uint32, int32, float32 or float64 is needed");
+  if (spacing.size() != 3 || origin.size() != 3) throw InputError("spacing and origin: three numbers each (x, y, z)");
+  ArrayView v;
+  v.data = a.data();
+  v.type = *type;
+  const auto b = py::ssize_t(element_bytes(*type));
+  for (int c = 0; c < 3; ++c) {
+    const int axis = 2 - c;
+    if (a.strides(axis) % b != 0) throw InputError("volume: strides that are not whole elements");
+    v.geometry.dims[std::size_t(c)] = Index(a.shape(axis));
+    v.strides[std::size_t(c)] = Index(a.strides(axis) / b);
+    if (!(spacing[std::size_t(c)] > 0.0)) throw InputError("spacing: must be positive");
+    v.geometry.spacing[c] = spacing[std::size_t(c)];
+    v.geometry.origin[c] = origin[std::size_t(c)];
+  }
+  return v;
+}
+
+std::shared_ptr<Mesh> extract(const py::object& source, std::optional<double> iso, const std::string& method, Index resolution,
+                              std::optional<int> threads, double min_edge_fraction, bool normals, const std::vector<double>& spacing,
+                              const std::vector<double>& origin) {
+  const MeshMethod m = method_named(method);
+  const MeshOptions o = mesh_options(min_edge_fraction, normals);
+  const int t = threads.value_or(0);
+  auto out = std::make_shared<Mesh>();
+  if (py::isinstance<Volume>(source)) {
+    const Volume& v = source.cast<const Volume&>();
+    py::gil_scoped_release unlocked;
+    ThreadLimit limit(t);
+    out->mesh = extract_isosurface(v.samples, iso.value_or(middle(v.samples.range())), m, o);
+  } else if (py::isinstance<Scene>(source)) {
+    const Scene& s = source.cast<const Scene&>();
+    py::gil_scoped_release unlocked;
+    ThreadLimit limit(t);
+    const Box3 box = s.bounds.empty() ? s.field->bounds() : s.bounds;
+    out->mesh = extract_isosurface(voxelize(*s.field, box, {resolution, 0.0}), iso.value_or(s.iso), m, o);
+  } else if (py::isinstance<py::str>(source) || py::hasattr(source, "__fspath__")) {
+    const std::string input = py::str(py::module_::import("os").attr("fspath")(source));
+    py::gil_scoped_release unlocked;
+    ThreadLimit limit(t);
+    LoadedInput in = load_input(input, {resolution, 0.0}, {}, true);
+    const double level = iso ? *iso : in.default_iso ? *in.default_iso : middle(in.range());
+    out->mesh = in.stored ? extract_isosurface(*in.stored, level, m, o) : extract_isosurface(in.volume, level, m, o);
+  } else if (py::isinstance<py::array>(source)) {
+    const py::array a = source.cast<py::array>();
+    const ArrayView view = array_view(a, spacing, origin);
+    if (!iso) throw InputError("iso: needed for an array (or use marching_cubes, which takes the middle of the range)");
+    py::gil_scoped_release unlocked;
+    ThreadLimit limit(t);
+    out->mesh = extract_isosurface(view, *iso, m, o);
+  } else {
+    throw InputError("extract: the source is a Volume, a Scene, a numpy array, or a path or scene name");
+  }
+  return out;
+}
+
+// A render of the volume itself (the command's --mode volume), as 8-bit sRGB
+// RGBA rows, row 0 at the top.
+py::array render(const py::object& source, std::pair<int, int> size, const std::optional<std::string>& transfer_text, double step,
+                 double shadow_step, std::optional<double> optical_depth, double ambient, Index resolution,
+                 std::optional<int> threads) {
+  const auto [width, height] = size;
+  if (width < 1 || height < 1 || width > 16384 || height > 16384) throw InputError("size: width and height from 1 to 16384");
+  if (!(step > 0.0) || !(shadow_step > 0.0)) throw InputError("step and shadow_step: must be positive (voxels)");
+  if (!(ambient >= 0.0 && std::isfinite(ambient))) throw InputError("ambient: must be a number >= 0");
+  std::optional<Scene> scene;
+  std::optional<DenseVolume> volume;
+  std::string name;
+  bool hounsfield = false;
+  if (py::isinstance<Scene>(source)) {
+    scene = source.cast<Scene>();
+  } else if (py::isinstance<Volume>(source)) {
+    const Volume& v = source.cast<const Volume&>();
+    name = v.name;
+    hounsfield = v.info && v.info->hounsfield;
+    SampleVolume copy = v.samples;
+    volume = std::move(copy).to_dense();
+  } else if (py::isinstance<py::str>(source) || py::hasattr(source, "__fspath__")) {
+    name = py::str(py::module_::import("os").attr("fspath")(source));
+    const InputKind kind = classify_input(name);
+    if (kind == InputKind::builtin_scene) scene = builtin_scene(name);
+    else if (kind == InputKind::scene_file) scene = load_scene_file(name);
+    else {
+      py::gil_scoped_release unlocked;
+      LoadedInput in = load_input(name, {resolution, 0.0}, {}, false);
+      hounsfield = in.volume_info && in.volume_info->hounsfield;
+      volume = std::move(in.volume);
+    }
+  } else {
+    throw InputError("render: the source is a Volume, a Scene, or a path or scene name");
+  }
+
+  ColorImage image;
+  {
+    py::gil_scoped_release unlocked;
+    ThreadLimit limit(threads.value_or(0));
+    std::optional<VolumeField> volume_field;
+    const Field* field = nullptr;
+    Box3 bounds;
+    double voxel = 0.0;
+    if (scene) {
+      field = scene->field.get();
+      bounds = scene->bounds.empty() ? field->bounds() : scene->bounds;
+      const Vec3 s = bounds.size();
+      voxel = std::max({s.x, s.y, s.z}) / double(resolution);
+    } else {
+      volume_field.emplace(*volume);
+      field = &*volume_field;
+      bounds = volume_field->bounds();
+      const Vec3 h = volume->geometry().spacing;
+      voxel = std::min({h.x, h.y, h.z});
+    }
+    const TransferFunction transfer = transfer_text ? parse_transfer(*transfer_text)
+                                      : scene      ? default_scene_transfer(*scene, *field, bounds)
+                                                   : default_volume_transfer(*volume, hounsfield, name);
+    VolumeRenderOptions o;
+    o.step = step * voxel;
+    o.shadow_step = shadow_step * voxel;
+    o.bounds = bounds;
+    o.extinction = optical_depth.value_or(transfer.optical_depth()) / glm::length(bounds.size());
+    const OccupancyGrid occupancy =
+        volume ? OccupancyGrid(BlockRange(*volume, 8), transfer) : OccupancyGrid::from_field(*field, bounds, transfer);
+    o.skip = &occupancy;
+    o.ambient = Vec3(ambient);
+    image = render_volume(*field, transfer, frame_bounds(bounds, width, height), o).color;
+  }
+  py::array_t<std::uint8_t> rgba({py::ssize_t(height), py::ssize_t(width), py::ssize_t(4)});
+  std::uint8_t* out = rgba.mutable_data();
+  for (std::size_t p = 0; p < image.size(); ++p) {
+    const glm::vec4 c = image.data()[p];
+    out[4 * p] = srgb_byte(c.r);
+    out[4 * p + 1] = srgb_byte(c.g);
+    out[4 * p + 2] = srgb_byte(c.b);
+    out[4 * p + 3] = 255;  // the background is part of the picture, as in the command's PNG
+  }
+  return rgba;
+}
+
+}  // namespace
+
+void add_library(py::module_& m) {
+  py::class_<Volume, std::shared_ptr<Volume>>(m, "Volume", "A volume: samples on a grid, and what its file said.")
+      .def_property_readonly("samples", &sample_array,
+                             "The samples as stored, samples[k, j, i] (x fastest), over the volume's own memory (no copy).")
+      .def_property_readonly("dims", [](const Volume& v) { const Index3 d = v.samples.dims(); return py::make_tuple(d[0], d[1], d[2]); },
+                             "Samples along x, y, z (i, j, k).")
+      .def_property_readonly("spacing", [](const Volume& v) { return triple(v.samples.geometry().spacing); }, "Sample spacing along i, j, k.")
+      .def_property_readonly("origin", [](const Volume& v) { return triple(v.samples.geometry().origin); }, "World position of sample (0, 0, 0).")
+      .def_property_readonly("axes",
+                             [](const Volume& v) {
+                               const glm::dmat3& a = v.samples.geometry().axes;
+                               py::array_t<double> out({3, 3});
+                               for (int r = 0; r < 3; ++r)
+                                 for (int c = 0; c < 3; ++c) out.mutable_at(r, c) = a[c][r];
+                               return out;
+                             },
+                             "3 x 3 array whose columns are the world directions of the i, j and k axes.")
+      .def_property_readonly("value_range",
+                             [](const Volume& v) { const ValueRange r = v.samples.range(); return py::make_tuple(r.min, r.max); },
+                             "(min, max) of the values (after the file's rescale), NaN and infinities left out.")
+      .def_property_readonly("value_table",
+                             [](const Volume& v) -> py::object {
+                               if (v.samples.is_float()) return py::none();
+                               return py::array_t<float>(py::ssize_t(v.samples.value_table().size()), v.samples.value_table().data());
+                             },
+                             "Integer samples: the value of stored s at s - lowest (the file's rescale); None for floats.")
+      .def_property_readonly("format", [](const Volume& v) { return v.info ? v.info->format : std::string("scene"); })
+      .def_property_readonly("sample_type", [](const Volume& v) { return v.info ? v.info->sample_type : std::string("float32"); })
+      .def_property_readonly("modality", [](const Volume& v) { return v.info ? v.info->modality : std::string(); })
+      .def_property_readonly("hounsfield", [](const Volume& v) { return v.info && v.info->hounsfield; })
+      .def_property_readonly("rescale", [](const Volume& v) {
+        return v.info ? py::make_tuple(v.info->rescale_slope, v.info->rescale_intercept) : py::make_tuple(1.0, 0.0);
+      }, "(slope, intercept): value = slope * stored + intercept.")
+      .def_property_readonly("files", [](const Volume& v) {
+        std::vector<std::string> f;
+        if (v.info) for (const auto& p : v.info->files) f.push_back(p.string());
+        return f;
+      })
+      .def_property_readonly("notes", [](const Volume& v) { return v.info ? v.info->notes : std::vector<std::string>{}; })
+      .def_property_readonly("name", [](const Volume& v) { return v.name; })
+      .def("__repr__", [](const Volume& v) {
+        const Index3 d = v.samples.dims();
+        return "<isomesh.Volume " + v.name + ": " + std::to_string(d[0]) + " x " + std::to_string(d[1]) + " x " + std::to_string(d[2]) +
+               " " + to_string(v.samples.type()) + ">";
+      });
+
+  py::class_<Mesh, std::shared_ptr<Mesh>>(m, "Mesh", "A triangle mesh: vertex positions (world), triangles, vertex normals.")
+      .def_property_readonly("vertices", [](const py::object& self) { return rows_of_three<float>(self.cast<Mesh&>().mesh.positions, self); },
+                             "(V, 3) float32 positions, over the mesh's own memory.")
+      .def_property_readonly("faces", [](const py::object& self) { return rows_of_three<std::uint32_t>(self.cast<Mesh&>().mesh.triangles, self); },
+                             "(F, 3) uint32 vertex indices, counter-clockwise seen from outside.")
+      .def_property_readonly("normals",
+                             [](const py::object& self) -> py::object {
+                               const Mesh& me = self.cast<Mesh&>();
+                               if (me.mesh.normals.empty()) return py::none();
+                               return rows_of_three<float>(me.mesh.normals, self);
+                             },
+                             "(V, 3) float32 unit normals pointing outward, or None.")
+      .def("measure",
+           [](const Mesh& me) {
+             MeshMeasures mm;
+             {
+               py::gil_scoped_release unlocked;
+               mm = measure_mesh(me.mesh);
+             }
+             return measures_dict(mm);
+           },
+           "The mesh's figures, as `isomesh extract --stats` gives them: vertices, triangles, edges, area, volume,\n"
+           "euler, components, boundary_edges, boundary_loops, non_manifold_edges, inconsistent_edges,\n"
+           "non_manifold_vertices, degenerate_triangles, invalid_triangles, coincident_vertices,\n"
+           "isolated_vertices, closed, manifold, oriented.")
+      .def("write",
+           [](const Mesh& me, const std::filesystem::path& path, bool ascii, bool normals, const std::optional<std::string>& format) {
+             MeshWriteOptions o;
+             o.ascii = ascii;
+             o.normals = normals;
+             if (format) {
+               o.format = mesh_format_named(*format);
+               if (!o.format) throw InputError("format " + *format + ": unknown (valid: " + mesh_format_list() + ")");
+             }
+             py::gil_scoped_release unlocked;
+             write_mesh(path, me.mesh, o);
+           },
+           py::arg("path"), py::kw_only(), py::arg("ascii") = false, py::arg("normals") = true, py::arg("format") = py::none(),
+           "Writes the mesh as PLY, OBJ, STL, OFF or VTP (by the extension, or `format`), as `isomesh extract -o` does:\n"
+           "to a temporary name, then renamed into place.")
+      .def_property_readonly("vertex_count", [](const Mesh& me) { return me.mesh.vertex_count(); })
+      .def_property_readonly("triangle_count", [](const Mesh& me) { return me.mesh.triangle_count(); })
+      .def("__repr__", [](const Mesh& me) {
+        return "<isomesh.Mesh: " + std::to_string(me.mesh.vertex_count()) + " vertices, " + std::to_string(me.mesh.triangle_count()) +
+               " triangles>";
+      });
+
+  py::class_<Scene>(m, "Scene", "A procedural density: a built-in scene or a scene file.")
+      .def_readonly("name", &Scene::name)
+      .def_readonly("description", &Scene::description)
+      .def_readonly("iso", &Scene::iso, "The scene's threshold.")
+      .def_property_readonly("bounds", [](const Scene& s) {
+        const Box3 b = s.bounds.empty() ? s.field->bounds() : s.bounds;
+        return py::make_tuple(triple(b.lo), triple(b.hi));
+      }, "((x0, y0, z0), (x1, y1, z1)): the region that is voxelized.")
+      .def("sample",
+           [](const Scene& s, Index resolution, std::optional<int> threads) {
+             auto v = voxelized(s, resolution, threads.value_or(0));
+             DenseVolume& d = v->samples.floats();
+             const Index3 n = d.dims();
+             return py::array(py::dtype::of<float>(), {py::ssize_t(n[2]), py::ssize_t(n[1]), py::ssize_t(n[0])},
+                              {py::ssize_t(4 * n[0] * n[1]), py::ssize_t(4 * n[0]), py::ssize_t(4)}, d.data(), py::cast(v));
+           },
+           py::kw_only(), py::arg("resolution") = 128, py::arg("threads") = py::none(),
+           "The field at the nodes of a grid of `resolution` voxels across the bounds' longest side (plus one voxel of\n"
+           "margin), as a float32 array samples[k, j, i]. voxelize() gives the same with its grid.")
+      .def("voxelize", [](const Scene& s, Index resolution, std::optional<int> threads) { return voxelized(s, resolution, threads.value_or(0)); },
+           py::kw_only(), py::arg("resolution") = 128, py::arg("threads") = py::none(), "The sampled field as a Volume (samples and grid).")
+      .def("__repr__", [](const Scene& s) { return "<isomesh.Scene " + s.name + ": " + s.description + ">"; });
+
+  m.def("read_volume", &read, py::arg("path"),
+        "Reads a volume file (NRRD, NIfTI, MetaImage, VTK, INRIMAGE, OpenVDB, a DICOM folder) as `isomesh extract` does;\n"
+        "8- and 16-bit integer samples stay at their type.");
+  m.def("scene", [](const std::string& name) {
+    // The command's rules and messages for INPUT (unknown scene, no such file).
+    const InputKind kind = classify_input(name);
+    if (kind == InputKind::builtin_scene) return builtin_scene(name);
+    if (kind == InputKind::scene_file) return load_scene_file(name);
+    throw InputError(name + ": a volume file, not a scene (use read_volume)");
+  }, py::arg("name"), "A built-in scene by name (scene_names()) or a scene file (.json).");
+  m.def("scene_names", &builtin_scene_names, "The built-in scenes' names.");
+  m.def("extract", &extract, py::arg("source"), py::arg("iso") = py::none(), py::kw_only(), py::arg("method") = "mc",
+        py::arg("resolution") = 128, py::arg("threads") = py::none(), py::arg("min_edge_fraction") = 1e-6, py::arg("normals") = true,
+        py::arg("spacing") = std::vector<double>{1.0, 1.0, 1.0}, py::arg("origin") = std::vector<double>{0.0, 0.0, 0.0});
+  m.def("render", &render, py::arg("source"), py::kw_only(), py::arg("size") = std::pair<int, int>{512, 512},
+        py::arg("transfer") = py::none(), py::arg("step") = 0.5, py::arg("shadow_step") = 1.0, py::arg("optical_depth") = py::none(),
+        py::arg("ambient") = 0.1, py::arg("resolution") = 128, py::arg("threads") = py::none());
+}
+
+}  // namespace isomesh::python
