@@ -19,6 +19,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <utility>
@@ -41,9 +42,9 @@ bool readable_in_place(const py::array& a) {
 
 // A 3-D numpy array (axes 0, 1, 2), every `step`-th sample, as a grid whose x
 // is the array's axis of smallest stride (so that rows are read in memory
-// order whatever the layout). Grid axis g is array axis axis[g]; the grid's
-// axes matrix maps it there, so mesh coordinates come out in array axis
-// order, in units of samples of the original array.
+// order whatever the layout). Grid axis c is array axis axis[c]; the grid is
+// meshed in its own frame, in units of samples of the original array, and
+// the coordinates are then put in array axis order (finish_vertices).
 struct NumpyGrid {
   ArrayView view;
   std::array<int, 3> axis{0, 1, 2};
@@ -58,15 +59,21 @@ NumpyGrid numpy_grid(const void* data, ElementType type, const std::array<Index,
                    [&](int a, int b) { return std::abs(strides[std::size_t(a)]) < std::abs(strides[std::size_t(b)]); });
   g.view.data = data;
   g.view.type = type;
-  g.view.geometry.axes = glm::dmat3(0.0);
   for (int c = 0; c < 3; ++c) {
     const std::size_t a = std::size_t(g.axis[std::size_t(c)]);
     g.view.geometry.dims[std::size_t(c)] = (shape[a] - 1) / step + 1;
     g.view.geometry.spacing[c] = double(step);
     g.view.strides[std::size_t(c)] = strides[a] * step;
-    g.view.geometry.axes[c][int(a)] = 1.0;
   }
   return g;
+}
+
+// Whether the grid's axes in array order are an odd permutation (a mirror).
+bool mirrors(const NumpyGrid& g) {
+  int inversions = 0;
+  for (int a = 0; a < 3; ++a)
+    for (int b = a + 1; b < 3; ++b) inversions += g.axis[std::size_t(a)] > g.axis[std::size_t(b)];
+  return inversions % 2 == 1;
 }
 
 std::array<Index, 3> element_strides(const py::array& a) {
@@ -75,48 +82,83 @@ std::array<Index, 3> element_strides(const py::array& a) {
 }
 std::array<Index, 3> shape_of(const py::array& a) { return {Index(a.shape(0)), Index(a.shape(1)), Index(a.shape(2))}; }
 
-// scikit-image's `values`: for each vertex, the largest spread of samples
-// (max - min, the level counted in both) over the meshed cells that hold
-// it. A coordinate on a sample plane puts the vertex in the cells on both
-// sides of it; the others in the one cell around them.
+// The vertices of a mesh of the grid, in the grid's frame, made what
+// scikit-image returns: positions and normals in array axis order (in
+// place), and its `values`: for each vertex, the largest spread of samples
+// (max - min, the level counted in both) over the meshed cells that hold it.
+// A coordinate on a sample plane puts the vertex in the cells on both sides
+// of it; the others in the one cell around them.
 template <typename Reader>
-void cell_spreads(const Reader& samples, const NumpyGrid& grid, double level, const MeshBuffer<Vec3f>& positions,
-                  const std::uint8_t* mask, const std::array<Index, 3>& mask_strides, float* out) {
+void finish_vertices(const Reader& samples, const NumpyGrid& grid, double level, IndexedMesh& mesh, const std::uint8_t* mask,
+                     const std::array<Index, 3>& mask_strides, float* values) {
   const GridGeometry& g = grid.view.geometry;
-  // Per array axis: cell count and element stride of the stepped grid.
-  std::array<Index, 3> cells{}, stride{}, mstride{};
-  for (int c = 0; c < 3; ++c) {
-    const std::size_t a = std::size_t(grid.axis[std::size_t(c)]);
-    cells[a] = g.dims[std::size_t(c)] - 1;
-    stride[a] = grid.view.strides[std::size_t(c)];
-    mstride[a] = mask_strides[std::size_t(c)];
-  }
+  const Index3& stride = grid.view.strides;
   const double step = g.spacing.x;
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, positions.size(), 4096), [&](const tbb::blocked_range<std::size_t>& r) {
+  const bool normals = !mesh.normals.empty();
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.positions.size(), 4096), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t v = r.begin(); v < r.end(); ++v) {
+      Vec3f& position = mesh.positions[v];
       std::array<Index, 3> lo{}, hi{};
-      for (std::size_t a = 0; a < 3; ++a) {
-        const double c = double(positions[v][int(a)]) / step, f = std::floor(c);
-        lo[a] = std::max<Index>(0, Index(f) - (c == f ? 1 : 0));
-        hi[a] = std::min<Index>(cells[a] - 1, Index(f));
+      int on_planes = 0, along = 0;  // coordinates on a sample plane; the one that is not
+      for (int c = 0; c < 3; ++c) {
+        const double x = double(position[c]) / step, f = std::floor(x);
+        const bool on_plane = x == f;
+        on_planes += on_plane;
+        if (!on_plane) along = c;
+        lo[std::size_t(c)] = std::max<Index>(0, Index(f) - (on_plane ? 1 : 0));
+        hi[std::size_t(c)] = std::min<Index>(g.dims[std::size_t(c)] - 2, Index(f));
       }
+      // The spread of the samples of each cell, from their min and max taken
+      // exactly (in float), as scikit-image's (v - level) differences give it.
+      auto spread = [level](float mn, float mx) { return std::max(0.0, double(mx) - level) - std::min(0.0, double(mn) - level); };
       double best = 0.0;
-      for (Index i = lo[0]; i <= hi[0]; ++i)
-        for (Index j = lo[1]; j <= hi[1]; ++j)
-          for (Index k = lo[2]; k <= hi[2]; ++k) {
-            // Cells are picked by the mask at their far corner, as scikit-image does.
-            if (mask && !mask[(i + 1) * mstride[0] + (j + 1) * mstride[1] + (k + 1) * mstride[2]]) continue;
-            const Index p = i * stride[0] + j * stride[1] + k * stride[2];
-            double mn = 0.0, mx = 0.0;
-            for (int corner = 0; corner < 8; ++corner) {
-              const double d = double(samples.value(p + (corner & 1) * stride[0] + ((corner >> 1) & 1) * stride[1] +
-                                                    ((corner >> 2) & 1) * stride[2])) - level;
-              mn = std::min(mn, d);
-              mx = std::max(mx, d);
-            }
-            best = std::max(best, mx - mn);
+      if (on_planes == 2 && !mask) {
+        // An edge vertex (nearly all of them): its cells share the edge; each
+        // of the 3 x 3 sample pairs along it is read once.
+        const std::size_t u = std::size_t((along + 1) % 3), w = std::size_t((along + 2) % 3);
+        const Index su = stride[u], sw = stride[w];
+        std::array<Index, 3> at{lo};
+        at[std::size_t(along)] = Index(std::floor(double(position[along]) / step));
+        const Index base = at[0] * stride[0] + at[1] * stride[1] + at[2] * stride[2];
+        const Index step_along = stride[std::size_t(along)];
+        float pmin[3][3], pmax[3][3];
+        const Index nu = hi[u] - lo[u] + 1, nw = hi[w] - lo[w] + 1;  // 1 or 2 cells each way
+        for (Index b = 0; b <= nw; ++b)
+          for (Index a = 0; a <= nu; ++a) {
+            const Index p = base + a * su + b * sw;
+            const float x0 = samples.value(p), x1 = samples.value(p + step_along);
+            pmin[b][a] = std::min(x0, x1);
+            pmax[b][a] = std::max(x0, x1);
           }
-      out[v] = float(best);
+        for (Index b = 0; b < nw; ++b)
+          for (Index a = 0; a < nu; ++a) {
+            const float mn = std::min({pmin[b][a], pmin[b][a + 1], pmin[b + 1][a], pmin[b + 1][a + 1]});
+            const float mx = std::max({pmax[b][a], pmax[b][a + 1], pmax[b + 1][a], pmax[b + 1][a + 1]});
+            best = std::max(best, spread(mn, mx));
+          }
+      } else {
+        for (Index k = lo[2]; k <= hi[2]; ++k)
+          for (Index j = lo[1]; j <= hi[1]; ++j)
+            for (Index i = lo[0]; i <= hi[0]; ++i) {
+              // Cells are picked by the mask at their far corner, as scikit-image does.
+              if (mask && !mask[(i + 1) * mask_strides[0] + (j + 1) * mask_strides[1] + (k + 1) * mask_strides[2]]) continue;
+              const Index p = i * stride[0] + j * stride[1] + k * stride[2];
+              float mn = std::numeric_limits<float>::infinity(), mx = -mn;
+              for (int corner = 0; corner < 8; ++corner) {
+                const float x = samples.value(p + (corner & 1) * stride[0] + ((corner >> 1) & 1) * stride[1] + ((corner >> 2) & 1) * stride[2]);
+                mn = std::min(mn, x);
+                mx = std::max(mx, x);
+              }
+              best = std::max(best, spread(mn, mx));
+            }
+      }
+      values[v] = float(best);
+      const Vec3f p = position;
+      for (int c = 0; c < 3; ++c) position[grid.axis[std::size_t(c)]] = p[c];
+      if (normals) {
+        const Vec3f n = mesh.normals[v];
+        for (int c = 0; c < 3; ++c) mesh.normals[v][grid.axis[std::size_t(c)]] = n[c];
+      }
     }
   });
 }
@@ -162,7 +204,10 @@ py::tuple marching_cubes_in_place(const py::array& volume, double level, Index s
     options.min_edge_fraction = min_edge_fraction;
     options.selection = selection ? &*selection : nullptr;
     mesh = extract_isosurface(grid.view, level, topology_correct ? MeshMethod::mc33 : MeshMethod::mc, options);
-    if (descent) {  // scikit-image's `descent` winds clockwise seen from outside
+    // The mesh winds counter-clockwise seen from outside in the grid's frame;
+    // scikit-image's `descent` winds clockwise in array axis order, `ascent`
+    // counter-clockwise. A mirror between the two frames turns the winding.
+    if (descent != mirrors(grid)) {
       tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.triangles.size(), 1 << 16),
                         [&](const tbb::blocked_range<std::size_t>& r) {
                           for (std::size_t t = r.begin(); t < r.end(); ++t) std::swap(mesh.triangles[t][1], mesh.triangles[t][2]);
@@ -177,7 +222,7 @@ py::tuple marching_cubes_in_place(const py::array& volume, double level, Index s
     float* out = values.mutable_data();
     py::gil_scoped_release unlocked;
     ThreadLimit limit(threads);
-    visit(grid.view, [&](auto reader) { cell_spreads(reader, grid, level, mesh.positions, mask_data, mask_strides, out); });
+    visit(grid.view, [&](auto reader) { finish_vertices(reader, grid, level, mesh, mask_data, mask_strides, out); });
   }
   py::array verts = owning_array<MeshBuffer<Vec3f>, float>(std::move(mesh.positions), {nv, 3});
   py::array normals = owning_array<MeshBuffer<Vec3f>, float>(std::move(mesh.normals), {nv, 3});
