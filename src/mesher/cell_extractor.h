@@ -102,7 +102,7 @@ class CellExtractor {
                 const Cells& cells, const VertexFrame& frame)
       : cells_(cells), samples_(samples), g_(geometry), place_(frame.geometry ? *frame.geometry : geometry),
         offset_(frame.offset), iso_(iso), options_(options), nx_(g_.nx()), ny_(g_.ny()), nz_(g_.nz()),
-        stride_(sample_strides(samples, geometry)), mask_(std::move(mask)) {
+        stride_(sample_strides(samples, geometry)), inverse_spacing_(1.0 / geometry.spacing), mask_(std::move(mask)) {
     if (options.selection && options.selection->cells() != Index3{nx_ - 1, ny_ - 1, nz_ - 1})
       throw std::invalid_argument("marching cubes: the cell selection is not of this volume's cells");
   }
@@ -272,8 +272,10 @@ class CellExtractor {
     for (int a = 0; a < 3; ++a) {
       const Index lo = idx[a] > 0 ? 1 : 0;
       const Index hi = idx[a] + 1 < n[a] ? 1 : 0;
-      g[a] = (double(samples_.value(p + hi * stride_[a])) - double(samples_.value(p - lo * stride_[a]))) /
-             (double(lo + hi) * g_.spacing[a]);
+      // Times the reciprocal spacing: two divisions per vertex fewer than
+      // dividing, and the same to an ulp.
+      g[a] = (double(samples_.value(p + hi * stride_[a])) - double(samples_.value(p - lo * stride_[a]))) *
+             (lo + hi == 2 ? 0.5 * inverse_spacing_[a] : inverse_spacing_[a]);
     }
     return g;
   }
@@ -420,6 +422,7 @@ class CellExtractor {
   MarchingCubesOptions options_;
   Index nx_, ny_, nz_;
   Index3 stride_;  // of the samples, in elements
+  Vec3 inverse_spacing_;
   std::optional<InsideMask> mask_;
   Index words_ = 0;
   std::vector<RowCounts, BulkAllocator<RowCounts>> rows_;
