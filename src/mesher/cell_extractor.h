@@ -102,7 +102,8 @@ class CellExtractor {
                 const Cells& cells, const VertexFrame& frame)
       : cells_(cells), samples_(samples), g_(geometry), place_(frame.geometry ? *frame.geometry : geometry),
         offset_(frame.offset), iso_(iso), options_(options), nx_(g_.nx()), ny_(g_.ny()), nz_(g_.nz()),
-        stride_(sample_strides(samples, geometry)), inverse_spacing_(1.0 / geometry.spacing), mask_(std::move(mask)) {
+        stride_(sample_strides(samples, geometry)), inverse_spacing_(1.0 / geometry.spacing), aligned_(place_.axis_aligned()),
+        mask_(std::move(mask)) {
     if (options.selection && options.selection->cells() != Index3{nx_ - 1, ny_ - 1, nz_ - 1})
       throw std::invalid_argument("marching cubes: the cell selection is not of this volume's cells");
   }
@@ -290,7 +291,7 @@ class CellExtractor {
     if (std::isnan(t)) t = std::isinf(a) && std::isinf(b) ? 0.5 : std::isinf(a) ? 1.0 : 0.0;
     t = std::clamp(t, options_.min_edge_fraction, 1.0 - options_.min_edge_fraction);
     out_->positions[id] =
-        edge_vertex_position(place_, i + offset_[0], j + offset_[1], k + offset_[2], axis, t, options_.min_edge_fraction > 0.0);
+        edge_vertex_position(place_, aligned_, i + offset_[0], j + offset_[1], k + offset_[2], axis, t, options_.min_edge_fraction > 0.0);
     if (options_.compute_normals) {
       const Vec3 grad = (1.0 - t) * gradient(i, j, k) + t * gradient(i1, j1, k1);
       const double len = glm::length(grad);
@@ -423,6 +424,7 @@ class CellExtractor {
   Index nx_, ny_, nz_;
   Index3 stride_;  // of the samples, in elements
   Vec3 inverse_spacing_;
+  bool aligned_;  // place_ is axis-aligned
   std::optional<InsideMask> mask_;
   Index words_ = 0;
   std::vector<RowCounts, BulkAllocator<RowCounts>> rows_;

@@ -51,6 +51,21 @@ inline Vec3f edge_vertex_position(const GridGeometry& g, Index i, Index j, Index
   return p;
 }
 
+// The same on a grid known to be axis-aligned (`aligned`, worked out once by
+// the caller): the same bits, without the rotation and the tests per vertex.
+inline Vec3f edge_vertex_position(const GridGeometry& g, bool aligned, Index i, Index j, Index k, int axis, double t,
+                                  bool off_samples) {
+  if (!aligned) return edge_vertex_position(g, i, j, k, axis, t, off_samples);
+  Vec3 grid{double(i), double(j), double(k)};
+  const double start = grid[axis];
+  grid[axis] += t;
+  Vec3f p(g.origin + grid * g.spacing);
+  if (off_samples)
+    p[axis] = strictly_between(p[axis], float(g.origin[axis] + start * g.spacing[axis]),
+                               float(g.origin[axis] + (start + 1.0) * g.spacing[axis]));
+  return p;
+}
+
 // One float step of the positions at the grid's largest coordinate, in
 // units of its smallest spacing (an upper bound): how far apart inner
 // vertices must be placed to stay apart once rounded.
