@@ -28,33 +28,6 @@ std::optional<RawSampleType> raw_sample_type_from_name(std::string_view name) {
   return std::nullopt;
 }
 
-const char* to_string(RawSampleType type) {
-  switch (type) {
-    case RawSampleType::uint8: return "uint8";
-    case RawSampleType::int8: return "int8";
-    case RawSampleType::uint16: return "uint16";
-    case RawSampleType::int16: return "int16";
-    case RawSampleType::uint32: return "uint32";
-    case RawSampleType::int32: return "int32";
-    case RawSampleType::float32: return "float32";
-    case RawSampleType::float64: return "float64";
-  }
-  return "?";
-}
-
-std::size_t sample_bytes(RawSampleType type) {
-  switch (type) {
-    case RawSampleType::uint8:
-    case RawSampleType::int8: return 1;
-    case RawSampleType::uint16:
-    case RawSampleType::int16: return 2;
-    case RawSampleType::uint32:
-    case RawSampleType::int32:
-    case RawSampleType::float32: return 4;
-    case RawSampleType::float64: return 8;
-  }
-  return 0;
-}
 
 namespace detail {
 namespace fs = std::filesystem;

@@ -358,9 +358,11 @@ def test_the_gil_is_released_while_meshing():
     during = [x for x in ticks if start <= x <= end]
     gaps = np.diff([start] + during + [end])
     # Held, the GIL would stop the spinner for the whole of the meshing;
-    # released, it runs on the other core but for switch intervals (5 ms).
+    # released, it runs on the other core but for switch intervals (5 ms)
+    # (and whatever else the machine runs: the bound is loose, the held
+    # GIL gave a gap of 0.87 of the call).
     assert end - start > 0.1
-    assert gaps.max() < 0.25 * (end - start), (gaps.max(), end - start)
+    assert gaps.max() < 0.5 * (end - start), (gaps.max(), end - start)
 
 
 def test_no_reference_or_memory_leak_over_1000_calls():

@@ -24,6 +24,7 @@
 // Every failure throws InputError with one line "<path>: <problem>"; sizes
 // are checked before anything big is allocated (at most 2^36 samples).
 #include "isomesh/core/progress.h"
+#include "isomesh/volume/array_view.h"
 #include "isomesh/volume/dense_volume.h"
 #include "isomesh/volume/sample_volume.h"
 
@@ -37,13 +38,14 @@
 
 namespace isomesh {
 
-enum class RawSampleType { uint8, int8, uint16, int16, uint32, int32, float32, float64 };
+// The sample types of raw files are the element types the library reads in
+// place (volume/array_view.h): to_string() and element_bytes() name and size them.
+using RawSampleType = ElementType;
 enum class ByteOrder { little, big };
 
 // "uint8" ... "float64"; nullopt for other names.
 std::optional<RawSampleType> raw_sample_type_from_name(std::string_view name);
-const char* to_string(RawSampleType type);
-std::size_t sample_bytes(RawSampleType type);
+inline std::size_t sample_bytes(RawSampleType type) { return element_bytes(type); }
 
 // How to read a headerless raw file: given on the command line. The file
 // must hold exactly header_bytes + nx * ny * nz * sample_bytes(type) bytes.
