@@ -28,7 +28,6 @@ std::optional<RawSampleType> raw_sample_type_from_name(std::string_view name) {
   return std::nullopt;
 }
 
-
 namespace detail {
 namespace fs = std::filesystem;
 SampleVolume read_raw(const fs::path& path, const RawLayout& layout, VolumeInfo& info, const ProgressCallback& progress) {

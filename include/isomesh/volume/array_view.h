@@ -32,7 +32,8 @@ struct ArrayView {
 };
 
 // How a mesher reads a view's samples of type T: value(n) is the float value
-// of the sample at element offset n (from at()).
+// of the element n places from sample (0, 0, 0), n = i * strides[0] +
+// j * strides[1] + k * strides[2].
 template <typename T>
 struct StridedReader {
   const T* samples = nullptr;
