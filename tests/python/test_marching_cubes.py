@@ -186,6 +186,24 @@ def test_ties_leave_holes_in_skimage_and_none_in_isomesh():
     assert holes == 40  # every one of scikit-image's meshes has boundary edges
 
 
+def test_allow_degenerate_false_removes_zero_area_faces():
+    z, y, x = np.mgrid[0:16, 0:16, 0:16]
+    vol = (30 - ((z - 7) ** 2 + (y - 8) ** 2 + (x - 7) ** 2)).clip(0).astype(np.int16)
+    # Raw interpolation (min_edge_fraction=0) puts vertices on samples equal to the level.
+    raw = isomesh.marching_cubes(vol, 5, min_edge_fraction=0.0)
+    t = raw[0][raw[1]]
+    zero = np.linalg.norm(np.cross(t[:, 1] - t[:, 0], t[:, 2] - t[:, 0]), axis=1) == 0
+    assert zero.any()
+    verts, faces, normals, values = isomesh.marching_cubes(vol, 5, min_edge_fraction=0.0, allow_degenerate=False)
+    assert faces.dtype == np.int32 and len(normals) == len(values) == len(verts)
+    assert len(np.unique(verts, axis=0)) == len(verts)  # coincident vertices merged
+    assert np.all((faces[:, 0] != faces[:, 1]) & (faces[:, 1] != faces[:, 2]) & (faces[:, 0] != faces[:, 2]))
+    assert area(verts, faces) == pytest.approx(area(*raw[:2]), rel=1e-6)
+    # With the default vertex rule there is nothing to remove.
+    kept = isomesh.marching_cubes(vol, 5)
+    assert len(isomesh.marching_cubes(vol, 5, allow_degenerate=False)[1]) == len(kept[1])
+
+
 def refined(vol, factor):
     """The trilinear interpolant of `vol` sampled `factor` times finer."""
     from scipy.ndimage import map_coordinates
