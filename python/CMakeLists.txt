@@ -37,8 +37,10 @@ set(python_sources isomesh/__init__.py)
 foreach(f IN LISTS python_sources)
   configure_file(${f} ${PROJECT_BINARY_DIR}/python/${f} COPYONLY)
 endforeach()
+# The version, from the project's one source (CMakeLists.txt's project()).
+file(CONFIGURE OUTPUT ${package_dir}/_version.py CONTENT "__version__ = \"${PROJECT_VERSION}\"\n")
 
 set(ISOMESH_PYTHON_INSTALL_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
   CACHE STRING "Where `cmake --install` puts the Python package, under the prefix")
 install(TARGETS isomesh_python LIBRARY DESTINATION ${ISOMESH_PYTHON_INSTALL_DIR}/isomesh COMPONENT python)
-install(FILES ${python_sources} DESTINATION ${ISOMESH_PYTHON_INSTALL_DIR}/isomesh COMPONENT python)
+install(FILES ${python_sources} ${package_dir}/_version.py DESTINATION ${ISOMESH_PYTHON_INSTALL_DIR}/isomesh COMPONENT python)

@@ -26,10 +26,11 @@ Errors are Python exceptions with the command line's one-line messages
 import numpy as _np
 
 from . import _isomesh
+from ._version import __version__
 
 from ._isomesh import Mesh, Scene, Volume, read_volume, scene, scene_names
 
-__all__ = ["marching_cubes", "read_volume", "extract", "render", "scene", "scene_names", "Volume", "Mesh", "Scene"]
+__all__ = ["__version__", "marching_cubes", "read_volume", "extract", "render", "scene", "scene_names", "Volume", "Mesh", "Scene"]
 
 _METHODS = {"lewiner": True, "lorensen": False, "_lorensen": False}
 

@@ -17,7 +17,7 @@ PROBE = """
 import isomesh, numpy as np
 z, y, x = np.mgrid[:24, :25, :26]
 v = (((z - 11.2) ** 2 + (y - 12.1) ** 2 + (x - 12.7) ** 2) ** 0.5).astype(np.float32)
-print(isomesh.__file__)
+print(isomesh.__file__, isomesh.__version__)
 print(len(isomesh.marching_cubes(v, 8.0, gradient_direction='ascent')[1]))
 """
 
@@ -34,7 +34,8 @@ def test_installed_package_imports_and_meshes(tmp_path):
     env["PYTHONPATH"] = str(site)
     r = subprocess.run([sys.executable, "-c", PROBE], capture_output=True, text=True, env=env, cwd=tmp_path)
     assert r.returncode == 0, r.stderr
-    where, count = r.stdout.split()
+    where, version, count = r.stdout.split()
+    assert version == isomesh.__version__ and version.count(".") == 2
     assert Path(where).resolve().is_relative_to(site.resolve())
     z, y, x = np.mgrid[:24, :25, :26]
     v = (((z - 11.2) ** 2 + (y - 12.1) ** 2 + (x - 12.7) ** 2) ** 0.5).astype(np.float32)
