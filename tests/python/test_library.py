@@ -120,11 +120,22 @@ def test_read_extract_write_equals_the_commands_file(nrrd, tmp_path, fmt, method
     assert ours.read_bytes() == theirs.read_bytes()
 
 
-def test_ascii_and_no_normals_options_match_the_command(nrrd, tmp_path):
-    ours, theirs = tmp_path / "a.ply", tmp_path / "b.ply"
+@pytest.mark.parametrize("fmt", ["ply", "stl", "vtp"])
+def test_ascii_matches_the_command(nrrd, tmp_path, fmt):
+    ours, theirs = tmp_path / f"a.{fmt}", tmp_path / f"b.{fmt}"
     isomesh.extract(str(nrrd), 60).write(ours, ascii=True)
     assert run("extract", nrrd, "--iso", "60", "--ascii", "-o", theirs, "--quiet").returncode == 0
     assert ours.read_bytes() == theirs.read_bytes()
+
+
+def test_format_names_the_encoding_whatever_the_extension(nrrd, tmp_path):
+    mesh = isomesh.extract(str(nrrd), 60)
+    mesh.write(tmp_path / "a.ply")
+    mesh.write(tmp_path / "mesh.data", format="ply")
+    assert (tmp_path / "mesh.data").read_bytes() == (tmp_path / "a.ply").read_bytes()
+    mesh.write(tmp_path / "bare.ply", normals=False)
+    assert b"property float nx" not in (tmp_path / "bare.ply").read_bytes()[:400]
+    assert b"property float nx" in (tmp_path / "a.ply").read_bytes()[:400]
 
 
 def test_the_scan_round_trip_equals_the_command(tmp_path):
