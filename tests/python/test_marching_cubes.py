@@ -348,6 +348,24 @@ def test_thread_count_does_not_change_the_mesh():
         np.testing.assert_array_equal(a, b)
 
 
+def test_calls_from_several_python_threads_at_once_give_one_mesh():
+    vol = np.random.default_rng(0).uniform(-1.0, 1.0, (60, 60, 60)).astype(np.float32)
+    reference = isomesh.marching_cubes(vol, 0.0)
+    results = [None] * 4
+
+    def run(n):
+        results[n] = isomesh.marching_cubes(vol, 0.0, threads=1 + n % 2)
+
+    workers = [threading.Thread(target=run, args=(n,)) for n in range(4)]
+    for w in workers:
+        w.start()
+    for w in workers:
+        w.join()
+    for result in results:
+        for a, b in zip(result, reference):
+            np.testing.assert_array_equal(a, b)
+
+
 def test_the_gil_is_released_while_meshing():
     # Noise: a dense mesh, so that meshing is most of the call.
     vol = np.random.default_rng(13).uniform(-1.0, 1.0, (128, 128, 128)).astype(np.float32)
