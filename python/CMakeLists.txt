@@ -27,7 +27,7 @@ foreach(lib isomesh_core isomesh_field isomesh_volume isomesh_mesh isomesh_meshe
 endforeach()
 
 set(package_dir ${PROJECT_BINARY_DIR}/python/isomesh)
-pybind11_add_module(isomesh_python MODULE module.cpp marching_cubes_binding.cpp library_binding.cpp)
+pybind11_add_module(isomesh_python MODULE module.cpp numpy_view.cpp marching_cubes_binding.cpp library_binding.cpp)
 set_target_properties(isomesh_python PROPERTIES OUTPUT_NAME _isomesh LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 target_link_libraries(isomesh_python PRIVATE isomesh_mesher isomesh_io TBB::tbb isomesh_build_options)
 target_compile_options(isomesh_python PRIVATE -Wno-shadow)  # pybind11's own headers

@@ -1,6 +1,6 @@
 #pragma once
 // What the binding files of the Python module share (private to python/).
-#include "isomesh/volume/array_view.h"
+#include "numpy_view.h"
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -13,18 +13,6 @@
 namespace isomesh::python {
 
 namespace py = pybind11;
-
-inline std::optional<ElementType> element_type(const py::dtype& d) {
-  if (d.is(py::dtype::of<std::uint8_t>())) return ElementType::uint8;
-  if (d.is(py::dtype::of<std::int8_t>())) return ElementType::int8;
-  if (d.is(py::dtype::of<std::uint16_t>())) return ElementType::uint16;
-  if (d.is(py::dtype::of<std::int16_t>())) return ElementType::int16;
-  if (d.is(py::dtype::of<std::uint32_t>())) return ElementType::uint32;
-  if (d.is(py::dtype::of<std::int32_t>())) return ElementType::int32;
-  if (d.is(py::dtype::of<float>())) return ElementType::float32;
-  if (d.is(py::dtype::of<double>())) return ElementType::float64;
-  return std::nullopt;
-}
 
 // A numpy array that owns a moved-in library buffer (no copy out).
 template <typename Buffer, typename Element>

@@ -17,6 +17,7 @@
 #include "isomesh/render/occupancy_grid.h"
 #include "isomesh/render/volume_marcher.h"
 #include "isomesh/volume/block_range.h"
+#include "isomesh/volume/threshold_suggestions.h"
 #include "isomesh/volume/volume_field.h"
 #include "isomesh/volume/voxelizer.h"
 
@@ -109,7 +110,6 @@ MeshOptions mesh_options(double min_edge_fraction, bool normals) {
   return o;
 }
 
-double middle(const ValueRange& r) { return r.has_finite ? 0.5 * (double(r.min) + double(r.max)) : 0.0; }
 
 std::shared_ptr<Volume> read(const std::filesystem::path& path) {
   auto v = std::make_shared<Volume>();
@@ -136,19 +136,12 @@ std::shared_ptr<Volume> voxelized(const Scene& scene, Index resolution, int thre
 // A numpy array as samples[k, j, i] of a grid with this spacing and origin
 // (x, y, z), read in place.
 ArrayView array_view(const py::array& a, const std::vector<double>& spacing, const std::vector<double>& origin) {
-  const auto type = element_type(a.dtype());
-  if (!type || a.ndim() != 3 || !a.dtype().attr("isnative").cast<bool>())
-    throw InputError("volume: a 3-D array of uint8, int8, uint16, int16, uint32, int32, float32 or float64 is needed");
+  if (!readable_in_place(a))
+    throw InputError("volume: a 3-D array of uint8, int8, uint16, int16, uint32, int32, float32 or float64 is needed "
+                     "(native byte order, strides of whole elements)");
   if (spacing.size() != 3 || origin.size() != 3) throw InputError("spacing and origin: three numbers each (x, y, z)");
-  ArrayView v;
-  v.data = a.data();
-  v.type = *type;
-  const auto b = py::ssize_t(element_bytes(*type));
+  ArrayView v = numpy_view(a, {2, 1, 0});
   for (int c = 0; c < 3; ++c) {
-    const int axis = 2 - c;
-    if (a.strides(axis) % b != 0) throw InputError("volume: strides that are not whole elements");
-    v.geometry.dims[std::size_t(c)] = Index(a.shape(axis));
-    v.strides[std::size_t(c)] = Index(a.strides(axis) / b);
     if (!(spacing[std::size_t(c)] > 0.0)) throw InputError("spacing: must be positive");
     v.geometry.spacing[c] = spacing[std::size_t(c)];
     v.geometry.origin[c] = origin[std::size_t(c)];
@@ -167,7 +160,7 @@ std::shared_ptr<Mesh> extract(const py::object& source, std::optional<double> is
     const Volume& v = source.cast<const Volume&>();
     py::gil_scoped_release unlocked;
     ThreadLimit limit(t);
-    out->mesh = extract_isosurface(v.samples, iso.value_or(middle(v.samples.range())), m, o);
+    out->mesh = extract_isosurface(v.samples, iso ? *iso : default_threshold(std::nullopt, v.samples.range()), m, o);
   } else if (py::isinstance<Scene>(source)) {
     const Scene& s = source.cast<const Scene&>();
     py::gil_scoped_release unlocked;
@@ -179,7 +172,7 @@ std::shared_ptr<Mesh> extract(const py::object& source, std::optional<double> is
     py::gil_scoped_release unlocked;
     ThreadLimit limit(t);
     LoadedInput in = load_input(input, {resolution, 0.0}, {}, true);
-    const double level = iso ? *iso : in.default_iso ? *in.default_iso : middle(in.range());
+    const double level = iso ? *iso : default_threshold(in.default_iso, in.range());
     out->mesh = in.stored ? extract_isosurface(*in.stored, level, m, o) : extract_isosurface(in.volume, level, m, o);
   } else if (py::isinstance<py::array>(source)) {
     const py::array a = source.cast<py::array>();

@@ -29,58 +29,13 @@ namespace py = pybind11;
 namespace isomesh::python {
 namespace {
 
-// Whether the array can be read in place: a dtype the library reads, native
-// byte order, strides whole elements.
-bool readable_in_place(const py::array& a) {
-  const auto type = element_type(a.dtype());
-  if (!type || a.ndim() != 3) return false;
-  if (a.dtype().attr("isnative").cast<bool>() == false) return false;
-  for (py::ssize_t d = 0; d < 3; ++d)
-    if (a.strides(d) % py::ssize_t(element_bytes(*type)) != 0) return false;
-  return true;
-}
-
-// A 3-D numpy array (axes 0, 1, 2), every `step`-th sample, as a grid whose x
-// is the array's axis of smallest stride (so that rows are read in memory
-// order whatever the layout). Grid axis c is array axis axis[c]; the grid is
-// meshed in its own frame, in units of samples of the original array, and
-// the coordinates are then put in array axis order (finish_vertices).
-struct NumpyGrid {
-  ArrayView view;
-  std::array<int, 3> axis{0, 1, 2};
-};
-
-NumpyGrid numpy_grid(const void* data, ElementType type, const std::array<Index, 3>& shape, const std::array<Index, 3>& strides,
-                     Index step) {
-  NumpyGrid g;
-  // Stable, from the last array axis: C order keeps x = axis 2.
-  g.axis = {2, 1, 0};
-  std::stable_sort(g.axis.begin(), g.axis.end(),
-                   [&](int a, int b) { return std::abs(strides[std::size_t(a)]) < std::abs(strides[std::size_t(b)]); });
-  g.view.data = data;
-  g.view.type = type;
-  for (int c = 0; c < 3; ++c) {
-    const std::size_t a = std::size_t(g.axis[std::size_t(c)]);
-    g.view.geometry.dims[std::size_t(c)] = (shape[a] - 1) / step + 1;
-    g.view.geometry.spacing[c] = double(step);
-    g.view.strides[std::size_t(c)] = strides[a] * step;
-  }
-  return g;
-}
-
-// Whether the grid's axes in array order are an odd permutation (a mirror).
-bool mirrors(const NumpyGrid& g) {
+// Whether grid axis c -> array axis axis[c] is an odd permutation (a mirror).
+bool mirrors(const std::array<int, 3>& axis) {
   int inversions = 0;
-  for (int a = 0; a < 3; ++a)
-    for (int b = a + 1; b < 3; ++b) inversions += g.axis[std::size_t(a)] > g.axis[std::size_t(b)];
+  for (std::size_t p = 0; p < 3; ++p)
+    for (std::size_t q = p + 1; q < 3; ++q) inversions += axis[p] > axis[q];
   return inversions % 2 == 1;
 }
-
-std::array<Index, 3> element_strides(const py::array& a) {
-  const auto bytes = py::ssize_t(a.itemsize());
-  return {Index(a.strides(0) / bytes), Index(a.strides(1) / bytes), Index(a.strides(2) / bytes)};
-}
-std::array<Index, 3> shape_of(const py::array& a) { return {Index(a.shape(0)), Index(a.shape(1)), Index(a.shape(2))}; }
 
 // The vertices of a mesh of the grid, in the grid's frame, made what
 // scikit-image returns: positions and normals in array axis order (in
@@ -88,11 +43,15 @@ std::array<Index, 3> shape_of(const py::array& a) { return {Index(a.shape(0)), I
 // (max - min, the level counted in both) over the meshed cells that hold it.
 // A coordinate on a sample plane puts the vertex in the cells on both sides
 // of it; the others in the one cell around them.
+//
+// The grid is the array in memory order (numpy_view, grid axis c = array
+// axis axis[c]), meshed in its own frame in units of the array's samples;
+// `mask` (may be null) holds the flags per cell with its `mask_strides`.
 template <typename Reader>
-void finish_vertices(const Reader& samples, const NumpyGrid& grid, double level, IndexedMesh& mesh, const std::uint8_t* mask,
-                     const std::array<Index, 3>& mask_strides, float* values) {
-  const GridGeometry& g = grid.view.geometry;
-  const Index3& stride = grid.view.strides;
+void finish_vertices(const Reader& samples, const ArrayView& view, const std::array<int, 3>& axis, double level, IndexedMesh& mesh,
+                     const std::uint8_t* mask, const Index3& mask_strides, float* values) {
+  const GridGeometry& g = view.geometry;
+  const Index3& stride = view.strides;
   const double step = g.spacing.x;
   const bool normals = !mesh.normals.empty();
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.positions.size(), 4096), [&](const tbb::blocked_range<std::size_t>& r) {
@@ -117,9 +76,7 @@ void finish_vertices(const Reader& samples, const NumpyGrid& grid, double level,
         // of the 3 x 3 sample pairs along it is read once.
         const std::size_t u = std::size_t((along + 1) % 3), w = std::size_t((along + 2) % 3);
         const Index su = stride[u], sw = stride[w];
-        std::array<Index, 3> at{lo};
-        at[std::size_t(along)] = Index(std::floor(double(position[along]) / step));
-        const Index base = at[0] * stride[0] + at[1] * stride[1] + at[2] * stride[2];
+        const Index base = lo[0] * stride[0] + lo[1] * stride[1] + lo[2] * stride[2];  // lo[along]: the edge's start
         const Index step_along = stride[std::size_t(along)];
         float pmin[3][3], pmax[3][3];
         const Index nu = hi[u] - lo[u] + 1, nw = hi[w] - lo[w] + 1;  // 1 or 2 cells each way
@@ -154,10 +111,10 @@ void finish_vertices(const Reader& samples, const NumpyGrid& grid, double level,
       }
       values[v] = float(best);
       const Vec3f p = position;
-      for (int c = 0; c < 3; ++c) position[grid.axis[std::size_t(c)]] = p[c];
+      for (int c = 0; c < 3; ++c) position[axis[std::size_t(c)]] = p[c];
       if (normals) {
         const Vec3f n = mesh.normals[v];
-        for (int c = 0; c < 3; ++c) mesh.normals[v][grid.axis[std::size_t(c)]] = n[c];
+        for (int c = 0; c < 3; ++c) mesh.normals[v][axis[std::size_t(c)]] = n[c];
       }
     }
   });
@@ -170,31 +127,23 @@ void finish_vertices(const Reader& samples, const NumpyGrid& grid, double level,
 py::tuple marching_cubes_in_place(const py::array& volume, double level, Index step, bool topology_correct,
                                   const std::optional<py::array>& mask, int threads, double min_edge_fraction, bool descent) {
   if (!readable_in_place(volume)) throw std::invalid_argument("marching_cubes: the volume cannot be read in place");
-  const ElementType type = *element_type(volume.dtype());
-  const NumpyGrid grid = numpy_grid(volume.data(), type, shape_of(volume), element_strides(volume), step);
-  const GridGeometry& g = grid.view.geometry;
+  const std::array<int, 3> axis = memory_order(volume);
+  const ArrayView view = numpy_view(volume, axis, step);
 
-  // The mask as flags per cell, read at each cell's far corner (as
-  // scikit-image does), in the volume's grid axis order.
+  // The mask (uint8 flags of the volume's shape) per cell, read at each
+  // cell's far corner as scikit-image does, in the volume's grid order.
   std::optional<ArrayView> flags;
-  std::array<Index, 3> mask_strides{};  // per grid axis, stepped, in bytes
-  const std::uint8_t* mask_data = nullptr;
   if (mask) {
-    if (mask->itemsize() != 1) throw std::invalid_argument("marching_cubes: the mask is not of bool");
-    mask_data = static_cast<const std::uint8_t*>(mask->data());
-    ArrayView f;
-    f.type = ElementType::uint8;
-    f.data = mask_data + step * (mask->strides(0) + mask->strides(1) + mask->strides(2));
-    for (std::size_t c = 0; c < 3; ++c) {
-      mask_strides[c] = Index(mask->strides(grid.axis[c])) * step;
-      f.strides[c] = mask_strides[c];
-      f.geometry.dims[c] = g.dims[c] - 1;
-    }
+    if (!readable_in_place(*mask) || element_type(mask->dtype()) != ElementType::uint8)
+      throw std::invalid_argument("marching_cubes: the mask is not a 3-D array of uint8 flags");
+    ArrayView f = numpy_view(*mask, axis, step);
+    f.data = static_cast<const std::uint8_t*>(f.data) + f.strides[0] + f.strides[1] + f.strides[2];
+    for (std::size_t c = 0; c < 3; ++c) f.geometry.dims[c] = view.dims()[c] - 1;
     flags = f;
   }
 
   IndexedMesh mesh;
-  py::array_t<float> values;
+  MeshBuffer<float> values;
   {
     py::gil_scoped_release unlocked;
     ThreadLimit limit(threads);
@@ -203,32 +152,31 @@ py::tuple marching_cubes_in_place(const py::array& volume, double level, Index s
     MeshOptions options;
     options.min_edge_fraction = min_edge_fraction;
     options.selection = selection ? &*selection : nullptr;
-    mesh = extract_isosurface(grid.view, level, topology_correct ? MeshMethod::mc33 : MeshMethod::mc, options);
+    mesh = extract_isosurface(view, level, topology_correct ? MeshMethod::mc33 : MeshMethod::mc, options);
+    if (mesh.positions.size() > std::size_t(INT32_MAX))
+      throw std::length_error("marching_cubes: more than 2^31 vertices do not fit scikit-image's int32 faces");
     // The mesh winds counter-clockwise seen from outside in the grid's frame;
     // scikit-image's `descent` winds clockwise in array axis order, `ascent`
     // counter-clockwise. A mirror between the two frames turns the winding.
-    if (descent != mirrors(grid)) {
+    if (descent != mirrors(axis)) {
       tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.triangles.size(), 1 << 16),
                         [&](const tbb::blocked_range<std::size_t>& r) {
                           for (std::size_t t = r.begin(); t < r.end(); ++t) std::swap(mesh.triangles[t][1], mesh.triangles[t][2]);
                         });
     }
+    values.resize(mesh.positions.size());
+    const std::uint8_t* mask_data = flags ? static_cast<const std::uint8_t*>(mask->data()) : nullptr;
+    visit(view, [&](auto reader) {
+      finish_vertices(reader, view, axis, level, mesh, mask_data, flags ? flags->strides : Index3{}, values.data());
+    });
   }
-  if (mesh.positions.size() > std::size_t(INT32_MAX))
-    throw std::length_error("marching_cubes: more than 2^31 vertices do not fit scikit-image's int32 faces");
   const auto nv = py::ssize_t(mesh.positions.size()), nt = py::ssize_t(mesh.triangles.size());
-  values = py::array_t<float>(nv);
-  {
-    float* out = values.mutable_data();
-    py::gil_scoped_release unlocked;
-    ThreadLimit limit(threads);
-    visit(grid.view, [&](auto reader) { finish_vertices(reader, grid, level, mesh, mask_data, mask_strides, out); });
-  }
   py::array verts = owning_array<MeshBuffer<Vec3f>, float>(std::move(mesh.positions), {nv, 3});
   py::array normals = owning_array<MeshBuffer<Vec3f>, float>(std::move(mesh.normals), {nv, 3});
   // Vertex numbers below 2^31 read the same as int32 (scikit-image's dtype).
   py::array faces = owning_array<MeshBuffer<Triangle>, std::int32_t>(std::move(mesh.triangles), {nt, 3});
-  return py::make_tuple(verts, faces, normals, values);
+  py::array spreads = owning_array<MeshBuffer<float>, float>(std::move(values), {nv});
+  return py::make_tuple(verts, faces, normals, spreads);
 }
 
 }  // namespace

@@ -6,7 +6,6 @@
 // one-line messages unchanged.
 #include "bindings.h"
 #include "isomesh/core/error.h"
-#include "isomesh/core/parallel.h"
 
 PYBIND11_MODULE(_isomesh, m) {
   namespace py = pybind11;
@@ -20,7 +19,6 @@ PYBIND11_MODULE(_isomesh, m) {
       PyErr_SetString(PyExc_OSError, e.what());
     }
   });
-  m.def("default_thread_count", &isomesh::default_thread_count);
   isomesh::python::add_marching_cubes(m);
   isomesh::python::add_library(m);
 }

@@ -148,7 +148,7 @@ def marching_cubes(volume, level=None, *, spacing=(1.0, 1.0, 1.0), gradient_dire
     if mask is not None:
         if not mask.shape == volume.shape:
             raise ValueError("volume and mask must have the same shape.")
-        mask = _np.asarray(mask, dtype=bool)
+        mask = _np.asarray(mask, dtype=bool).view(_np.uint8)  # flags of one byte, read in place
     if gradient_direction not in ("descent", "ascent"):
         raise ValueError("Incorrect input %s in `gradient_direction`, see docstring." % (gradient_direction,))
     min_edge_fraction = float(min_edge_fraction)

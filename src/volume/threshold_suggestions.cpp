@@ -17,4 +17,9 @@ std::vector<ThresholdSuggestion> suggest_thresholds(const ValueHistogram& h, boo
   return out;
 }
 
+double default_threshold(const std::optional<double>& scene_iso, const ValueRange& range) {
+  if (scene_iso) return *scene_iso;
+  return range.has_finite ? 0.5 * (double(range.min) + double(range.max)) : 0.0;
+}
+
 }  // namespace isomesh

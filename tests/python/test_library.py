@@ -138,6 +138,19 @@ def test_format_names_the_encoding_whatever_the_extension(nrrd, tmp_path):
     assert b"property float nx" in (tmp_path / "a.ply").read_bytes()[:400]
 
 
+@pytest.mark.parametrize("source", ["volume", "path", "scene"])
+def test_the_default_threshold_is_the_commands(nrrd, tmp_path, source):
+    arg = {"volume": nrrd, "path": nrrd, "scene": "marschner-lobb"}[source]
+    ours, theirs = tmp_path / "a.ply", tmp_path / "b.ply"
+    given = isomesh.read_volume(nrrd) if source == "volume" else str(arg)
+    isomesh.extract(given, resolution=40).write(ours)
+    assert run("extract", arg, "-r", "40", "-o", theirs, "--quiet").returncode == 0
+    assert ours.read_bytes() == theirs.read_bytes()
+    if source == "volume":  # the middle of the value range
+        lo, hi = given.value_range
+        assert isomesh.extract(given).triangle_count == isomesh.extract(given, 0.5 * (lo + hi)).triangle_count > 0
+
+
 def test_the_scan_round_trip_equals_the_command(tmp_path):
     head = DATA / "ch2.nii.gz"
     if not head.exists():

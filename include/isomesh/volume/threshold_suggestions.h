@@ -4,6 +4,7 @@
 // between air, soft tissue and bone.
 #include "isomesh/volume/histogram.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,5 +26,10 @@ bool looks_like_hounsfield(const ValueHistogram& histogram, bool hounsfield);
 // bone at 300 (above soft tissue, which stays below about 100, and below
 // cortical bone, 700 and more).
 std::vector<ThresholdSuggestion> suggest_thresholds(const ValueHistogram& histogram, bool hounsfield);
+
+// The threshold meshing takes when none is given (the command line and the
+// Python module alike): a scene's own, else the middle of the value range
+// (0 when no sample is finite).
+double default_threshold(const std::optional<double>& scene_iso, const ValueRange& range);
 
 }  // namespace isomesh
