@@ -17,6 +17,7 @@
 #include "isomesh/render/occupancy_grid.h"
 #include "isomesh/render/volume_marcher.h"
 #include "isomesh/volume/block_range.h"
+#include "isomesh/volume/histogram.h"
 #include "isomesh/volume/threshold_suggestions.h"
 #include "isomesh/volume/volume_field.h"
 #include "isomesh/volume/voxelizer.h"
@@ -160,7 +161,7 @@ std::shared_ptr<Mesh> extract(const py::object& source, std::optional<double> is
     const Volume& v = source.cast<const Volume&>();
     py::gil_scoped_release unlocked;
     ThreadLimit limit(t);
-    out->mesh = extract_isosurface(v.samples, iso ? *iso : default_threshold(std::nullopt, v.samples.range()), m, o);
+    out->mesh = extract_isosurface(v.samples, iso ? *iso : default_threshold(value_histogram(v.samples, kSuggestionBins)), m, o);
   } else if (py::isinstance<Scene>(source)) {
     const Scene& s = source.cast<const Scene&>();
     py::gil_scoped_release unlocked;
@@ -172,7 +173,10 @@ std::shared_ptr<Mesh> extract(const py::object& source, std::optional<double> is
     py::gil_scoped_release unlocked;
     ThreadLimit limit(t);
     LoadedInput in = load_input(input, {resolution, 0.0}, {}, true);
-    const double level = iso ? *iso : default_threshold(in.default_iso, in.range());
+    const double level = iso                ? *iso
+                         : in.default_iso   ? *in.default_iso
+                         : in.stored        ? default_threshold(value_histogram(*in.stored, kSuggestionBins))
+                                            : default_threshold(value_histogram(in.volume, kSuggestionBins));
     out->mesh = in.stored ? extract_isosurface(*in.stored, level, m, o) : extract_isosurface(in.volume, level, m, o);
   } else if (py::isinstance<py::array>(source)) {
     const py::array a = source.cast<py::array>();

@@ -91,7 +91,7 @@ void run_compare(const CompareArgs& args) {
   const ValueRange range = in.volume.range();
   const NonFinitePlan non_finite = plan_non_finite(args.input, in.volume, range, args.non_finite);
 
-  const ChosenThreshold chosen = choose_threshold(args.iso, in, range);
+  const ChosenThreshold chosen = choose_threshold(args.iso, in);
   const double iso = chosen.iso;
   non_finite.apply(in.volume, iso);
 
@@ -182,7 +182,7 @@ void add_compare_command(CLI::App& app) {
       "output (nothing is written then), 1 failed write (disk full) or internal failure,\n"
       "128 + N when stopped by signal N.");
   cmd->add_option("input", args->input, "Scene name, scene file (.json) or volume file")->required()->check(non_empty());
-  cmd->add_option("--iso", args->iso, "Threshold (default: the scene's, or the middle of a volume's value range)")->check(finite_real());
+  cmd->add_option("--iso", args->iso, "Threshold (default: the scene's, or a volume's Otsu threshold, as `info` suggests)")->check(finite_real());
   cmd->add_option("--method", args->method, "Meshing method: " + join_names(mesh_method_names()))
       ->check(CLI::IsMember(mesh_method_names()))
       ->capture_default_str();

@@ -136,7 +136,7 @@ void run_extract(const ExtractArgs& args) {
   const ValueRange range = sparse ? sparse->range() : in.range();
   const NonFinitePlan non_finite = plan_non_finite(args.input, in.volume, range, args.non_finite);
 
-  const ChosenThreshold chosen = choose_threshold(args.iso, in, range);
+  const ChosenThreshold chosen = choose_threshold(args.iso, in);
   const double iso = chosen.iso;
   if (sparse) {
     // The range is the band's, not the scene's: no warning from it.
@@ -292,7 +292,7 @@ void add_extract_command(CLI::App& app) {
       "Exit codes: 0 ok, 2 bad input or option or unwritable output, 1 failed write (disk full)\n"
       "or internal failure, 128 + N when stopped by signal N (130 SIGINT, 143 SIGTERM).");
   cmd->add_option("input", args->input, "Scene name, scene file (.json) or volume file")->required()->check(non_empty());
-  cmd->add_option("--iso", args->iso, "Threshold (default: the scene's, or the middle of a volume's value range)")->check(finite_real());
+  cmd->add_option("--iso", args->iso, "Threshold (default: the scene's, or a volume's Otsu threshold, as `info` suggests)")->check(finite_real());
   cmd->add_option("--method", args->method, "Meshing method: " + join_names(mesh_method_names()))
       ->check(CLI::IsMember(mesh_method_names()))
       ->capture_default_str();

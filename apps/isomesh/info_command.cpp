@@ -68,7 +68,7 @@ void run_info(const InfoArgs& args) {
   r.add("nan_samples", range.nan_count);
   r.add("inf_samples", range.inf_count);
 
-  const ValueHistogram fine = histogram(1024);
+  const ValueHistogram fine = histogram(kSuggestionBins);
   nlohmann::json pct = nlohmann::json::object();
   std::string pct_line;
   for (double q : {0.01, 0.05, 0.25, 0.5, 0.75, 0.95, 0.99}) {

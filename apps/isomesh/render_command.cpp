@@ -293,11 +293,18 @@ void run_render(const RenderArgs& args) {
                        format_number(samples, 3) + " samples along a ray across the bounds, more than " +
                        format_number(kMostSamplesPerRay) + " (take a larger step or a coarser grid)");
   }
-  // --mode iso: the threshold given, else the scene's, else the middle of the volume's range.
+  // --mode iso: the threshold given, else the scene's, else Otsu's of the volume's samples.
   double iso = 0.0;
+  std::string iso_note;
   if (args.mode == "iso") {
-    if (loaded) iso = choose_threshold(args.iso, *loaded, loaded->volume.range()).iso;
-    else iso = args.iso.value_or(scene->iso);
+    if (loaded) {
+      const ChosenThreshold chosen = choose_threshold(args.iso, *loaded);
+      iso = chosen.iso;
+      iso_note = chosen.note;
+    } else {
+      iso = args.iso.value_or(scene->iso);
+      if (!args.iso) iso_note = " (the scene's default)";
+    }
   }
   const TransferFunction transfer =
       args.mode == "iso" ? TransferFunction{}  // iso mode shades a surface: no transfer function
@@ -363,7 +370,7 @@ void run_render(const RenderArgs& args) {
   r.add("input", args.input, args.input + " (" + to_string(kind) + (description.empty() ? "" : ": " + description) + ")");
   r.add("mode", args.mode);
   if (args.mode == "iso") {
-    r.add("iso", iso, format_number(iso, 9));
+    r.add("iso", iso, format_number(iso, 9) + iso_note);
     r.add("hit_pixels", surface.hit_count());
   }
   r.add("size", {width, height}, std::to_string(width) + " x " + std::to_string(height));
@@ -417,7 +424,7 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("input", args->input, "Scene name, scene file (.json) or volume file")->required()->check(non_empty());
   cmd->add_option("-o,--output", args->output, "Output image (.png, 8-bit sRGB)")->required()->check(non_empty());
   cmd->add_option("--mode", args->mode, "What to render: volume, fog or iso")->capture_default_str()->check(non_empty());
-  cmd->add_option("--iso", args->iso, "--mode iso: the threshold (default: the scene's, or the middle of a volume's range)")
+  cmd->add_option("--iso", args->iso, "--mode iso: the threshold (default: the scene's, or a volume's Otsu threshold)")
       ->check(finite_real());
   cmd->add_option("--depth", args->depth, "--mode iso: also write the depth along each ray (world units) as PFM")->check(non_empty());
   cmd->add_option("--normals", args->normals, "--mode iso: also write the unit normals (RGB = XYZ) as PFM")->check(non_empty());

@@ -1,13 +1,16 @@
 #include "threshold_choice.h"
 
+#include "isomesh/volume/histogram.h"
 #include "isomesh/volume/threshold_suggestions.h"
 
 namespace isomesh::cli {
 
-ChosenThreshold choose_threshold(const std::optional<double>& given, const LoadedInput& input, const ValueRange& range) {
+ChosenThreshold choose_threshold(const std::optional<double>& given, const LoadedInput& input) {
   if (given) return {*given, ""};
-  return {default_threshold(input.default_iso, range),
-          input.default_iso ? " (the scene's default)" : " (middle of the value range; pass --iso to choose)"};
+  if (input.default_iso) return {*input.default_iso, " (the scene's default)"};
+  const ValueHistogram h =
+      input.stored ? value_histogram(*input.stored, kSuggestionBins) : value_histogram(input.volume, kSuggestionBins);
+  return {default_threshold(h), " (Otsu's threshold of the samples; pass --iso to choose)"};
 }
 
 }  // namespace isomesh::cli

@@ -64,7 +64,7 @@ void run_view(const ViewArgs& args) {
   args.volume.reduce(in);
   const ValueRange range = in.volume.range();
   const NonFinitePlan non_finite = plan_non_finite(args.input, in.volume, range, args.non_finite);
-  const ChosenThreshold chosen = choose_threshold(args.iso, in, range);
+  const ChosenThreshold chosen = choose_threshold(args.iso, in);
   // Non-finite samples are replaced once, for the starting threshold.
   non_finite.apply(in.volume, chosen.iso);
 
@@ -103,7 +103,7 @@ void add_view_command(CLI::App& app) {
               "Exit codes: 0 ok, 2 bad input or option or unwritable output, 1 failed write (disk\n"
               "full) or internal failure, 128 + N when stopped by signal N.");
   cmd->add_option("input", args->input, "Scene name, scene file (.json) or volume file")->required()->check(non_empty());
-  cmd->add_option("--iso", args->iso, "Starting threshold (default: the scene's, or the middle of a volume's value range)")
+  cmd->add_option("--iso", args->iso, "Starting threshold (default: the scene's, or a volume's Otsu threshold, as `info` suggests)")
       ->check(finite_real());
   cmd->add_option("--method", args->method, "Starting method: " + join_names(mesh_method_names()))
       ->check(CLI::IsMember(mesh_method_names()))

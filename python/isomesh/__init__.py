@@ -180,7 +180,8 @@ def extract(source, iso=None, *, method="mc", resolution=128, threads=None, min_
         INPUT: a volume file, a scene file or a built-in scene's name.
     iso : float, optional
         The threshold; inside is at or above it. Default: the scene's, else
-        the middle of the volume's value range (needed for arrays).
+        Otsu's threshold of the volume's samples, as ``isomesh info``
+        suggests it (needed for arrays).
     method : {'mc', 'mc33'}
         Classic marching cubes (the command's default) or topology-correct
         (the trilinear interpolant's surface).

@@ -17,9 +17,8 @@ std::vector<ThresholdSuggestion> suggest_thresholds(const ValueHistogram& h, boo
   return out;
 }
 
-double default_threshold(const std::optional<double>& scene_iso, const ValueRange& range) {
-  if (scene_iso) return *scene_iso;
-  return range.has_finite ? 0.5 * (double(range.min) + double(range.max)) : 0.0;
+double default_threshold(const ValueHistogram& histogram) {
+  return histogram.total > 0 ? otsu_threshold(histogram) : 0.0;
 }
 
 }  // namespace isomesh

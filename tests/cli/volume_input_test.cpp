@@ -31,6 +31,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -392,3 +393,49 @@ TEST_F(VolumeInput, BadRawOptionsExitWithCode2AndOneLine) {
 }
 
 }  // namespace
+
+namespace {
+
+// A dark ball (60) in a background of 0, with one bright speck (1000): the
+// middle of the value range (500) holds only the speck, Otsu's threshold
+// splits background from ball.
+isomesh::DenseVolume ball_with_speck() {
+  isomesh::GridGeometry g;
+  g.dims = {24, 24, 24};
+  isomesh::DenseVolume v(g);
+  for (Index k = 0; k < 24; ++k)
+    for (Index j = 0; j < 24; ++j)
+      for (Index i = 0; i < 24; ++i) v.at(i, j, k) = glm::length(Vec3(i, j, k) - Vec3(11.5)) < 8.0 ? 60.0f : 0.0f;
+  v.at(2, 2, 2) = 1000.0f;
+  return v;
+}
+
+}  // namespace
+
+TEST_F(VolumeInput, TheDefaultThresholdIsOtsusAsInfoSuggestsIt) {
+  isomesh::write_nrrd(path("speck.nrrd"), ball_with_speck());
+  ASSERT_EQ(run("info " + path("speck.nrrd") + " --stats " + path("info.json")).exit_code, 0);
+  std::ifstream f(path("info.json"));
+  const nlohmann::json info = nlohmann::json::parse(f);
+  double otsu = -1.0;
+  for (const auto& s : info["suggested_thresholds"])
+    if (s["name"] == "otsu") otsu = s["value"].get<double>();
+  ASSERT_GT(otsu, 0.0);
+  ASSERT_LT(otsu, 60.0);
+
+  const nlohmann::json chosen = stats(path("speck.nrrd"));
+  EXPECT_EQ(chosen["iso"].get<double>(), otsu);
+  char exact[32];
+  std::snprintf(exact, sizeof exact, "%.17g", otsu);
+  const nlohmann::json given = stats(path("speck.nrrd") + " --iso " + exact);
+  EXPECT_EQ(chosen["triangles"], given["triangles"]);
+  // The ball and the speck (touching no border): two closed pieces.
+  EXPECT_EQ(chosen["components"], 2);
+  EXPECT_EQ(chosen["closed"], true);
+  const Result r = run("extract " + path("speck.nrrd") + " -o " + path("m.ply"));
+  EXPECT_NE(r.out.find("Otsu's threshold of the samples"), std::string::npos) << r.out;
+
+  // A scene keeps its own threshold.
+  const nlohmann::json scene = stats("sphere -r 16");
+  EXPECT_EQ(scene["iso"].get<double>(), 0.0);
+}

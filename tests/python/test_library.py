@@ -146,9 +146,13 @@ def test_the_default_threshold_is_the_commands(nrrd, tmp_path, source):
     isomesh.extract(given, resolution=40).write(ours)
     assert run("extract", arg, "-r", "40", "-o", theirs, "--quiet").returncode == 0
     assert ours.read_bytes() == theirs.read_bytes()
-    if source == "volume":  # the middle of the value range
+    if source == "volume":  # Otsu's threshold, the one `isomesh info` suggests
+        stats = tmp_path / "info.json"
+        assert run("info", nrrd, "--stats", stats).returncode == 0
+        otsu = [s["value"] for s in json.loads(stats.read_text())["suggested_thresholds"] if s["name"] == "otsu"][0]
         lo, hi = given.value_range
-        assert isomesh.extract(given).triangle_count == isomesh.extract(given, 0.5 * (lo + hi)).triangle_count > 0
+        assert otsu != 0.5 * (lo + hi)
+        assert isomesh.extract(given).vertices.tolist() == isomesh.extract(given, otsu).vertices.tolist()
 
 
 def test_the_scan_round_trip_equals_the_command(tmp_path):

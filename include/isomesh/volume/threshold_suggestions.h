@@ -4,7 +4,6 @@
 // between air, soft tissue and bone.
 #include "isomesh/volume/histogram.h"
 
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,9 +26,14 @@ bool looks_like_hounsfield(const ValueHistogram& histogram, bool hounsfield);
 // cortical bone, 700 and more).
 std::vector<ThresholdSuggestion> suggest_thresholds(const ValueHistogram& histogram, bool hounsfield);
 
-// The threshold meshing takes when none is given (the command line and the
-// Python module alike): a scene's own, else the middle of the value range
-// (0 when no sample is finite).
-double default_threshold(const std::optional<double>& scene_iso, const ValueRange& range);
+// Bins of the histogram that suggestions and the default threshold come
+// from (`isomesh info` prints its Otsu threshold from the same histogram).
+constexpr int kSuggestionBins = 1024;
+
+// The threshold meshing takes on a volume when none is given (the command
+// line and the Python module alike; a scene's own threshold comes first):
+// Otsu's threshold of `histogram`, made with kSuggestionBins bins; the value
+// of a constant volume; 0 when no sample is finite.
+double default_threshold(const ValueHistogram& histogram);
 
 }  // namespace isomesh
