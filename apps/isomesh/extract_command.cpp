@@ -6,6 +6,7 @@
 #include "command_summaries.h"
 
 #include "non_finite_options.h"
+#include "component_options.h"
 #include "grid_options.h"
 #include "option_checks.h"
 #include "progress.h"
@@ -55,6 +56,7 @@ struct ExtractArgs {
   int smooth = 0;              // Taubin iterations (volume restored)
   double max_error = 0.0;      // decimate within this Hausdorff bound, in voxels
   std::string save_volume;     // also write the meshed volume as .vdb
+  ComponentArgs components;
   bool sparse = false;         // scenes: voxelize and mesh only the band around iso
 };
 
@@ -170,6 +172,12 @@ void run_extract(const ExtractArgs& args) {
     in.volume = DenseVolume();
   }
 
+  // Dropped pieces go first: no later step spends time on them.
+  t = std::chrono::steady_clock::now();
+  const ComponentFilter keep = args.components.filter();
+  const ComponentFilterReport pieces = keep.active() ? filter_components(indexed, keep) : ComponentFilterReport{};
+  const double pieces_seconds = seconds_since(t);
+
   // Refinement steps, each reported; the figures below are of the final mesh.
   const Vec3 h = grid.spacing;
   const double voxel = std::max({h.x, h.y, h.z});
@@ -234,6 +242,7 @@ void run_extract(const ExtractArgs& args) {
                  : "a sample equal to iso is inside; vertices kept " + format_number(mopt.min_edge_fraction) +
                        " of an edge from samples (no coincident vertices, no zero-area triangles)");
   if (searched) add_resolution_search(r, args.goal, *searched);
+  add_component_report(r, args.components, pieces);
   if (post_processed) r.add("refinement", post, post_line);
   r.add("vertices", m.vertices);
   r.add("triangles", m.triangles);
@@ -245,10 +254,12 @@ void run_extract(const ExtractArgs& args) {
     seconds_line += ", replace " + format_number(replace_seconds, 3);
   }
   seconds["mesh"] = mesh_seconds;
+  if (keep.active()) seconds["pieces"] = pieces_seconds;
   if (post_processed) seconds["refine"] = post_seconds;
   seconds["measure"] = measure_seconds;
   seconds["write"] = write_seconds;
-  seconds_line += ", mesh " + format_number(mesh_seconds, 3) + (post_processed ? ", refine " + format_number(post_seconds, 3) : "") +
+  seconds_line += ", mesh " + format_number(mesh_seconds, 3) +
+                  (keep.active() ? ", pieces " + format_number(pieces_seconds, 3) : "") + (post_processed ? ", refine " + format_number(post_seconds, 3) : "") +
                   ", measure " + format_number(measure_seconds, 3) +
                   ", write " + format_number(write_seconds, 3);
   r.add("seconds", seconds, seconds_line);
@@ -298,6 +309,7 @@ void add_extract_command(CLI::App& app) {
       ->capture_default_str();
   add_grid_options(*cmd, args->grid);
   add_resolution_goal_options(*cmd, args->goal);
+  add_component_options(*cmd, args->components);
   add_volume_options(*cmd, args->volume);
   cmd->add_option("-o,--output", args->output,
                   "Output mesh file (.ply, .obj, .stl, .off, .vtp); '-' is standard output (with --format; the summary then "

@@ -16,6 +16,7 @@ MeshResult mesh_now(const DenseVolume& volume, const MeshRequest& r, const Block
   const auto t0 = std::chrono::steady_clock::now();
   out.mesh = extract_isosurface(volume, r.iso, r.method, options);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (r.pieces.active()) out.pieces = filter_components(out.mesh, r.pieces);
   out.measures = measure_mesh(out.mesh);
   return out;
 }

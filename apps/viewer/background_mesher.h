@@ -4,6 +4,7 @@
 // returns at once; the worker meshes the newest request only (requests made
 // while it works replace each other), and take() hands over a finished result.
 #include "isomesh/mesh/indexed_mesh.h"
+#include "isomesh/mesh/component_filter.h"
 #include "isomesh/mesh/measures.h"
 #include "isomesh/mesher/method.h"
 #include "isomesh/volume/block_range.h"
@@ -20,13 +21,15 @@ namespace isomesh::viewer {
 struct MeshRequest {
   double iso = 0.0;
   MeshMethod method = MeshMethod::mc;
+  ComponentFilter pieces;  // the same for every request of one view
   bool operator==(const MeshRequest&) const = default;
 };
 
 struct MeshResult {
   MeshRequest request;
   IndexedMesh mesh;
-  MeshMeasures measures;
+  MeshMeasures measures;          // of the mesh as shown (after the filter)
+  ComponentFilterReport pieces;   // what the filter dropped
   double seconds = 0.0;  // extraction alone
   std::string error;     // non-empty if extraction failed (e.g. out of memory)
 };
@@ -56,7 +59,7 @@ class BackgroundMesher {
   std::thread thread_;
 };
 
-// Extracts and measures synchronously (the worker's job); `blocks`, the
+// Extracts, filters its pieces and measures synchronously (the worker's job); `blocks`, the
 // volume's block ranges if given, let the mesher skip empty space.
 MeshResult mesh_now(const DenseVolume& volume, const MeshRequest& r, const BlockRange* blocks = nullptr);
 

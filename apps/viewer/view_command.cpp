@@ -4,6 +4,7 @@
 
 #include "command_summaries.h"
 
+#include "component_options.h"
 #include "grid_options.h"
 #include "image_size_option.h"
 #include "non_finite_options.h"
@@ -38,6 +39,7 @@ struct ViewArgs {
   std::string size = "1200x600";
   bool no_volume = false;
   std::string screenshot;
+  ComponentArgs components;
 };
 
 void run_view(const ViewArgs& args) {
@@ -71,6 +73,7 @@ void run_view(const ViewArgs& args) {
   viewer::ViewerOptions opt;
   opt.iso = chosen.iso;
   opt.method = method;
+  opt.pieces = args.components.filter();
   opt.show_volume = !args.no_volume;
   opt.width = width;
   opt.height = height;
@@ -111,6 +114,7 @@ void add_view_command(CLI::App& app) {
   add_grid_options(*cmd, args->grid);
   add_volume_options(*cmd, args->volume);
   add_non_finite_options(*cmd, args->non_finite);
+  add_component_options(*cmd, args->components);
   cmd->add_option("--size", args->size, "Window (or screenshot) size WxH")->capture_default_str()->check(non_empty());
   cmd->add_flag("--no-volume", args->no_volume, "Start with the volume viewport hidden (key v shows it)");
   cmd->add_option("--screenshot", args->screenshot, "Render once off-screen to this PNG and exit")->check(non_empty());

@@ -120,7 +120,7 @@ struct Viewer::Impl {
   vtkNew<vtkCallbackCommand> slider_moved, timer;
 
   Impl(const DenseVolume& v, const ViewerOptions& o) : volume(v), options(o), range(v.range()), mesher(v) {
-    wanted = {o.iso, o.method};
+    wanted = {o.iso, o.method, o.pieces};
     volume_on = o.show_volume;
     build_scene();
     show(mesh_now(volume, wanted));
@@ -244,6 +244,7 @@ struct Viewer::Impl {
       shown.components = r.measures.components;
       shown.euler = r.measures.euler;
       shown.closed = r.measures.closed();
+      if (r.request.pieces.active()) shown.pieces = r.pieces;
       shown.seconds = r.seconds;
     }
     overlay->SetInput(text().c_str());
@@ -253,8 +254,11 @@ struct Viewer::Impl {
     std::ostringstream s;
     s << to_string(shown.method) << " at " << format_general(shown.iso) << "\n"
       << shown.vertices << " vertices, " << shown.triangles << " triangles, " << format_fixed(shown.seconds, 3) << " s\n"
-      << shown.components << " components, Euler " << shown.euler << ", " << (shown.closed ? "closed" : "not closed");
-    if (!(wanted == MeshRequest{shown.iso, shown.method})) s << "\n(meshing " << to_string(wanted.method) << " at " << format_general(wanted.iso) << "...)";
+      << shown.components << (shown.components == 1 ? " component" : " components") << ", Euler " << shown.euler << ", "
+      << (shown.closed ? "closed" : "not closed");
+    if (shown.pieces)
+      s << "\nkept " << shown.pieces->components - shown.pieces->dropped << " of " << shown.pieces->components << " pieces";
+    if (!(wanted.iso == shown.iso && wanted.method == shown.method)) s << "\n(meshing " << to_string(wanted.method) << " at " << format_general(wanted.iso) << "...)";
     if (!last_error.empty()) s << "\nerror: " << last_error;
     s << "\nh: keys";
     return s.str();
@@ -267,7 +271,7 @@ struct Viewer::Impl {
     overlay->SetInput(text().c_str());
   }
 
-  void on_slider() { request({slider_rep->GetValue(), wanted.method}); }
+  void on_slider() { request({slider_rep->GetValue(), wanted.method, wanted.pieces}); }
 
   void poll() {
     if (auto r = mesher.take()) {
@@ -279,7 +283,7 @@ struct Viewer::Impl {
   bool on_key(char key) {
     switch (key) {
       case 'm':
-        request({wanted.iso, wanted.method == MeshMethod::mc ? MeshMethod::mc33 : MeshMethod::mc});
+        request({wanted.iso, wanted.method == MeshMethod::mc ? MeshMethod::mc33 : MeshMethod::mc, wanted.pieces});
         break;
       case 'v':
         volume_on = !volume_on;

@@ -5,11 +5,13 @@
 // slider that re-extracts with the project's own mesher on a worker thread;
 // an overlay with the mesh's figures; keys to switch the method, toggle the
 // volume, save a screenshot and list the keys. VTK stays inside viewer.cpp.
+#include "isomesh/mesh/component_filter.h"
 #include "isomesh/mesher/method.h"
 #include "isomesh/volume/dense_volume.h"
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace isomesh::viewer {
@@ -22,6 +24,7 @@ struct ViewerOptions {
   bool offscreen = false;       // render without a window (screenshots)
   std::string title = "isomesh view";
   std::string screenshot_prefix = "isomesh-view";  // the 's' key writes <prefix>-<n>.png
+  ComponentFilter pieces;       // --keep-largest, --min-component: applied to every mesh shown
 };
 
 // What the overlay shows about the mesh on screen.
@@ -29,6 +32,7 @@ struct ShownMesh {
   MeshMethod method = MeshMethod::mc;
   double iso = 0.0;
   std::size_t vertices = 0, triangles = 0, components = 0;
+  std::optional<ComponentFilterReport> pieces;  // when a filter is on
   long long euler = 0;
   bool closed = false;
   double seconds = 0.0;

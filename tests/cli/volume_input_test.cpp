@@ -439,3 +439,36 @@ TEST_F(VolumeInput, TheDefaultThresholdIsOtsusAsInfoSuggestsIt) {
   const nlohmann::json scene = stats("sphere -r 16");
   EXPECT_EQ(scene["iso"].get<double>(), 0.0);
 }
+
+TEST_F(VolumeInput, KeepLargestAndMinComponentDropTheSpeck) {
+  isomesh::write_nrrd(path("speck.nrrd"), ball_with_speck());
+  const nlohmann::json all = stats(path("speck.nrrd") + " --iso 30");
+  ASSERT_EQ(all["components"], 2);
+  EXPECT_FALSE(all.contains("pieces"));
+  // The speck is one sample above the threshold: 8 triangles around it.
+  const nlohmann::json ball = stats(path("speck.nrrd") + " --iso 30 --keep-largest 1");
+  EXPECT_EQ(ball["components"], 1);
+  EXPECT_EQ(ball["closed"], true);
+  EXPECT_EQ(ball["pieces"]["before"], 2);
+  EXPECT_EQ(ball["pieces"]["dropped"], 1);
+  EXPECT_EQ(ball["pieces"]["dropped_triangles"], 8);
+  EXPECT_EQ(ball["triangles"].get<int>() + 8, all["triangles"].get<int>());
+  EXPECT_NEAR(ball["area"].get<double>() + ball["pieces"]["dropped_area"].get<double>(), all["area"].get<double>(),
+              1e-9 * all["area"].get<double>());
+  EXPECT_EQ(stats(path("speck.nrrd") + " --iso 30 --min-component 8")["components"], 2);
+  EXPECT_EQ(stats(path("speck.nrrd") + " --iso 30 --min-component 9")["triangles"], ball["triangles"]);
+  const double speck_area = ball["pieces"]["dropped_area"].get<double>();
+  ASSERT_GT(speck_area, 0.0);
+  ASSERT_LT(speck_area, 8.0);  // the octahedron reaching 0.97 of the way to the neighbours
+  EXPECT_EQ(stats(path("speck.nrrd") + " --iso 30 --min-component 8mm2")["triangles"], ball["triangles"]);
+  EXPECT_EQ(stats(path("speck.nrrd") + " --iso 30 --min-component 1mm2")["components"], 2);
+  // Nothing left: an empty mesh, still written.
+  const nlohmann::json none = stats(path("speck.nrrd") + " --iso 30 --min-component 1000000");
+  EXPECT_EQ(none["triangles"], 0);
+  EXPECT_EQ(none["pieces"]["dropped"], 2);
+
+  expect_rejected(path("speck.nrrd") + " --keep-largest 0", "--keep-largest", "");
+  expect_rejected(path("speck.nrrd") + " --min-component 5mm", "--min-component", "a triangle count (500) or an area in mm2");
+  expect_rejected(path("speck.nrrd") + " --min-component -3", "--min-component", "");
+  expect_rejected(path("speck.nrrd") + " --min-component nanmm2", "--min-component", "");
+}

@@ -43,3 +43,20 @@ TEST(BackgroundMesher, ARequestMadeWhileWorkingSupersedesAndStoppingJoins) {
   // LSan in the sanitizer configuration check that nothing is left behind).
   m.request({-0.2, MeshMethod::mc33});
 }
+
+TEST(BackgroundMesher, EveryMeshShownHasTheRequestsPiecesOnly) {
+  // Near its largest value the gyroid falls into many pieces (81 at 48 samples).
+  const Scene s = builtin_scene("gyroid");
+  const DenseVolume vol = voxelize(*s.field, s.bounds, {48, 0.0});
+  const MeshResult all = mesh_now(vol, {0.225, MeshMethod::mc});
+  ASSERT_GT(all.measures.components, 2u);
+  BackgroundMesher m(vol);
+  m.request({0.225, MeshMethod::mc, ComponentFilter{2, 0, 0.0}});
+  m.wait_idle();
+  const auto r = m.take();
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->measures.components, 2u);
+  EXPECT_EQ(r->pieces.components, all.measures.components);
+  EXPECT_EQ(r->pieces.dropped, all.measures.components - 2);
+  EXPECT_EQ(r->measures.triangles + r->pieces.dropped_triangles, all.measures.triangles);
+}

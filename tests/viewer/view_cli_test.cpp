@@ -21,11 +21,20 @@ TEST_F(ViewCli, ScreenshotRendersOnceAndExits) {
   EXPECT_EQ(file_count(), 1u);
 }
 
+TEST_F(ViewCli, KeepLargestShowsOnePiece) {
+  const auto r = run("view gyroid -r 48 --iso 0.225 --keep-largest 1 --size 320x200 --screenshot " + path("g.png"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("1 component,"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("kept 1 of "), std::string::npos) << r.out;
+}
+
 TEST_F(ViewCli, BadOptionsExitWith2AndWriteNothing) {
   expect_bad_input(run("view torus --size 0x5 --screenshot " + path("a.png")), "--size");
   expect_bad_input(run("view torus --size 300 --screenshot " + path("a.png")), "--size");
   expect_bad_input(run("view torus --screenshot " + path("a.jpg")), "must be a .png");
   expect_bad_input(run("view no-such-scene --screenshot " + path("a.png")), "unknown scene");
+  expect_bad_input(run("view torus --keep-largest 0 --screenshot " + path("a.png")), "--keep-largest");
+  expect_bad_input(run("view torus --min-component 5mm --screenshot " + path("a.png")), "--min-component");
   expect_bad_input(run("view torus --screenshot /no/such/folder/a.png"), "does not exist");
   EXPECT_EQ(file_count(), 0u);
 }
