@@ -10,6 +10,7 @@
 #include "isomesh/io/input_source.h"
 #include "isomesh/io/mesh_writer.h"
 #include "isomesh/io/volume_reader.h"
+#include "isomesh/mesh/component_filter.h"
 #include "isomesh/mesh/measures.h"
 #include "isomesh/mesher/method.h"
 #include "isomesh/render/camera.h"
@@ -45,7 +46,23 @@ struct Volume {
 
 struct Mesh {
   IndexedMesh mesh;
+  std::optional<ComponentFilterReport> pieces;  // what the last component filter dropped
 };
+
+py::dict pieces_dict(const ComponentFilterReport& r) {
+  py::dict d;
+  d["before"] = r.components;
+  d["dropped"] = r.dropped;
+  d["dropped_triangles"] = r.dropped_triangles;
+  d["dropped_area"] = r.dropped_area;
+  d["area_before"] = r.area;
+  return d;
+}
+
+ComponentFilter component_filter(std::size_t keep_largest, std::size_t min_triangles, double min_area) {
+  if (!(min_area >= 0.0) || !std::isfinite(min_area)) throw InputError("min_area: a finite area of 0 or more");
+  return {keep_largest, min_triangles, min_area};
+}
 
 py::dtype stored_dtype(StoredType t) {
   switch (t) {
@@ -152,8 +169,9 @@ ArrayView array_view(const py::array& a, const std::vector<double>& spacing, con
 
 std::shared_ptr<Mesh> extract(const py::object& source, std::optional<double> iso, const std::string& method, Index resolution,
                               std::optional<int> threads, double min_edge_fraction, bool normals, const std::vector<double>& spacing,
-                              const std::vector<double>& origin) {
+                              const std::vector<double>& origin, std::size_t keep_largest, std::size_t min_triangles, double min_area) {
   const MeshMethod m = method_named(method);
+  const ComponentFilter pieces = component_filter(keep_largest, min_triangles, min_area);
   const MeshOptions o = mesh_options(min_edge_fraction, normals);
   const int t = threads.value_or(0);
   auto out = std::make_shared<Mesh>();
@@ -187,6 +205,10 @@ std::shared_ptr<Mesh> extract(const py::object& source, std::optional<double> is
     out->mesh = extract_isosurface(view, *iso, m, o);
   } else {
     throw InputError("extract: the source is a Volume, a Scene, a numpy array, or a path or scene name");
+  }
+  if (pieces.active()) {
+    py::gil_scoped_release unlocked;
+    out->pieces = filter_components(out->mesh, pieces);
   }
   return out;
 }
@@ -361,6 +383,24 @@ void add_library(py::module_& m) {
            py::arg("path"), py::kw_only(), py::arg("ascii") = false, py::arg("normals") = true, py::arg("format") = py::none(),
            "Writes the mesh as PLY, OBJ, STL, OFF or VTP (by the extension, or `format`), as `isomesh extract -o` does:\n"
            "to a temporary name, then renamed into place.")
+      .def(
+          "filter_components",
+          [](Mesh& me, std::size_t keep_largest, std::size_t min_triangles, double min_area) {
+            const ComponentFilter f = component_filter(keep_largest, min_triangles, min_area);
+            {
+              py::gil_scoped_release unlocked;
+              me.pieces = filter_components(me.mesh, f);
+            }
+            return pieces_dict(*me.pieces);
+          },
+          py::kw_only(), py::arg("keep_largest") = 0, py::arg("min_triangles") = 0, py::arg("min_area") = 0.0,
+          "Drops the connected pieces (vertex-connected, as measure()'s components) with fewer than `min_triangles`\n"
+          "triangles or less than `min_area` area, then all but the `keep_largest` of largest area (0: no limit),\n"
+          "in place, as `isomesh extract --min-component` and `--keep-largest` do. Returns what `pieces` gives.")
+      .def_property_readonly(
+          "pieces", [](const Mesh& me) { return me.pieces ? py::object(pieces_dict(*me.pieces)) : py::object(py::none()); },
+          "What the last component filter dropped: before (pieces), dropped, dropped_triangles, dropped_area,\n"
+          "area_before; None when no filter was applied.")
       .def_property_readonly("vertex_count", [](const Mesh& me) { return me.mesh.vertex_count(); })
       .def_property_readonly("triangle_count", [](const Mesh& me) { return me.mesh.triangle_count(); })
       .def("__repr__", [](const Mesh& me) {
@@ -404,7 +444,8 @@ void add_library(py::module_& m) {
   m.def("scene_names", &builtin_scene_names, "The built-in scenes' names.");
   m.def("extract", &extract, py::arg("source"), py::arg("iso") = py::none(), py::kw_only(), py::arg("method") = "mc",
         py::arg("resolution") = 128, py::arg("threads") = py::none(), py::arg("min_edge_fraction") = 1e-6, py::arg("normals") = true,
-        py::arg("spacing") = std::vector<double>{1.0, 1.0, 1.0}, py::arg("origin") = std::vector<double>{0.0, 0.0, 0.0});
+        py::arg("spacing") = std::vector<double>{1.0, 1.0, 1.0}, py::arg("origin") = std::vector<double>{0.0, 0.0, 0.0},
+        py::arg("keep_largest") = 0, py::arg("min_triangles") = 0, py::arg("min_area") = 0.0);
   m.def("render", &render, py::arg("source"), py::kw_only(), py::arg("size") = std::pair<int, int>{512, 512},
         py::arg("transfer") = py::none(), py::arg("step") = 0.5, py::arg("shadow_step") = 1.0, py::arg("optical_depth") = py::none(),
         py::arg("ambient") = 0.1, py::arg("resolution") = 128, py::arg("threads") = py::none());

@@ -44,6 +44,13 @@ def _thread_count(threads):
     return threads
 
 
+def _count(name, value):
+    n = int(value)
+    if n != value or n < 0:
+        raise ValueError(f"{name} must be a whole number of 0 or more.")
+    return n
+
+
 def _without_degenerate_faces(verts, faces, normals, values):
     """Merges vertices at equal positions and drops the faces that then name
     a vertex twice (scikit-image's ``allow_degenerate=False``)."""
@@ -168,7 +175,7 @@ def marching_cubes(volume, level=None, *, spacing=(1.0, 1.0, 1.0), gradient_dire
 
 
 def extract(source, iso=None, *, method="mc", resolution=128, threads=None, min_edge_fraction=1e-6, normals=True,
-            spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0.0)):
+            spacing=(1.0, 1.0, 1.0), origin=(0.0, 0.0, 0.0), keep_largest=0, min_triangles=0, min_area=0.0):
     """An isosurface as a Mesh, as ``isomesh extract`` makes it.
 
     Parameters
@@ -195,17 +202,24 @@ def extract(source, iso=None, *, method="mc", resolution=128, threads=None, min_
         Compute vertex normals.
     spacing, origin : (x, y, z)
         For arrays only: sample spacing and the position of samples[0, 0, 0].
+    keep_largest, min_triangles, min_area : int, int, float
+        Connected pieces to keep, as ``extract --keep-largest`` and
+        ``--min-component`` do: pieces with fewer triangles or less area
+        (world units squared) are dropped, then all but the ``keep_largest``
+        of largest area (0: no limit). ``Mesh.pieces`` says what was dropped.
 
     Returns
     -------
     Mesh
         ``vertices`` (V, 3) float32 in world coordinates (x, y, z),
         ``faces`` (F, 3) uint32 counter-clockwise seen from outside,
-        ``normals`` (V, 3) float32 pointing outward; ``measure()``, ``write(path)``.
+        ``normals`` (V, 3) float32 pointing outward; ``measure()``, ``write(path)``,
+        ``filter_components(...)``, ``pieces``.
     """
     return _isomesh.extract(source, iso, method=method, resolution=int(resolution), threads=_optional_threads(threads),
                             min_edge_fraction=float(min_edge_fraction), normals=bool(normals), spacing=list(spacing),
-                            origin=list(origin))
+                            origin=list(origin), keep_largest=_count("keep_largest", keep_largest),
+                            min_triangles=_count("min_triangles", min_triangles), min_area=float(min_area))
 
 
 def render(source, *, size=(512, 512), transfer=None, step=0.5, shadow_step=1.0, optical_depth=None, ambient=0.1,

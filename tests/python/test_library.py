@@ -271,3 +271,28 @@ def test_help_is_readable():
               isomesh.Mesh.write, isomesh.Scene.sample):
         assert f.__doc__ and len(f.__doc__) > 60, f
     assert "Parameters" in isomesh.marching_cubes.__doc__ and "Returns" in isomesh.extract.__doc__
+
+
+def test_component_filters_match_the_command(tmp_path):
+    # The gyroid near its largest value falls into many pieces.
+    whole = isomesh.extract("gyroid", 0.225, resolution=48)
+    assert whole.pieces is None
+    n = whole.measure()["components"]
+    assert n > 2
+    kept = isomesh.extract("gyroid", 0.225, resolution=48, keep_largest=2)
+    assert kept.measure()["components"] == 2
+    assert kept.pieces["before"] == n and kept.pieces["dropped"] == n - 2
+    assert kept.triangle_count + kept.pieces["dropped_triangles"] == whole.triangle_count
+    ours, theirs = tmp_path / "a.ply", tmp_path / "b.ply"
+    kept.write(ours)
+    assert run("extract", "gyroid", "-r", "48", "--iso", "0.225", "--keep-largest", "2", "-o", theirs, "--quiet").returncode == 0
+    assert ours.read_bytes() == theirs.read_bytes()
+    # In place on a mesh, with a size limit: every piece left has at least 50 triangles.
+    report = whole.filter_components(min_triangles=50)
+    assert report == whole.pieces and report["before"] == n
+    assert whole.filter_components(min_triangles=50)["dropped"] == 0
+    area = kept.measure()["area"]
+    assert isomesh.extract("gyroid", 0.225, resolution=48, min_area=area).triangle_count == 0
+    for bad in ({"keep_largest": -1}, {"min_triangles": 2.5}, {"min_area": float("nan")}, {"min_area": -1.0}):
+        with pytest.raises(ValueError):
+            isomesh.extract("gyroid", 0.225, resolution=16, **bad)
