@@ -101,7 +101,8 @@ py::dict measures_dict(const MeshMeasures& m) {
   d["triangles"] = m.triangles;
   d["edges"] = m.edges;
   d["area"] = m.area;
-  d["volume"] = m.volume;
+  d["volume"] = m.closed() ? py::object(py::float_(m.volume)) : py::object(py::none());  // none for an open mesh
+  d["signed_volume"] = m.volume;
   d["euler"] = m.euler;
   d["components"] = m.components;
   d["boundary_edges"] = m.boundary_edges;
@@ -129,13 +130,17 @@ MeshOptions mesh_options(double min_edge_fraction, bool normals) {
 }
 
 
-std::shared_ptr<Volume> read(const std::filesystem::path& path) {
+std::shared_ptr<Volume> read(const std::filesystem::path& path, const std::string& frame) {
   auto v = std::make_shared<Volume>();
   v->name = path.string();
   VolumeInfo info;
+  ReadOptions options;
+  const std::optional<FrameChoice> choice = frame_choice_from_name(frame);
+  if (!choice) throw InputError("frame: 'auto', 'ras', 'lps' or 'index', not '" + frame + "'");
+  options.frame = *choice;
   {
     py::gil_scoped_release unlocked;
-    v->samples = read_volume_samples(path, {}, &info);
+    v->samples = read_volume_samples(path, options, &info);
   }
   v->info = std::move(info);
   return v;
@@ -324,6 +329,10 @@ void add_library(py::module_& m) {
                              },
                              "Integer samples: the value of stored s at s - lowest (the file's rescale); None for floats.")
       .def_property_readonly("format", [](const Volume& v) { return v.info ? v.info->format : std::string("scene"); })
+      .def_property_readonly("frame", [](const Volume& v) { return v.info ? v.info->frame : std::string(); },
+                             "The world frame of spacing, origin and axes: 'RAS', 'LPS', 'index', or '' (no patient frame).")
+      .def_property_readonly("file_frame", [](const Volume& v) { return v.info ? v.info->file_frame : std::string(); },
+                             "The patient frame the file names ('RAS', 'LPS', 'LAS'), or ''.")
       .def_property_readonly("sample_type", [](const Volume& v) { return v.info ? v.info->sample_type : std::string("float32"); })
       .def_property_readonly("modality", [](const Volume& v) { return v.info ? v.info->modality : std::string(); })
       .def_property_readonly("hounsfield", [](const Volume& v) { return v.info && v.info->hounsfield; })
@@ -364,7 +373,8 @@ void add_library(py::module_& m) {
              }
              return measures_dict(mm);
            },
-           "The mesh's figures, as `isomesh extract --stats` gives them: vertices, triangles, edges, area, volume,\n"
+           "The mesh's figures, as `isomesh extract --stats` gives them: vertices, triangles, edges, area, volume\n"
+           "(None for an open mesh, which encloses nothing), signed_volume (of the triangles, defined for any mesh),\n"
            "euler, components, boundary_edges, boundary_loops, non_manifold_edges, inconsistent_edges,\n"
            "non_manifold_vertices, degenerate_triangles, invalid_triangles, coincident_vertices,\n"
            "isolated_vertices, closed, manifold, oriented.")
@@ -431,9 +441,11 @@ void add_library(py::module_& m) {
            py::kw_only(), py::arg("resolution") = 128, py::arg("threads") = py::none(), "The sampled field as a Volume (samples and grid).")
       .def("__repr__", [](const Scene& s) { return "<isomesh.Scene " + s.name + ": " + s.description + ">"; });
 
-  m.def("read_volume", &read, py::arg("path"),
+  m.def("read_volume", &read, py::arg("path"), py::kw_only(), py::arg("frame") = "auto",
         "Reads a volume file (NRRD, NIfTI, MetaImage, VTK, INRIMAGE, OpenVDB, a DICOM folder) as `isomesh extract` does;\n"
-        "8- and 16-bit integer samples stay at their type.");
+        "8- and 16-bit integer samples stay at their type. `frame`: the world frame of a scan's spacing, origin and\n"
+        "axes, as `--frame` chooses it: 'auto' (RAS+ for files with a patient frame, else as stored), 'ras', 'lps',\n"
+        "'index' (sample indices).");
   m.def("scene", [](const std::string& name) {
     // The command's rules and messages for INPUT (unknown scene, no such file).
     const InputKind kind = classify_input(name);

@@ -263,8 +263,19 @@ void run_extract(const ExtractArgs& args) {
                   ", measure " + format_number(measure_seconds, 3) +
                   ", write " + format_number(write_seconds, 3);
   r.add("seconds", seconds, seconds_line);
-  r.add("area", m.area, format_number(m.area, 8));
-  r.add("volume", m.volume, format_number(m.volume, 8));
+  // Scans are in millimetres; scenes and other volumes in their own units.
+  const std::string unit = length_unit(in);
+  r.add("area", m.area, format_number(m.area, 8) + (unit.empty() ? "" : " " + unit + "²"));
+  // An open mesh encloses nothing: its triangles' signed volume depends on
+  // where the origin is, so it is given as such, not as "volume".
+  const std::string volume_text = format_number(m.volume, 8) + (unit.empty() ? "" : " " + unit + "³");
+  if (m.closed())
+    r.add("volume", m.volume, volume_text);
+  else
+    r.add("volume", nullptr,
+          "not defined: the mesh is open (" + std::to_string(m.boundary_edges) +
+              (m.boundary_edges == 1 ? " boundary edge" : " boundary edges") + "); its triangles' signed volume is " + volume_text);
+  r.add_json("signed_volume", m.volume);
   r.add("components", m.components);
   r.add("euler", m.euler);
   r.add("boundary_edges", m.boundary_edges);

@@ -78,6 +78,11 @@ void add_grid(Report& r, const GridGeometry& g) {
   r.add("grid", grid, line);
 }
 
+std::string length_unit(const LoadedInput& in) {
+  const bool patient = in.volume_info && !in.volume_info->frame.empty() && in.volume_info->frame != "index";
+  return patient ? "mm" : "";
+}
+
 void add_volume_file(Report& r, const VolumeInfo& v) {
   nlohmann::json files = nlohmann::json::array();
   for (const auto& f : v.files) files.push_back(f.string());
@@ -92,6 +97,12 @@ void add_volume_file(Report& r, const VolumeInfo& v) {
         {{"format", v.format}, {"sample_type", v.sample_type}, {"modality", v.modality}, {"hounsfield", v.hounsfield}, {"files", files},
          {"rescale", {v.rescale_slope, v.rescale_intercept}}, {"notes", v.notes}},
         line);
+  std::string frame;
+  if (v.frame == "index") frame = "sample indices (i, j, k), from --frame index";
+  else if (v.frame.empty()) frame = "none: the file names no patient frame; positions as stored";
+  else if (v.frame == v.file_frame) frame = v.frame + "+, the file's own";
+  else frame = v.frame + "+, converted from the file's " + v.file_frame + "+ (--frame lps|ras|index to choose)";
+  r.add("frame", {{"positions", v.frame}, {"file", v.file_frame}}, frame);
 }
 
 }  // namespace isomesh::cli

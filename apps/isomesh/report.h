@@ -21,6 +21,8 @@ class Report {
   // `display` is the human-readable line; `value` the JSON value under `key`.
   void add(const std::string& key, const nlohmann::json& value, const std::string& display);
   void add(const std::string& key, const nlohmann::json& value);
+  // In the JSON only (a figure the printed lines already show another way).
+  void add_json(const std::string& key, const nlohmann::json& value) { ordered_[key] = value; }
 
   void print(std::ostream& out) const;
   const nlohmann::ordered_json& json() const { return ordered_; }
@@ -39,6 +41,10 @@ std::string format_number(double v, int precision = 6);
 // The shortest text that reads back as exactly v (for CSV and thresholds to pass on).
 std::string format_exact(double v);
 std::string join_names(const std::vector<std::string>& names, const std::string& separator = ", ");
+
+// "mm" for scans in a patient frame (their positions are millimetres), else
+// "" (scenes and other volumes are in units of their own).
+std::string length_unit(const LoadedInput& input);
 
 // "input" (as given, its kind and description), "grid", and "volume_file" for volume files.
 void add_input(Report& report, const LoadedInput& input);

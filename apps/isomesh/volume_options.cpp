@@ -90,6 +90,7 @@ const char* const volume_help =
 ReadOptions VolumeArgs::read_options() const {
   ReadOptions o;
   o.grid_name = grid;
+  o.frame = *frame_choice_from_name(frame);  // checked by the option's validator
   if (raw_dims.empty()) return o;
   RawLayout l;
   l.dims = *parse_dims(raw_dims);  // checked by the option's validator
@@ -174,6 +175,11 @@ void add_volume_options(CLI::App& cmd, VolumeArgs& args) {
   spacing->needs(dims);
   header->needs(dims);
   cmd.add_option("--grid", args.grid, "OpenVDB input (.vdb): the grid to read (default: the first float grid)")->check(non_empty());
+  cmd.add_option("--frame", args.frame,
+                 "World frame of a scan's positions: ras, lps, index (sample indices), or auto: RAS+ for every file "
+                 "with a patient frame (NIfTI, DICOM, MetaImage, NRRD with an anatomical space), else as stored")
+      ->check(one_of({"auto", "ras", "lps", "index"}, "frame"))
+      ->capture_default_str();
   const CLI::Validator roi_check(
       [](std::string& s) -> std::string {
         return parse_roi(s) ? std::string() : "expected sample indices X0,Y0,Z0,X1,Y1,Z1 (0 or more, X0 <= X1 ...), got " + shown(s);

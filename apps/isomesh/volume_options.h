@@ -24,6 +24,7 @@ struct VolumeArgs {
   std::string grid;
   std::string roi;           // "X0,Y0,Z0,X1,Y1,Z1" sample indices, both ends kept; empty: all
   int downsample = 1;        // average K x K x K blocks
+  std::string frame = "auto";  // world frame of scans: auto (RAS), ras, lps, index
 
   ReadOptions read_options() const;
   // Crops to --roi, then averages by --downsample (both after reading or

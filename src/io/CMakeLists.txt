@@ -1,5 +1,6 @@
 add_library(isomesh_io
   nrrd_reader.cpp
+  world_frame.cpp
   nrrd_writer.cpp
   dicom_parser.cpp
   dicom_reader.cpp

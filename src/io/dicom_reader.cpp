@@ -27,6 +27,8 @@ namespace {
 // Slice gaps may differ from the mean by this fraction (scanners round
 // positions to 0.1 mm or less; a missing slice doubles a gap).
 constexpr double kSpacingTolerance = 0.05;
+// Gaps further than this fraction from the mean are noted (not refused).
+constexpr double kSpacingNoteTolerance = 0.005;
 // Direction cosines of the slices may differ by this much.
 constexpr double kOrientationTolerance = 1e-3;
 // Pixel spacings of the slices may differ by this fraction.
@@ -258,6 +260,15 @@ SampleVolume read_dicom_series_samples(const fs::path& folder, VolumeInfo* info)
     if (std::abs(gap(worst) - spacing.z) > kSpacingTolerance * spacing.z)
       fail(folder, "uneven slice spacing: " + number(gap(worst)) + " mm between " + pair(worst) + ", " +
                        number(spacing.z) + " mm on average");
+    // Within that, gaps that vary more than scanners' rounding are said: the
+    // grid takes their mean (other tools take the first gap).
+    if (std::abs(gap(worst) - spacing.z) > kSpacingNoteTolerance * spacing.z) {
+      double lo = gap(1), hi = gap(1);
+      for (std::size_t k = 2; k < n; ++k) lo = std::min(lo, gap(k)), hi = std::max(hi, gap(k));
+      notes.push_back("slice gaps vary from " + number(lo) + " to " + number(hi) + " mm (more than " +
+                      number(100.0 * kSpacingNoteTolerance) + "% from their mean): the mean, " + number(spacing.z) +
+                      " mm, is the slice spacing; the first gap is " + number(gap(1)) + " mm");
+    }
     // The slices must stack along the normal: a sideways shift (gantry tilt)
     // would not be a regular grid.
     const auto pos = [](const Slice& s) { return Vec3((*s.header.position)[0], (*s.header.position)[1], (*s.header.position)[2]); };
@@ -301,6 +312,8 @@ SampleVolume read_dicom_series_samples(const fs::path& folder, VolumeInfo* info)
   if (info) {
     VolumeInfo out;
     out.format = "DICOM";
+    // Patient coordinates (ImagePositionPatient, ImageOrientationPatient) are LPS+.
+    if (h0.position || h0.orientation) out.file_frame = "LPS";
     out.sample_type = sample_type_name(h0);
     out.modality = h0.modality;
     out.hounsfield = h0.modality == "CT";

@@ -66,6 +66,10 @@ LoadedInput load_input(const std::string& input, const VoxelizeOptions& voxelize
   if (!read.grid_name.empty() && (out.kind != InputKind::volume_file || read.raw || volume_file_extension(input) != ".vdb")) {
     throw ParameterError("grid", read.grid_name, input + " is not an OpenVDB file (.vdb): only those have named grids");
   }
+  if (read.frame != FrameChoice::automatic && out.kind != InputKind::volume_file) {
+    throw ParameterError("frame", read.frame == FrameChoice::ras ? "ras" : read.frame == FrameChoice::lps ? "lps" : "index",
+                         input + " is a scene, not a scan: it has no patient frame");
+  }
   const auto start = std::chrono::steady_clock::now();
   // No output of this run may replace what it reads (output_file.h).
   if (out.kind != InputKind::builtin_scene) note_input_file(input);

@@ -273,6 +273,9 @@ DenseVolume read_metaimage(const fs::path& path, VolumeInfo& info) {
   }
   if (const Field* f = h.find({"anatomicalorientation"}); f && f->value.find('?') == std::string::npos) {
     info.notes.push_back("anatomical orientation " + f->value);
+    // ITK writes this field, and its MetaImage world is LPS+ (the format has
+    // no field for the world frame itself); VTK's writer leaves it out.
+    info.file_frame = "LPS";
   }
   if (const Field* f = h.find({"modality"})) {
     if (f->value == "MET_MOD_CT") info.modality = "CT";

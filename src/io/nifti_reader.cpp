@@ -219,6 +219,7 @@ SampleVolume read_nifti(const fs::path& path, VolumeInfo& info, const ProgressCa
       }
     }
     info.notes.push_back(std::string("world frame: RAS+ from the sform (") + xform_name(sform_code) + ")");
+    info.file_frame = "RAS";
   } else if (qform_code > 0) {
     check_pixdim();
     double b = h.f32(256), c = h.f32(260), d = h.f32(264);
@@ -242,6 +243,7 @@ SampleVolume read_nifti(const fs::path& path, VolumeInfo& info, const ProgressCa
                        Vec3(2 * (b * d + a * c), 2 * (c * d - a * b), a * a + d * d - c * c - b * b));  // column 2
     columns = {R[0] * double(pixdim[1]), R[1] * double(pixdim[2]), R[2] * (double(pixdim[3]) * qfac)};
     info.notes.push_back(std::string("world frame: RAS+ from the qform (") + xform_name(qform_code) + ")");
+    info.file_frame = "RAS";
   } else {
     check_pixdim();
     columns = {Vec3(pixdim[1], 0, 0), Vec3(0, pixdim[2], 0), Vec3(0, 0, pixdim[3])};

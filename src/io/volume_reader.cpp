@@ -28,6 +28,7 @@ SampleVolume read_nrrd_volume(const fs::path& path, VolumeInfo& info, const Prog
   info.files = {path};
   if (!nrrd.data_file.empty()) info.files.push_back(nrrd.data_file);
   if (!nrrd.space.empty()) info.notes.push_back("world frame: " + nrrd.space + " (the file's space)");
+  info.file_frame = nrrd_patient_frame(nrrd.space);
   if (nrrd.orientation_dropped) {
     info.notes.push_back("space directions are not orthogonal (sheared): orientation dropped; world positions differ from the file's");
   }
@@ -76,9 +77,10 @@ DenseVolume read_volume(const fs::path& path, const ReadOptions& options, Volume
   return read_volume_samples(path, options, info).to_dense();
 }
 
-SampleVolume read_volume_samples(const fs::path& path, const ReadOptions& options, VolumeInfo* info) {
-  VolumeInfo local;
-  VolumeInfo& out = info ? *info : local;
+namespace {
+
+// The samples in the file's own world frame.
+SampleVolume read_as_stored(const fs::path& path, const ReadOptions& options, VolumeInfo& out) {
   out = {};
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);
@@ -107,6 +109,17 @@ SampleVolume read_volume_samples(const fs::path& path, const ReadOptions& option
   }
   detail::fail(path, "unknown volume file type " + (ext.empty() ? std::string("(no extension)") : "'" + ext + "'") +
                          " (known: " + extension_list() + ")");
+}
+
+}  // namespace
+
+SampleVolume read_volume_samples(const fs::path& path, const ReadOptions& options, VolumeInfo* info) {
+  VolumeInfo local;
+  VolumeInfo& out = info ? *info : local;
+  SampleVolume volume = read_as_stored(path, options, out);
+  const GridGeometry g = in_frame(volume.geometry(), out.file_frame, options.frame, out.frame, path);
+  if (out.frame != out.file_frame) volume.place(g);
+  return volume;
 }
 
 }  // namespace isomesh

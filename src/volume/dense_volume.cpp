@@ -8,8 +8,14 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <stdexcept>
 
 namespace isomesh {
+
+void DenseVolume::place(const GridGeometry& geometry) {
+  if (geometry.dims != geometry_.dims) throw std::invalid_argument("DenseVolume::place: other dims");
+  geometry_ = geometry;
+}
 
 DenseVolume::DenseVolume(const GridGeometry& geometry, float fill)
     : geometry_(geometry), values_(std::size_t(geometry.empty() ? 0 : geometry.sample_count()), fill) {}

@@ -119,6 +119,12 @@ std::size_t stored_bytes(StoredType type) {
 
 SampleVolume::SampleVolume(DenseVolume floats) : floats_(std::move(floats)) {}
 
+void SampleVolume::place(const GridGeometry& geometry) {
+  if (is_float()) floats_.place(geometry);
+  else if (geometry.dims != geometry_.dims) throw std::invalid_argument("SampleVolume::place: other dims");
+  else geometry_ = geometry;
+}
+
 SampleVolume::SampleVolume(const GridGeometry& geometry, StoredType type, double slope, double intercept)
     : type_(type), geometry_(geometry) {
   if (type == StoredType::float32) throw std::invalid_argument("SampleVolume: float samples are held as a DenseVolume");

@@ -499,7 +499,7 @@ TEST_F(Cli, SweepCsvMatchesExtractStats) {
         EXPECT_EQ(std::stoll(row.at(key)), j[key].get<long long>()) << key << " at iso " << row.at("iso");
       // Exact: the CSV writes round-trip numbers and the runs are deterministic.
       EXPECT_EQ(std::stod(row.at("area")), j["area"].get<double>()) << row.at("iso");
-      EXPECT_EQ(std::stod(row.at("volume")), j["volume"].get<double>()) << row.at("iso");
+      EXPECT_EQ(std::stod(row.at("volume")), j["signed_volume"].get<double>()) << row.at("iso");
       EXPECT_GE(std::stod(row.at("seconds")), 0.0);
     }
   }

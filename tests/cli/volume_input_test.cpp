@@ -472,3 +472,64 @@ TEST_F(VolumeInput, KeepLargestAndMinComponentDropTheSpeck) {
   expect_rejected(path("speck.nrrd") + " --min-component -3", "--min-component", "");
   expect_rejected(path("speck.nrrd") + " --min-component nanmm2", "--min-component", "");
 }
+
+namespace {
+
+// A NRRD of the ball's samples in a patient frame: `space`, origin and axis
+// directions as given (x fastest, float, little endian).
+std::string nrrd_in_space(const isomesh::DenseVolume& v, const std::string& space, const std::string& origin,
+                          const std::string& directions) {
+  const isomesh::Index3 d = v.dims();
+  std::string out = "NRRD0004\ntype: float\ndimension: 3\nspace: " + space + "\nsizes: " + std::to_string(d[0]) + " " +
+                    std::to_string(d[1]) + " " + std::to_string(d[2]) + "\nspace directions: " + directions +
+                    "\nspace origin: " + origin + "\nendian: little\nencoding: raw\n\n";
+  out.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(float));
+  return out;
+}
+
+}  // namespace
+
+TEST_F(VolumeInput, OnePatientInTwoFramesGivesOneMeshInRas) {
+  const isomesh::DenseVolume v = ball(ball_grid());
+  // The same physical grid said in LPS and in RAS (x and y negated).
+  write("lps.nrrd", nrrd_in_space(v, "left-posterior-superior", "(100,-20,3)", "(0.5,0,0) (0,0.75,0) (0,0,1.25)"));
+  write("ras.nrrd", nrrd_in_space(v, "right-anterior-superior", "(-100,20,3)", "(-0.5,0,0) (0,-0.75,0) (0,0,1.25)"));
+  for (const char* frame : {"", " --frame ras", " --frame lps"}) {
+    SCOPED_TRACE(frame);
+    ASSERT_EQ(run("extract " + path("lps.nrrd") + " --iso 600" + frame + " -o " + path("a.ply")).exit_code, 0);
+    ASSERT_EQ(run("extract " + path("ras.nrrd") + " --iso 600" + frame + " -o " + path("b.ply")).exit_code, 0);
+    EXPECT_EQ(slurp(path("a.ply")), slurp(path("b.ply")));
+  }
+  const nlohmann::json ras = stats(path("lps.nrrd") + " --iso 600");
+  const nlohmann::json lps = stats(path("lps.nrrd") + " --iso 600 --frame lps");
+  EXPECT_EQ(ras["frame"]["positions"], "RAS");
+  EXPECT_EQ(lps["frame"]["positions"], "LPS");
+  EXPECT_EQ(ras["grid"]["origin"], nlohmann::json({-100.0, 20.0, 3.0}));
+  EXPECT_EQ(lps["grid"]["origin"], nlohmann::json({100.0, -20.0, 3.0}));
+  for (const char* key : {"triangles", "area", "volume", "closed"}) EXPECT_EQ(ras[key], lps[key]) << key;
+  // Scans are in millimetres: area and volume say so; a scene's have no unit.
+  const Result shown = run("extract " + path("lps.nrrd") + " --iso 600 -o " + path("a.ply"));
+  EXPECT_NE(shown.out.find(" mm²\n"), std::string::npos) << shown.out;
+  EXPECT_NE(shown.out.find(" mm³\n"), std::string::npos) << shown.out;
+  EXPECT_EQ(run("extract sphere -r 16 -o " + path("s.ply")).out.find("mm"), std::string::npos);
+  // Cut open by a box of samples: no volume, only the triangles' signed volume.
+  const nlohmann::json open = stats(path("lps.nrrd") + " --iso 600 --roi 0,0,0,19,11,17");
+  EXPECT_EQ(open["closed"], false);
+  EXPECT_TRUE(open["volume"].is_null());
+  EXPECT_TRUE(open["signed_volume"].is_number());
+  EXPECT_TRUE(ras["signed_volume"] == ras["volume"]);
+  const Result cut = run("extract " + path("lps.nrrd") + " --iso 600 --roi 0,0,0,19,11,17 -o " + path("c.ply"));
+  EXPECT_NE(cut.out.find("not defined: the mesh is open ("), std::string::npos) << cut.out;
+  // Index coordinates: the grid without spacing or origin.
+  const nlohmann::json index = stats(path("lps.nrrd") + " --iso 600 --frame index");
+  EXPECT_EQ(index["grid"]["spacing"], nlohmann::json({1.0, 1.0, 1.0}));
+  EXPECT_EQ(index["frame"]["positions"], "index");
+  EXPECT_EQ(index["closed"], true);
+  EXPECT_NEAR(index["volume"].get<double>(), ras["volume"].get<double>() / (0.5 * 0.75 * 1.25), 1e-6 * index["volume"].get<double>());
+  // A file with no patient frame: as stored, and RAS or LPS refused.
+  isomesh::write_nrrd(path("plain.nrrd"), v);
+  EXPECT_EQ(stats(path("plain.nrrd") + " --iso 600")["frame"]["positions"], "");
+  expect_rejected(path("plain.nrrd") + " --iso 600 --frame ras", "--frame ras", "names no patient frame");
+  expect_rejected(path("plain.nrrd") + " --frame xyz", "--frame", "");
+  expect_rejected("sphere --frame lps", "--frame", "is a scene");
+}

@@ -88,11 +88,16 @@ TEST_F(MetaImage, TransformMatrixRowsAreTheIndexAxes) {
                                             "AnatomicalOrientation = RAI\n") +
                                          bytes_of(twelve()));
   VolumeInfo info;
-  const DenseVolume v = read_volume(p, {}, &info);
+  ReadOptions as_stored;
+  as_stored.frame = FrameChoice::lps;  // ITK's MetaImage world, which AnatomicalOrientation marks
+  const DenseVolume v = read_volume(p, as_stored, &info);
   const GridGeometry& g = v.geometry();
+  EXPECT_EQ(info.file_frame, "LPS");
   EXPECT_EQ(g.axes, glm::dmat3(Vec3(0, -1, 0), Vec3(1, 0, 0), Vec3(0, 0, 1)));
   EXPECT_EQ(g.spacing, Vec3(0.5, 0.75, 2));
   EXPECT_EQ(g.world(2, 1, 1), Vec3(1 + 0.75, 2 - 2 * 0.5, 3 + 2));
+  // By default in RAS+: x and y negated.
+  EXPECT_EQ(read_volume(p).geometry().world(2, 1, 1), Vec3(-(1 + 0.75), -(2 - 2 * 0.5), 3 + 2));
   EXPECT_EQ(v.at(2, 1, 1), float(11 * 1000 - 5000));
   EXPECT_EQ(info.notes, std::vector<std::string>{"anatomical orientation RAI"});
 

@@ -99,8 +99,17 @@ def test_read_volume_gives_the_stored_samples_in_place(nrrd):
     assert v.samples.dtype == np.int16 and v.samples.shape == (30, 34, 38)
     np.testing.assert_array_equal(v.samples, blob())
     assert v.dims == (38, 34, 30)
-    assert v.spacing == (0.5, 0.75, 1.25) and v.origin == (-3.0, 2.0, 1.0)
-    np.testing.assert_array_equal(v.axes, np.eye(3))
+    # The file's space is LPS: the volume comes in RAS+, x and y negated.
+    assert v.file_frame == "LPS" and v.frame == "RAS"
+    assert v.spacing == (0.5, 0.75, 1.25) and v.origin == (3.0, -2.0, 1.0)
+    np.testing.assert_array_equal(v.axes, np.diag([-1.0, -1.0, 1.0]))
+    lps = isomesh.read_volume(nrrd, frame="lps")
+    assert lps.frame == "LPS" and lps.origin == (-3.0, 2.0, 1.0)
+    np.testing.assert_array_equal(lps.axes, np.eye(3))
+    index = isomesh.read_volume(nrrd, frame="index")
+    assert index.frame == "index" and index.origin == (0.0, 0.0, 0.0) and index.spacing == (1.0, 1.0, 1.0)
+    with pytest.raises(ValueError, match="frame"):
+        isomesh.read_volume(nrrd, frame="xyz")
     assert v.format == "NRRD" and v.sample_type == "int16"
     assert v.value_range == (float(blob().min()), float(blob().max()))
     # The array is the volume's own memory: writing to it changes what is meshed.
@@ -180,14 +189,18 @@ def test_measure_gives_the_commands_figures(tmp_path):
 
 
 def test_arrays_volumes_and_paths_give_one_mesh(nrrd):
-    v = isomesh.read_volume(nrrd)
+    v = isomesh.read_volume(nrrd, frame="lps")  # the file's own frame, as the array is placed
     a = isomesh.extract(v, 77.0)
     b = isomesh.extract(blob(), 77.0, spacing=(0.5, 0.75, 1.25), origin=(-3.0, 2.0, 1.0))
+    np.testing.assert_array_equal(b.vertices, a.vertices)
+    np.testing.assert_array_equal(b.faces, a.faces)
+    np.testing.assert_array_equal(b.normals, a.normals)
+    # A path is read as the command reads it: in RAS+, the same mesh turned by 180 degrees about z.
     c = isomesh.extract(str(nrrd), 77.0)
-    for m in (b, c):
-        np.testing.assert_array_equal(m.vertices, a.vertices)
-        np.testing.assert_array_equal(m.faces, a.faces)
-        np.testing.assert_array_equal(m.normals, a.normals)
+    ras = np.array([-1.0, -1.0, 1.0], dtype=np.float32)
+    np.testing.assert_array_equal(c.vertices, a.vertices * ras)
+    np.testing.assert_array_equal(c.faces, a.faces)
+    np.testing.assert_allclose(c.normals, a.normals * ras, atol=1e-6)
     # Arrays in any layout, read in place.
     d = isomesh.extract(np.asfortranarray(blob()), 77.0, spacing=(0.5, 0.75, 1.25), origin=(-3.0, 2.0, 1.0))
     np.testing.assert_array_equal(d.vertices, a.vertices)

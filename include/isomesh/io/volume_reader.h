@@ -3,7 +3,8 @@
 // picks the reader from the lower-case extension (or a folder: a DICOM
 // series) and returns the project's DenseVolume with spacing, origin and
 // orientation (GridGeometry::axes) in physical units (millimetres for scans),
-// in the file's own world frame (NIfTI: RAS+; NRRD: its "space"). Values are
+// scans in RAS+ whatever their format's own frame (ReadOptions::frame,
+// world_frame.h), other files in their own world. Values are
 // converted to float32 once, after the format's own scaling (NIfTI
 // scl_slope/scl_inter, MetaImage ElementToIntensityFunction, DICOM rescale
 // slope/intercept: Hounsfield units for CT); read_volume_samples keeps 8- and
@@ -24,6 +25,7 @@
 // Every failure throws InputError with one line "<path>: <problem>"; sizes
 // are checked before anything big is allocated (at most 2^36 samples).
 #include "isomesh/core/progress.h"
+#include "isomesh/io/world_frame.h"
 #include "isomesh/volume/array_view.h"
 #include "isomesh/volume/dense_volume.h"
 #include "isomesh/volume/sample_volume.h"
@@ -61,6 +63,7 @@ struct RawLayout {
 struct ReadOptions {
   std::optional<RawLayout> raw;  // needed for .raw files; given, any file is read as raw
   std::string grid_name;         // .vdb: the grid to read (default: the first float grid)
+  FrameChoice frame = FrameChoice::automatic;  // the world frame of the volume returned (world_frame.h)
   // How far reading has come (core/progress.h); told by the raw, NRRD and
   // NIfTI readers, which read samples in pieces.
   ProgressCallback progress;
@@ -76,6 +79,10 @@ struct VolumeInfo {
   double rescale_intercept = 0.0;
   std::vector<std::filesystem::path> files;  // every file read, in order (DICOM: slice order)
   std::vector<std::string> notes;            // things worth telling the user, one line each
+  // The patient frame the file's world is in ("RAS", "LPS", "LAS"; "" when it
+  // names none), and the frame of the volume as read (world_frame.h: "RAS",
+  // "LPS", "index", or "" for the file's own world).
+  std::string file_frame, frame;
 };
 
 // Lower-case extensions that read_volume takes, with the dot (".nii.gz" too).

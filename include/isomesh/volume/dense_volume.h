@@ -28,6 +28,9 @@ class DenseVolume {
 
   const GridGeometry& geometry() const { return geometry_; }
   const Index3& dims() const { return geometry_.dims; }
+  // The same samples placed anew in the world (spacing, origin, axes);
+  // `geometry` must have the same dims.
+  void place(const GridGeometry& geometry);
 
   float at(Index i, Index j, Index k) const { return values_[std::size_t(geometry_.linear(i, j, k))]; }
   float& at(Index i, Index j, Index k) { return values_[std::size_t(geometry_.linear(i, j, k))]; }

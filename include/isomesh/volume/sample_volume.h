@@ -52,6 +52,8 @@ class SampleVolume {
   bool is_float() const { return type_ == StoredType::float32; }
   const GridGeometry& geometry() const { return is_float() ? floats_.geometry() : geometry_; }
   const Index3& dims() const { return geometry().dims; }
+  // The same samples placed anew in the world; `geometry` must have the same dims.
+  void place(const GridGeometry& geometry);
   std::size_t size() const { return std::size_t(geometry().empty() ? 0 : geometry().sample_count()); }
   std::size_t bytes() const { return size() * stored_bytes(type_); }
 
