@@ -12,5 +12,8 @@ add_library(isomesh_render
   fog.cpp
   default_transfer.cpp
   hit_accuracy.cpp
+  tone_map.cpp
+  bitmap_font.cpp
+  visible_bounds.cpp
 )
 target_link_libraries(isomesh_render PUBLIC isomesh_core isomesh_field isomesh_volume isomesh_mesh PRIVATE TBB::tbb CGAL::CGAL isomesh_build_options)

@@ -58,6 +58,24 @@ double OccupancyGrid::occupied_fraction() const {
   return double(std::count(occupied_.begin(), occupied_.end(), std::uint8_t(1))) / double(occupied_.size());
 }
 
+Box3 OccupancyGrid::occupied_box() const {
+  Box3 box;
+  const Index3 last{geometry_.dims[0] - 1, geometry_.dims[1] - 1, geometry_.dims[2] - 1};
+  for (Index k = 0; k < blocks_[2]; ++k)
+    for (Index j = 0; j < blocks_[1]; ++j)
+      for (Index i = 0; i < blocks_[0]; ++i) {
+        if (!occupied(i, j, k)) continue;
+        const Index lo[3] = {i * block_cells_, j * block_cells_, k * block_cells_};
+        Index hi[3];
+        for (int a = 0; a < 3; ++a) hi[a] = std::min(lo[a] + block_cells_, std::max<Index>(last[a], 0));
+        // The block's eight corners (the grid may be rotated or mirrored).
+        for (int c = 0; c < 8; ++c)
+          box.expand(geometry_.world(double((c & 1) ? hi[0] : lo[0]), double((c & 2) ? hi[1] : lo[1]),
+                                     double((c & 4) ? hi[2] : lo[2])));
+      }
+  return box;
+}
+
 void OccupancyGrid::occupied_intervals(const Ray& ray, double t0, double t1, std::vector<RayInterval>& out) const {
   out.clear();
   if (!(t1 > t0)) return;

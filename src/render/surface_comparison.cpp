@@ -47,6 +47,11 @@ SurfaceComparison compare_surfaces(const SurfaceImages& a, const SurfaceImages& 
   return c;
 }
 
+glm::vec4 depth_difference_colour(double d, double scale) {
+  const float s = float(std::clamp(std::abs(d) / scale, 0.0, 1.0));
+  return d >= 0.0 ? glm::vec4(1.0f, 1.0f - s, 1.0f - s, 1.0f) : glm::vec4(1.0f - s, 1.0f - s, 1.0f, 1.0f);
+}
+
 ColorImage depth_difference_map(const SurfaceImages& a, const SurfaceImages& b, double unit, double scale,
                                 const glm::vec4& background) {
   check_same_size(a, b, unit);
@@ -56,13 +61,9 @@ ColorImage depth_difference_map(const SurfaceImages& a, const SurfaceImages& b, 
     for (int x = 0; x < w; ++x) {
       const bool ha = a.hit(x, y), hb = b.hit(x, y);
       glm::vec4& p = map.at(x, y);
-      if (ha && !hb) p = {1.0f, 0.85f, 0.0f, 1.0f};
-      else if (hb && !ha) p = {0.0f, 0.8f, 0.0f, 1.0f};
-      else if (ha && hb) {
-        const double d = (double(b.depth.at(x, y)) - double(a.depth.at(x, y))) / unit;
-        const float s = float(std::clamp(std::abs(d) / scale, 0.0, 1.0));
-        p = d >= 0.0 ? glm::vec4(1.0f, 1.0f - s, 1.0f - s, 1.0f) : glm::vec4(1.0f - s, 1.0f - s, 1.0f, 1.0f);
-      }
+      if (ha && !hb) p = kOnlyFirstColour;
+      else if (hb && !ha) p = kOnlySecondColour;
+      else if (ha && hb) p = depth_difference_colour((double(b.depth.at(x, y)) - double(a.depth.at(x, y))) / unit, scale);
     }
   return map;
 }

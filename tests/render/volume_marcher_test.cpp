@@ -358,3 +358,43 @@ TEST(VolumeMarcher, RejectsUnboundedFieldsAndBadSteps) {
 }
 
 }  // namespace
+
+namespace {
+
+// The box around the occupied blocks holds every sample that gives density
+// (what a camera framing "what is visible" must keep in view) and is smaller
+// than the volume's bounds when most of the volume is empty.
+TEST(OccupancyGrid, OccupiedBoxHoldsEverySampleWithDensity) {
+  const DenseVolume volume = blob_volume();
+  const TransferFunction tf = bone_transfer();
+  const OccupancyGrid grid(BlockRange(volume, 4), tf);
+  const Box3 box = grid.occupied_box();
+  ASSERT_FALSE(box.empty());
+  const GridGeometry& g = volume.geometry();
+  int dense = 0;
+  for (Index k = 0; k < g.nz(); ++k)
+    for (Index j = 0; j < g.ny(); ++j)
+      for (Index i = 0; i < g.nx(); ++i) {
+        if (tf.density(volume.at(i, j, k)) <= 0.0) continue;
+        ++dense;
+        EXPECT_TRUE(box.contains(g.world(double(i), double(j), double(k)))) << i << " " << j << " " << k;
+      }
+  EXPECT_GT(dense, 10);
+  const Vec3 whole = g.bounds().size(), part = box.size();
+  EXPECT_LT(part.x * part.y * part.z, 0.5 * whole.x * whole.y * whole.z);
+  // Nothing occupied: an empty box.
+  const OccupancyGrid none(BlockRange(volume, 4), ramp_transfer(1e6, 2e6));
+  EXPECT_TRUE(none.occupied_box().empty());
+  EXPECT_TRUE(OccupancyGrid().occupied_box().empty());
+}
+
+// Fog given as the fraction lost across a length loses exactly that over it.
+TEST(Fog, DensityPerUnitFromTheFractionLostAcrossALength) {
+  for (const double length : {1.0, 2.08, 330.0})
+    for (const double lost : {0.0, 0.3, 0.9}) {
+      const double h = fog_density_per_unit(lost, length);
+      EXPECT_NEAR(1.0 - fog_fraction(h, length), lost, 1e-12) << lost << " over " << length;
+    }
+}
+
+}  // namespace

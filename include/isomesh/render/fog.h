@@ -20,6 +20,12 @@ inline Vec3 fog_blend(const Vec3& object, const Vec3& fog, double h, double z) {
   return f * object + (1.0 - f) * fog;
 }
 
+// The density per unit of distance of a fog that takes away the fraction
+// `lost` (in [0, 1)) over `length`: 1 − (1 − lost)^(1/length). The command
+// line gives fog across the bounds' diagonal, so that one value suits a unit
+// cube and a 200 mm scan alike.
+inline double fog_density_per_unit(double lost, double length) { return -std::expm1(std::log1p(-lost) / length); }
+
 // The extinction coefficient of that fog, for the ray marcher.
 inline double fog_extinction(double h) { return -std::log1p(-h); }
 

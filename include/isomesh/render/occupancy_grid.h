@@ -40,6 +40,10 @@ class OccupancyGrid {
   }
   const Index3& blocks() const { return blocks_; }
   double occupied_fraction() const;
+  // The world box around every occupied block (empty when none is; what a
+  // camera frames to show what is visible rather than the whole box). A
+  // default-constructed grid knows nothing: empty too.
+  Box3 occupied_box() const;
 
   // The parts of [t0, t1] along the ray that may hold density, in order,
   // merged where they touch; parts outside the grid count as occupied.

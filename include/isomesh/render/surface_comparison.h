@@ -25,6 +25,14 @@ struct SurfaceComparison {
 // Throws std::invalid_argument if the images differ in size or unit <= 0.
 SurfaceComparison compare_surfaces(const SurfaceImages& a, const SurfaceImages& b, double unit, double beyond = 0.5);
 
+// The heat map's colour of a signed difference d (in the same units as
+// scale): white at 0, to full red at +scale and beyond, full blue at -scale
+// and beyond. Colour bars use it, so they match the map by construction.
+glm::vec4 depth_difference_colour(double d, double scale);
+// The colours of pixels only one image covers.
+inline constexpr glm::vec4 kOnlyFirstColour{1.0f, 0.85f, 0.0f, 1.0f};   // yellow
+inline constexpr glm::vec4 kOnlySecondColour{0.0f, 0.8f, 0.0f, 1.0f};   // green
+
 // A heat map of the signed depth difference (b - a) / unit: white at 0, to
 // full red at +scale and beyond (b farther than a), to full blue at -scale
 // and beyond (b nearer); pixels that only a covers yellow, only b green,
