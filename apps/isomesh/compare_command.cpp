@@ -7,12 +7,15 @@
 // figures of how far apart they are.
 #include "compare_command.h"
 
+#include "camera_options.h"
 #include "command_summaries.h"
+#include "compare_picture.h"
 
 #include "grid_options.h"
 #include "image_size_option.h"
 #include "non_finite_options.h"
 #include "option_checks.h"
+#include "patient_frame.h"
 #include "report.h"
 #include "threshold_choice.h"
 #include "volume_options.h"
@@ -51,6 +54,7 @@ struct CompareArgs {
   GridArgs grid;
   VolumeArgs volume;
   NonFiniteArgs non_finite;
+  CameraArgs camera;
   std::string output;
   std::string stats;
   bool quiet = false;
@@ -58,16 +62,6 @@ struct CompareArgs {
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-// Panels side by side, left to right.
-ColorImage side_by_side(const std::vector<const ColorImage*>& panels) {
-  const int w = panels.front()->width(), h = panels.front()->height();
-  ColorImage out(w * int(panels.size()), h);
-  for (std::size_t p = 0; p < panels.size(); ++p)
-    for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x) out.at(int(p) * w + x, y) = panels[p]->at(x, y);
-  return out;
 }
 
 void run_compare(const CompareArgs& args) {
@@ -78,6 +72,7 @@ void run_compare(const CompareArgs& args) {
   // Per pixel: the two surface images (colour, depth, normal), the heat map and the three panels of the output.
   const ImageSize size = parse_image_size(args.size, "--size", 160.0);
   if (args.iso && !std::isfinite(*args.iso)) throw InputError("--iso: the threshold must be a finite number");
+  const CameraRequest camera_request = parse_camera_args(args.camera);
   check_output(args.output);
   if (!args.stats.empty()) check_output(args.stats);
   check_distinct_outputs({{"-o", args.output}, {"--stats", args.stats}});
@@ -103,7 +98,12 @@ void run_compare(const CompareArgs& args) {
                      format_number(range.min) + ", " + format_number(range.max) + "]): nothing to compare");
 
   const double voxel = std::min({g.spacing.x, g.spacing.y, g.spacing.z});
-  const Camera camera = frame_bounds(g.bounds(), size.width, size.height);
+  // The camera frames the mesh (what is visible), upright for a scan in a patient frame.
+  Box3 mesh_box;
+  for (std::size_t v = 0; v < mesh.vertex_count(); ++v) mesh_box.expand(Vec3(mesh.positions[v]));
+  const std::optional<PatientFrame> frame = in.volume_info ? patient_frame(*in.volume_info) : std::nullopt;
+  const ChosenCamera chosen_camera = choose_camera(camera_request, camera_defaults(frame), mesh_box, size.width, size.height);
+  const Camera& camera = chosen_camera.camera;
   SurfaceRenderOptions render;
   render.background = kBackground;
 
@@ -122,8 +122,19 @@ void run_compare(const CompareArgs& args) {
   const double march_seconds = seconds_since(t);
 
   const SurfaceComparison c = compare_surfaces(cast, marched, voxel, kHeatScaleVoxels);
+  if (c.both + c.a_only + c.b_only == 0)
+    throw InputError(args.input + ": neither the mesh nor the ray-marched surface is in view from this camera (" +
+                     chosen_camera.description + "): nothing to compare");
   const ColorImage heat = depth_difference_map(cast, marched, voxel, kHeatScaleVoxels, kBackground);
-  write_png(args.output, side_by_side({&cast.color, &marched.color, &heat}));
+  ComparePicture labels;
+  labels.titles[0] = "MESH (" + args.method + ")";
+  labels.titles[1] = "RAY-MARCHED ISO SURFACE";
+  labels.titles[2] = "DEPTH: MARCHED - MESH";
+  labels.scale_voxels = kHeatScaleVoxels;
+  labels.voxel = voxel;
+  labels.background = kBackground;
+  const ColorImage picture = compose_compare_picture(cast.color, marched.color, heat, labels);
+  write_png(args.output, picture);
 
   Report r;
   add_input(r, in);
@@ -134,6 +145,10 @@ void run_compare(const CompareArgs& args) {
   r.add("triangles", mesh.triangle_count());
   r.add("image", {{"width", size.width}, {"height", size.height}},
         std::to_string(size.width) + " x " + std::to_string(size.height) + " per panel (mesh, ray-marched, depth difference)");
+  r.add("picture", {{"width", picture.width()}, {"height", picture.height()}, {"panels_top", title_strip_height(size.width)}},
+        std::to_string(picture.width()) + " x " + std::to_string(picture.height()) +
+            " (the panels side by side, titled, over a legend and the difference's colour bar)");
+  report_camera(r, chosen_camera);
   r.add("voxel", voxel, format_number(voxel) + " (the smallest spacing: the unit of the figures below)");
   r.add("step_voxels", args.step);
   r.add("pixels", {{"mesh", c.both + c.a_only}, {"marched", c.both + c.b_only}, {"both", c.both}},
@@ -168,18 +183,22 @@ void add_compare_command(CLI::App& app) {
   cmd->footer(std::string(
       "Meshes INPUT at the threshold, ray-casts the mesh (CGAL's AABB tree), and ray-marches\n"
       "the iso surface of the same voxels (trilinear values, the meshers' smooth gradient)\n"
-      "from the same camera, which frames the volume's bounds. OUT.png holds three panels\n"
+      "from the same camera, which frames the mesh (scenes from 1,0.8,1.6 with y up, scans in\n"
+      "a patient frame upright from anterior; --camera-from, --eye, --target, --up and --fov\n"
+      "as in render). OUT.png holds three titled panels\n"
       "side by side: the mesh, the ray-marched surface, and a heat map of the depth\n"
       "difference (ray-marched minus mesh): white at 0, red at +0.5 voxel and beyond\n"
       "(ray-marched farther), blue at -0.5 voxel and beyond (nearer); yellow where only the\n"
-      "mesh covers the pixel, green where only the ray-marched surface does. Figures\n"
+      "mesh covers the pixel, green where only the ray-marched surface does; below them a\n"
+      "legend and the heat map's colour bar, in voxels and world units. Figures\n"
       "(printed, and with --stats as JSON) in voxels of the smallest spacing, over the\n"
       "pixels both cover: depth RMSE and maximum, how many differ by more than 0.5 voxel,\n"
       "mean and largest angle between the normals; and the pixels each covers alone.\n"
       "INPUT is a built-in scene name, a scene file (.json) or a volume file, read as\n"
       "extract reads it.\n") + volume_help + non_finite_help +
-      "\nExit codes: 0 ok, 2 bad input or option, no surface at the threshold, or unwritable\n"
-      "output (nothing is written then), 1 failed write (disk full) or internal failure,\n"
+      "\nExit codes: 0 ok, 2 bad input or option, no surface at the threshold or none in view,\n"
+      "or unwritable output (nothing is written then), 1 failed write (disk full) or\n"
+      "internal failure,\n"
       "128 + N when stopped by signal N.");
   cmd->add_option("input", args->input, "Scene name, scene file (.json) or volume file")->required()->check(non_empty());
   cmd->add_option("--iso", args->iso, "Threshold (default: the scene's, or a volume's Otsu threshold, as `info` suggests)")->check(finite_real());
@@ -194,6 +213,7 @@ void add_compare_command(CLI::App& app) {
   add_grid_options(*cmd, args->grid);
   add_volume_options(*cmd, args->volume);
   add_non_finite_options(*cmd, args->non_finite);
+  add_camera_options(*cmd, args->camera);
   cmd->add_option("-o,--output", args->output, "Output image (.png): mesh, ray-marched and difference panels")->required()->check(non_empty());
   cmd->add_option("--stats", args->stats, "Also write the printed figures as JSON to this file")->check(non_empty());
   cmd->add_flag("--quiet,-q", args->quiet, "Do not print the summary");

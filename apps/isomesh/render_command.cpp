@@ -1,8 +1,10 @@
 // isomesh render INPUT -o OUT.png [--mode volume|fog|iso] [--iso V] [--size WxH] [--step S] [--phase NAME[:g]]
-//                [--transfer PRESET] [--fog H] [--light dir:X,Y,Z|point:X,Y,Z ...] [--camera-from X,Y,Z]
-//                [--background R,G,B] [--pfm OUT.pfm] [--depth OUT.pfm] [--normals OUT.pfm] [--no-skip] [--threads N]
+//                [--transfer PRESET] [--fog H] [--light dir:X,Y,Z|point:X,Y,Z ...]
+//                [--camera-from X,Y,Z | --eye X,Y,Z] [--target X,Y,Z] [--up X,Y,Z] [--fov DEG]
+//                [--exposure STOPS] [--tone-map none|reinhard|filmic] [--background R,G,B] [--pfm OUT.pfm] [--depth OUT.pfm] [--normals OUT.pfm] [--no-skip] [--threads N]
 #include "render_command.h"
 
+#include "camera_options.h"
 #include "command_summaries.h"
 
 #include "grid_options.h"
@@ -10,7 +12,9 @@
 #include "option_checks.h"
 #include "progress.h"
 #include "report.h"
+#include "patient_frame.h"
 #include "threshold_choice.h"
+#include "vector_options.h"
 #include "volume_options.h"
 
 #include "isomesh/core/error.h"
@@ -22,9 +26,12 @@
 #include "isomesh/render/fog.h"
 #include "isomesh/render/iso_marcher.h"
 #include "isomesh/render/occupancy_grid.h"
+#include "isomesh/render/tone_map.h"
+#include "isomesh/render/visible_bounds.h"
 #include "isomesh/render/volume_marcher.h"
 #include "isomesh/volume/block_range.h"
 #include "isomesh/volume/volume_field.h"
+#include "isomesh/volume/voxelizer.h"
 
 #include <algorithm>
 #include <charconv>
@@ -38,6 +45,14 @@
 
 namespace isomesh::cli {
 namespace {
+
+// The camera frames the box holding this share of the density, and scenes
+// are sampled on this grid to find it.
+constexpr double kFramedDensity = 0.99;
+constexpr Index kSceneSampling = 64;
+
+// --mode fog: the fraction of light the fog takes away across the bounds' diagonal.
+constexpr double kDefaultFog = 0.3;
 
 // Samples along one ray across the bounds: a million keeps a 512x512 render
 // within hours on one core at worst (render --step 1e-9 never ended).
@@ -54,12 +69,12 @@ struct RenderArgs {
   std::string phase = "isotropic";
   std::string transfer;  // empty: chosen by the input
   std::optional<double> optical_depth;
-  std::optional<double> fog;
+  std::optional<double> fog;  // the fraction lost across the bounds' diagonal
   std::string fog_color = "0.75,0.78,0.82";
   std::vector<std::string> lights;
-  std::string camera_from = "1,0.8,1.6";
-  std::string eye, target, up;  // an explicit look-at camera (empty: frame the bounds)
-  double fov = 35.0;             // vertical field of view, degrees
+  CameraArgs camera;
+  double exposure = 0.0;  // stops
+  std::string tone_map;   // empty: filmic, none in iso mode
   std::string background = "0,0,0";
   double ambient = 0.1;
   std::string output;
@@ -72,53 +87,6 @@ struct RenderArgs {
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-std::optional<double> parse_number(std::string_view s) {
-  double v = 0.0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (s.empty() || ec != std::errc() || end != s.data() + s.size() || !std::isfinite(v)) return std::nullopt;
-  return v;
-}
-
-std::optional<Vec3> parse_vec3(std::string_view s) {
-  Vec3 v(0.0);
-  for (int a = 0; a < 3; ++a) {
-    const std::size_t comma = s.find(',');
-    if ((a < 2) != (comma != std::string_view::npos)) return std::nullopt;
-    const auto x = parse_number(s.substr(0, comma));
-    if (!x) return std::nullopt;
-    v[a] = *x;
-    s.remove_prefix(a < 2 ? comma + 1 : s.size());
-  }
-  return v;
-}
-
-// Coordinates and directions within +-1e30: their squares (lengths, dot
-// products) stay finite, so the camera and the lights cannot turn to NaN.
-constexpr double kLargestCoordinate = 1e30;
-
-Vec3 vec3_option(const std::string& option, const std::string& text, const char* what) {
-  const auto v = parse_vec3(text);
-  if (!v) throw InputError(option + " " + text + ": expected " + what + " as three numbers X,Y,Z");
-  for (int a = 0; a < 3; ++a)
-    if (std::abs((*v)[a]) > kLargestCoordinate) throw InputError(option + " " + text + ": each number must lie within +-1e30");
-  return *v;
-}
-
-// A direction scaled to a largest component of 1 (1e-300,0,0 is a direction
-// too, though its length underflows); throws if it is zero.
-Vec3 direction_option(const std::string& option, const std::string& text) {
-  const Vec3 d = vec3_option(option, text, "a direction");
-  const double largest = std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)});
-  if (largest == 0.0) throw InputError(option + " " + text + ": the direction must not be zero");
-  return d / largest;
-}
-
-Vec3 color_option(const std::string& option, const std::string& text) {
-  const Vec3 c = vec3_option(option, text, "a linear colour R,G,B");
-  if (c.r < 0.0 || c.g < 0.0 || c.b < 0.0) throw InputError(option + " " + text + ": colour components must be >= 0");
-  return c;
 }
 
 Light parse_light(const std::string& text) {
@@ -158,6 +126,7 @@ struct RenderScene {
   VolumeRenderOptions options;
   double iso = 0.0;     // --mode iso
   double voxel = 0.0;   // world length of a voxel
+  double fog = 0.0;     // --mode fog: density per world unit
   SurfaceImages* surface = nullptr;  // --mode iso fills it (depth and normals for --depth, --normals)
 };
 
@@ -175,7 +144,7 @@ ColorImage render_fog_mode(const RenderScene& s, const RenderArgs& args) {
   const VolumeImage objects = render_volume(*s.field, s.transfer, s.camera, o);
   // The background stands at the far side of the bounds' sphere.
   const double far = glm::length(s.camera.eye - s.bounds.center()) + 0.5 * glm::length(s.bounds.size());
-  return fog_image(objects, args.fog.value_or(0.3), color_option("--fog-color", args.fog_color), background, far);
+  return fog_image(objects, s.fog, color_option("--fog-color", args.fog_color), background, far);
 }
 
 // The first crossing of the threshold along each ray, refined below a
@@ -210,6 +179,31 @@ TransferFunction default_transfer(const LoadedInput* loaded, const Scene* scene,
   return default_volume_transfer(loaded->volume, loaded->volume_info && loaded->volume_info->hounsfield, loaded->input);
 }
 
+// A transfer function that is dense exactly where the field is at or above
+// `iso`: its occupancy grid holds the blocks where an iso march can hit.
+TransferFunction at_or_above(double iso) {
+  return TransferFunction("iso", {{std::nextafter(iso, -std::numeric_limits<double>::infinity()), 0.0, Vec3(1.0)}, {iso, 1.0, Vec3(1.0)}},
+                          1.0, 0.0, 1.0);
+}
+
+// A pixel as the PNG stores it.
+std::array<int, 3> png_bytes(const glm::vec4& c) { return {srgb_byte(c.r), srgb_byte(c.g), srgb_byte(c.b)}; }
+
+bool within_one_level(const std::array<int, 3>& a, const std::array<int, 3>& b) {
+  return std::abs(a[0] - b[0]) <= 1 && std::abs(a[1] - b[1]) <= 1 && std::abs(a[2] - b[2]) <= 1;
+}
+
+// The fraction of pixels whose PNG bytes lie within one level (1/255) of `colour`'s.
+double fraction_near(const ColorImage& image, const Vec3& colour) {
+  const std::array<int, 3> ref = png_bytes(glm::vec4(glm::vec3(colour), 1.0f));
+  std::size_t near = 0;
+  for (std::size_t i = 0; i < image.size(); ++i) near += within_one_level(png_bytes(image.data()[i]), ref);
+  return image.size() ? double(near) / double(image.size()) : 1.0;
+}
+
+// Fog hides everything when this share of the pixels is the fog's colour.
+constexpr double kHiddenByFog = 0.99;
+
 void run_render(const RenderArgs& args) {
   // Everything that can be checked is checked before the long work starts.
   const auto mode = modes().find(args.mode);
@@ -229,19 +223,23 @@ void run_render(const RenderArgs& args) {
   if (args.iso && !std::isfinite(*args.iso)) throw InputError("--iso: the threshold must be a finite number");
   for (const std::string* p : {&args.depth, &args.normals})
     if (!p->empty() && lower_extension(*p) != ".pfm") throw InputError(*p + ": --depth and --normals write .pfm files");
-  if (args.fog && !(*args.fog >= 0.0 && *args.fog < 1.0)) throw InputError("--fog " + format_number(*args.fog) + ": the density must lie in [0, 1)");
-  (void)color_option("--fog-color", args.fog_color);
+  if (args.fog && !(*args.fog >= 0.0 && *args.fog < 1.0)) throw InputError("--fog " + format_number(*args.fog) + ": the fraction must lie in [0, 1)");
+  const Vec3 fog_color = color_option("--fog-color", args.fog_color);
   std::vector<Light> lights;
   for (const std::string& l : args.lights) lights.push_back(parse_light(l));
   if (lights.empty()) lights = default_lights();
-  const Vec3 from = direction_option("--camera-from", args.camera_from);
-  if (!(args.fov > 0.0 && args.fov < 180.0)) throw InputError("--fov " + format_number(args.fov) + ": must lie in (0, 180) degrees");
-  if (args.eye.empty() && (!args.target.empty() || !args.up.empty())) throw InputError("--target and --up need --eye");
-  const Vec3 eye = args.eye.empty() ? Vec3(0.0) : vec3_option("--eye", args.eye, "a point");
-  const Vec3 target = args.target.empty() ? Vec3(0.0) : vec3_option("--target", args.target, "a point");
-  const Vec3 up = args.up.empty() ? Vec3(0.0, 1.0, 0.0) : direction_option("--up", args.up);
+  const CameraRequest camera_request = parse_camera_args(args.camera);
   const Vec3 background = color_option("--background", args.background);
   if (!(args.ambient >= 0.0 && std::isfinite(args.ambient))) throw InputError("--ambient: must be a number >= 0");
+  if (!(std::abs(args.exposure) <= 64.0)) throw InputError("--exposure " + format_number(args.exposure) + ": must lie in -64..64 stops");
+  // Shaded surfaces stay within [0, 1]: iso mode needs no tone map by default.
+  const std::string tone_name = !args.tone_map.empty() ? args.tone_map : args.mode == "iso" ? "none" : "filmic";
+  ToneMap tone = ToneMap::none;
+  try {
+    tone = tone_map_from_name(tone_name);
+  } catch (const std::invalid_argument&) {
+    throw InputError("--tone-map " + tone_name + ": unknown tone map (valid: " + join_names(tone_map_names()) + ")");
+  }
   note_input_file(args.input);
   check_output(args.output);
   if (!args.pfm.empty()) check_output(args.pfm);
@@ -312,6 +310,32 @@ void run_render(const RenderArgs& args) {
              : default_transfer(loaded ? &*loaded : nullptr,
                                 scene ? &*scene : (loaded && loaded->scene ? &*loaded->scene : nullptr), *field, bounds);
 
+  // Whether anything can be seen: the blocks that give density (in iso mode,
+  // hold values at or above the threshold); exact for volumes, a safe-side
+  // estimate from a 64^3 sampling for scenes. The camera frames the box that
+  // holds 99% of the density (all of it in iso mode) of the volume's samples
+  // or of a scene's 64^3 sampling (visible_bounds.h).
+  const TransferFunction& seen_by = args.mode == "iso" ? at_or_above(iso) : transfer;
+  const OccupancyGrid occupancy =
+      loaded ? OccupancyGrid(BlockRange(loaded->volume, 8), seen_by) : OccupancyGrid::from_field(*field, bounds, seen_by);
+  const Box3 occupied = Box3::intersect(occupancy.occupied_box(), bounds);
+  const double kept = args.mode == "iso" ? 1.0 : kFramedDensity;
+  Box3 visible = Box3::intersect(
+      density_box(loaded ? loaded->volume : voxelize(*field, voxel_grid(bounds, {kSceneSampling, 0.0})), seen_by, kept), bounds);
+  if (visible.empty()) visible = occupied;  // density between the samples only
+  if (occupied.empty()) {
+    const ValueRange range = loaded ? loaded->volume.range() : ValueRange{};
+    const std::string values = loaded && range.has_finite
+                                   ? " (values in [" + format_number(range.min) + ", " + format_number(range.max) + "])"
+                                   : loaded ? "" : " (sampled on a 64^3 grid)";
+    if (args.mode == "iso")
+      throw InputError(args.input + ": no surface at threshold " + format_number(iso, 9) + values + ": the image would be empty");
+    throw InputError(args.input + ": the transfer function " + transfer.name() + " maps every value to density 0" + values +
+                     ": the image would be empty (try another --transfer)");
+  }
+  const std::optional<PatientFrame> frame = loaded && loaded->volume_info ? patient_frame(*loaded->volume_info) : std::nullopt;
+  const ChosenCamera camera = choose_camera(camera_request, camera_defaults(frame), visible, width, height);
+
   SurfaceImages surface;
   RenderScene rs;
   rs.iso = iso;
@@ -320,32 +344,19 @@ void run_render(const RenderArgs& args) {
   rs.field = field;
   rs.bounds = bounds;
   rs.transfer = transfer;
-  rs.camera = frame_bounds(bounds, width, height, from, args.fov);
-  if (!args.eye.empty()) {
-    // Look-at: from --eye towards --target (default the bounds' centre).
-    rs.camera.eye = eye;
-    rs.camera.target = args.target.empty() ? bounds.center() : target;
-    rs.camera.up = up;
-    try {
-      rs.camera.validate();
-    } catch (const InputError& e) {
-      throw InputError(std::string("--eye/--target/--up: ") + e.what());
-    }
-  }
+  rs.camera = camera.camera;
+  const double fog_lost = args.fog.value_or(kDefaultFog);
+  rs.fog = fog_density_per_unit(fog_lost, diagonal);
   VolumeRenderOptions& o = rs.options;
   o.step = args.step * voxel;
   o.shadow_step = args.shadow_step * voxel;
   o.bounds = bounds;
-  o.extinction = args.optical_depth.value_or(transfer.optical_depth()) / glm::length(bounds.size());
+  o.extinction = args.optical_depth.value_or(transfer.optical_depth()) / diagonal;
   o.phase = phase;
   o.lights = lights;
   o.ambient = Vec3(args.ambient);
   o.background = background;
-  OccupancyGrid occupancy;
-  if (!args.no_skip && args.mode != "iso") {
-    occupancy = loaded ? OccupancyGrid(BlockRange(loaded->volume, 8), transfer) : OccupancyGrid::from_field(*field, bounds, transfer);
-    o.skip = &occupancy;
-  }
+  if (!args.no_skip && args.mode != "iso") o.skip = &occupancy;
   const double load_seconds = seconds_since(load_start);
 
   const auto start = std::chrono::steady_clock::now();
@@ -357,8 +368,33 @@ void run_render(const RenderArgs& args) {
   progress.done();
 
   for (std::size_t i = 0; i < image.size(); ++i) image.data()[i].a = 1.0f;  // the background is part of the picture
+  // --pfm keeps the linear radiance (times 2^exposure, not tone mapped): the
+  // range a tone map compresses is what a float image is for.
+  const float exposure_scale = float(std::exp2(args.exposure));
+  ColorImage exposed;
+  if (!args.pfm.empty()) {
+    exposed = image;
+    for (std::size_t i = 0; i < exposed.size(); ++i) exposed.data()[i] = glm::vec4(glm::vec3(exposed.data()[i]) * exposure_scale, 1.0f);
+  }
+  expose_and_tone_map(image, args.exposure, tone);
+
+  // Nothing to see: a picture of the background alone says nothing, so none is written.
+  const Vec3 shown_background(tone_map(glm::vec3(background) * exposure_scale, tone));
+  if (args.mode == "iso" ? surface.hit_count() == 0 : fraction_near(image, shown_background) == 1.0) {
+    throw InputError(args.input + (args.mode == "iso" ? ": no ray meets the surface at threshold " + format_number(iso, 9)
+                                                     : ": nothing visible: every pixel is the background") +
+                     " from this camera (" + camera.description + "): the image would be empty");
+  }
+  double fog_share = 0.0;
+  if (args.mode == "fog") {
+    fog_share = fraction_near(image, Vec3(tone_map(glm::vec3(fog_color) * exposure_scale, tone)));
+    if (fog_share >= kHiddenByFog)
+      std::cerr << "isomesh render: warning: the fog hides everything (" << format_number(100.0 * fog_share, 4)
+                << "% of the pixels within 1/255 of the fog colour): try a smaller --fog than " << format_number(fog_lost) << "\n";
+  }
+
   write_png(args.output, image);
-  if (!args.pfm.empty()) write_pfm(args.pfm, image);
+  if (!args.pfm.empty()) write_pfm(args.pfm, exposed);
   if (!args.depth.empty()) write_pfm(args.depth, surface.depth);
   if (!args.normals.empty()) {
     ColorImage n(surface.normal.width(), surface.normal.height());
@@ -382,6 +418,19 @@ void run_render(const RenderArgs& args) {
     r.add("extinction", o.extinction, format_number(o.extinction) + " per world unit at density 1");
     r.add("phase", phase.name());
   }
+  if (args.mode == "fog")
+    r.add("fog", {{"lost_across_diagonal", fog_lost}, {"diagonal", diagonal}, {"per_world_unit", rs.fog}, {"fog_colour_pixels", fog_share}},
+          format_number(fog_lost) + " of the light lost across the bounds' diagonal (" + format_number(diagonal) + ") = " +
+              format_number(rs.fog) + " per world unit" + (args.fog ? "" : " (default)") + "; " +
+              format_number(100.0 * fog_share, 3) + "% of pixels the fog's colour");
+  r.add("visible",
+        {{"lo", {visible.lo.x, visible.lo.y, visible.lo.z}}, {"hi", {visible.hi.x, visible.hi.y, visible.hi.z}},
+         {"occupied_fraction", occupancy.occupied_fraction()}},
+        "[" + vec3_text(visible.lo) + "] to [" + vec3_text(visible.hi) + "] (" +
+            (args.mode == "iso" ? "samples at or above the threshold" : "99% of the density") + ", framed by the camera)");
+  report_camera(r, camera);
+  r.add("tone", {{"map", to_string(tone)}, {"exposure_stops", args.exposure}},
+        to_string(tone) + ", exposure " + format_number(args.exposure) + " stops" + (args.tone_map.empty() ? " (default)" : ""));
   if (args.mode != "iso") r.add("skipping", {{"on", !args.no_skip}, {"occupied_fraction", args.no_skip ? 1.0 : occupancy.occupied_fraction()}},
         args.no_skip ? std::string("off") : "on, " + format_number(100.0 * occupancy.occupied_fraction(), 3) + "% of blocks marched");
   r.add("seconds", {{"load", load_seconds}, {"render", render_seconds}},
@@ -403,7 +452,9 @@ void add_render_command(CLI::App& app) {
       "directly (no voxels); volumes through their trilinear interpolant.\n"
       "Modes: volume (emission, absorption and single scattering of the lights, each shadowed\n"
       "by a march towards it) and fog (the same seen through uniform fog, in closed form:\n"
-      "C = f C_object + (1 - f) C_fog, f = 2^(z log2(1 - H)) at distance z), and iso (the first\n"
+      "C = f C_object + (1 - f) C_fog, f = (1 - H)^(z / D) at distance z, D the bounds'\n"
+      "diagonal, so --fog H means the same on a unit cube and a 200 mm scan; the summary\n"
+      "gives the density per world unit too), and iso (the first\n"
       "crossing of --iso along each ray, refined by regula falsi below 1e-4 voxel and shaded by\n"
       "the field's normal; --depth and --normals write the distance along each ray (+inf where\n"
       "missed) and the unit normal as PFM; --iso defaults as in extract).\n"
@@ -416,9 +467,20 @@ void add_render_command(CLI::App& app) {
       "other scenes, bone for CT volumes, ramp from Otsu's threshold for other volumes.\n"
       "Empty-space skipping steps over blocks whose values give no density (exact for volumes;\n"
       "for scenes from a 64^3 sampling with a safety margin); --no-skip marches everything.\n"
+      "Camera: it frames what is visible (the blocks that give density; in iso mode those at\n"
+      "or above the threshold), not the whole box. Scenes are seen from 1,0.8,1.6 with y up;\n"
+      "scans in a patient frame (NIfTI: RAS; DICOM: LPS; NRRD with an anatomical space;\n"
+      "MetaImage with an anatomical orientation) upright, superior up, from anterior.\n"
+      "--camera-from or --eye place it, --target and --up go with either.\n"
+      "Pictures: the linear image times 2^--exposure, tone mapped (--tone-map, default filmic;\n"
+      "none in iso mode), then sRGB; --pfm keeps the exposed linear values, not tone mapped.\n"
+      "No empty pictures: a transfer function that gives no density anywhere, a threshold with\n"
+      "no surface, or a camera that sees nothing exit 2 and write nothing; a fog that leaves\n"
+      "99% of the pixels within 1/255 of its colour is warned about on stderr.\n"
       "The image does not depend on --threads. Progress goes to stderr once a render lasts a\n"
       "second, when stderr is a terminal.\n"
-      "Exit codes: 0 ok, 2 bad input or option or unwritable output, 1 failed write (disk full)\n"
+      "Exit codes: 0 ok, 2 bad input or option, unwritable output or an empty picture, 1 failed\n"
+      "write (disk full)\n"
       "or internal failure, 128 + N when stopped by signal N.\n") +
       volume_help);
   cmd->add_option("input", args->input, "Scene name, scene file (.json) or volume file")->required()->check(non_empty());
@@ -443,20 +505,21 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--optical-depth", args->optical_depth,
                   "Optical depth of density 1 across the bounds' diagonal (default: the transfer function's)")
       ->check(real_in(0.0, 1e12));
-  cmd->add_option("--fog", args->fog, "--mode fog: fog density H in [0, 1), the fraction of light lost per world unit (default 0.3)")
+  cmd->add_option("--fog", args->fog, "--mode fog: the fraction H in [0, 1) of light the fog takes away across the bounds' diagonal, whatever the units (default 0.3)")
       ->check(real_in(0.0, 1.0));
   cmd->add_option("--fog-color", args->fog_color, "--mode fog: linear colour of the fog R,G,B")->capture_default_str()->check(non_empty());
   cmd->add_option("--light", args->lights,
                   "A light (repeatable): dir:X,Y,Z (directional, the way it travels) or point:X,Y,Z (position, "
                   "world coordinates); default one directional light from above, dir:-0.4,-1,-0.6")
       ->check(non_empty());
-  cmd->add_option("--eye", args->eye, "Look-at camera: its position X,Y,Z (default: framed from --camera-from)")->check(non_empty());
-  cmd->add_option("--target", args->target, "Look-at camera: the point it looks at (default: the bounds' centre)")->check(non_empty());
-  cmd->add_option("--up", args->up, "Look-at camera: the up direction (default 0,1,0)")->check(non_empty());
-  cmd->add_option("--fov", args->fov, "Vertical field of view in degrees, in (0, 180)")->capture_default_str()->check(finite_real());
-  cmd->add_option("--camera-from", args->camera_from, "Direction from the bounds' centre to the camera; the view frames the bounds")
+  add_camera_options(*cmd, args->camera);
+  cmd->add_option("--exposure", args->exposure, "Exposure in stops: the linear image times 2^E before the tone map (-64..64)")
       ->capture_default_str()
-      ->check(non_empty());
+      ->check(real_in(-64.0, 64.0));
+  cmd->add_option("--tone-map", args->tone_map,
+                  "Tone map from linear light to [0, 1] before sRGB: none (clamp), reinhard (x/(1+x)) or filmic (ACES fit) "
+                  "(default: filmic; none in iso mode)")
+      ->check(CLI::IsMember(tone_map_names()));
   cmd->add_option("--background", args->background, "Linear background colour R,G,B")->capture_default_str()->check(non_empty());
   cmd->add_option("--ambient", args->ambient, "Unshadowed grey light scattered by the medium (stands in for multiple scattering)")
       ->capture_default_str()

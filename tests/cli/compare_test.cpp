@@ -23,20 +23,22 @@ TEST_F(Compare, SphereGivesThreePanelsAndSubVoxelAgreement) {
   const auto r = run("compare sphere --iso 0 -r 64 --size 96x80 -o " + path("out.png") + " --stats " + path("s.json"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const isomesh::Rgba8Image png = isomesh::read_png(path("out.png"));
+  const nlohmann::json j = read_json(path("s.json"));
   ASSERT_EQ(png.width, 3 * 96);
-  ASSERT_EQ(png.height, 80);
+  ASSERT_EQ(png.height, j["picture"]["height"].get<int>());  // the panels' 80 rows between a title strip and a legend
+  const int top = j["picture"]["panels_top"].get<int>();
+  ASSERT_GT(png.height, top + 80);
   // The centre of each panel shows the sphere: lit grey in the two renders,
   // near-white (no difference) in the heat map; the corners the background.
   auto px = [&](int x, int y, int c) { return int(png.rgba[4 * (std::size_t(y) * std::size_t(png.width) + std::size_t(x)) + std::size_t(c)]); };
   for (int panel = 0; panel < 3; ++panel) {
     const int cx = panel * 96 + 48;
-    EXPECT_GT(px(cx, 40, 0), 100) << panel;
-    EXPECT_EQ(px(cx, 40, 3), 255);
-    EXPECT_EQ(px(panel * 96 + 1, 1, 0), px(1, 1, 0)) << panel;
+    EXPECT_GT(px(cx, top + 40, 0), 100) << panel;
+    EXPECT_EQ(px(cx, top + 40, 3), 255);
+    EXPECT_EQ(px(panel * 96 + 1, top + 1, 0), px(1, 1, 0)) << panel;
   }
-  EXPECT_GT(px(2 * 96 + 48, 40, 1), 200);  // heat map: white, not red or blue
-  EXPECT_GT(px(2 * 96 + 48, 40, 2), 200);
-  const nlohmann::json j = read_json(path("s.json"));
+  EXPECT_GT(px(2 * 96 + 48, top + 40, 1), 200);  // heat map: white, not red or blue
+  EXPECT_GT(px(2 * 96 + 48, top + 40, 2), 200);
   EXPECT_EQ(j["method"], "mc");
   EXPECT_EQ(j["iso"], 0.0);
   EXPECT_EQ(j["image"]["width"], 96);
@@ -86,7 +88,8 @@ TEST_F(Compare, HelpExplainsEveryOption) {
   const auto r = run("compare --help");
   EXPECT_EQ(r.exit_code, 0);
   for (const char* word : {"--iso", "--method", "--size", "--step", "--stats", "--resolution", "--threads", "--nan-as", "--raw-dims",
-                           "RMSE", "heat", "0.5 voxel", "green", "yellow", "more than 0.5"})
+                           "RMSE", "heat", "0.5 voxel", "green", "yellow", "more than 0.5", "--camera-from", "--up", "--eye",
+                           "--target", "--fov", "colour bar"})
     EXPECT_NE(r.out.find(word), std::string::npos) << word;
 }
 

@@ -141,7 +141,7 @@ TEST_F(RenderCli, LookAtCameraAndFieldOfView) {
   EXPECT_FALSE(std::isinf(depth[std::size_t(20 * 41)]));  // the middle row's ends still hit (10 < 11.5 degrees)
   EXPECT_TRUE(std::isinf(depth[0]));                       // the corner (14 degrees off) misses
   expect_bad_input(run("render sphere --fov 0 -o " + path("x.png")), "--fov");
-  expect_bad_input(run("render sphere --target 1,2,3 -o " + path("x.png")), "need --eye");
+  expect_bad_input(run("render sphere --target 1,2,3 --eye 1,2,3 -o " + path("x.png")), "--eye");
   expect_bad_input(run("render sphere --eye 0,0,0 --target 0,0,0 -o " + path("x.png")), "--eye");
 }
 
@@ -169,7 +169,8 @@ TEST_F(RenderCli, HelpExplainsEveryOption) {
   const Result r = run("render --help");
   EXPECT_EQ(r.exit_code, 0);
   for (const char* opt : {"--mode", "--size", "--step", "--phase", "--transfer", "--fog", "--light", "--camera-from", "--background",
-                          "--pfm", "--no-skip", "--threads", "mie-murky", "cornette-shanks", "ramp:LO:HI"})
+                          "--pfm", "--no-skip", "--threads", "mie-murky", "cornette-shanks", "ramp:LO:HI", "--exposure", "--tone-map",
+                          "filmic", "reinhard", "--up", "--eye", "--target", "across the bounds' diagonal", "anterior", "superior"})
     EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
 }
 
