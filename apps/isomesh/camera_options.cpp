@@ -60,6 +60,12 @@ CameraDefaults patient_camera_defaults(const PatientFrame& frame) {
   d.from_name = "anterior";
   d.up_name = "superior";
   d.frame = frame.name;
+  // Scene axes to the patient's: y to superior, z to anterior, x to their cross product.
+  const Vec3 x = glm::cross(frame.superior, frame.anterior);
+  for (Light& l : d.lights) {
+    const Vec3 s = l.direction;
+    l.direction = s.x * x + s.y * frame.superior + s.z * frame.anterior + Vec3(0.0);
+  }
   return d;
 }
 

@@ -16,11 +16,13 @@
 #include "patient_frame.h"
 
 #include "isomesh/render/camera.h"
+#include "isomesh/render/light.h"
 
 #include <CLI/CLI.hpp>
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace isomesh::cli {
 
@@ -47,6 +49,10 @@ struct CameraDefaults {
   Vec3 up_along_view{0.0, 0.0, 1.0};  // up when the view runs along `up`
   std::string from_name, up_name;     // e.g. "anterior", "superior" ("" for scenes)
   std::string frame;                  // "RAS", "LPS", ... or "" for scenes
+  // The default key light, turned with the camera: scenes' dir:-0.4,-1,-0.6
+  // (from above, in front of the default view); in a patient frame the same
+  // with y as superior and z as anterior, so a face is lit, not its back.
+  std::vector<Light> lights = default_lights();
 };
 CameraDefaults scene_camera_defaults();
 CameraDefaults patient_camera_defaults(const PatientFrame& frame);

@@ -102,9 +102,11 @@ void run_compare(const CompareArgs& args) {
   Box3 mesh_box;
   for (std::size_t v = 0; v < mesh.vertex_count(); ++v) mesh_box.expand(Vec3(mesh.positions[v]));
   const std::optional<PatientFrame> frame = in.volume_info ? patient_frame(*in.volume_info) : std::nullopt;
-  const ChosenCamera chosen_camera = choose_camera(camera_request, camera_defaults(frame), mesh_box, size.width, size.height);
+  const CameraDefaults defaults = camera_defaults(frame);
+  const ChosenCamera chosen_camera = choose_camera(camera_request, defaults, mesh_box, size.width, size.height);
   const Camera& camera = chosen_camera.camera;
   SurfaceRenderOptions render;
+  render.lights = defaults.lights;
   render.background = kBackground;
 
   t = std::chrono::steady_clock::now();

@@ -227,7 +227,6 @@ void run_render(const RenderArgs& args) {
   const Vec3 fog_color = color_option("--fog-color", args.fog_color);
   std::vector<Light> lights;
   for (const std::string& l : args.lights) lights.push_back(parse_light(l));
-  if (lights.empty()) lights = default_lights();
   const CameraRequest camera_request = parse_camera_args(args.camera);
   const Vec3 background = color_option("--background", args.background);
   if (!(args.ambient >= 0.0 && std::isfinite(args.ambient))) throw InputError("--ambient: must be a number >= 0");
@@ -334,7 +333,9 @@ void run_render(const RenderArgs& args) {
                      ": the image would be empty (try another --transfer)");
   }
   const std::optional<PatientFrame> frame = loaded && loaded->volume_info ? patient_frame(*loaded->volume_info) : std::nullopt;
-  const ChosenCamera camera = choose_camera(camera_request, camera_defaults(frame), visible, width, height);
+  const CameraDefaults defaults = camera_defaults(frame);
+  const ChosenCamera camera = choose_camera(camera_request, defaults, visible, width, height);
+  if (lights.empty()) lights = defaults.lights;
 
   SurfaceImages surface;
   RenderScene rs;
@@ -510,7 +511,8 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--fog-color", args->fog_color, "--mode fog: linear colour of the fog R,G,B")->capture_default_str()->check(non_empty());
   cmd->add_option("--light", args->lights,
                   "A light (repeatable): dir:X,Y,Z (directional, the way it travels) or point:X,Y,Z (position, "
-                  "world coordinates); default one directional light from above, dir:-0.4,-1,-0.6")
+                  "world coordinates); default one directional light from above, dir:-0.4,-1,-0.6 (for scans in a patient frame the "
+                  "same from above and in front, y read as superior, z as anterior: dir:0.4,-0.6,-1 in RAS)")
       ->check(non_empty());
   add_camera_options(*cmd, args->camera);
   cmd->add_option("--exposure", args->exposure, "Exposure in stops: the linear image times 2^E before the tone map (-64..64)")

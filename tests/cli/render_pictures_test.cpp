@@ -99,8 +99,19 @@ TEST_F(Pictures, ScanInAPatientFrameIsSeenUprightFromAnterior) {
     EXPECT_NE(cam.find("up 0,0,1 (superior)"), std::string::npos) << r.out;
     EXPECT_NE(cam.find(ras ? "patient frame RAS" : "patient frame LPS"), std::string::npos) << r.out;
     // Upright: the small ball (superior) is at the top of the image, the big one below.
-    const auto [top, bottom] = top_and_bottom_widths(isomesh::read_png(path("s.png")));
+    const isomesh::Rgba8Image im = isomesh::read_png(path("s.png"));
+    const auto [top, bottom] = top_and_bottom_widths(im);
     EXPECT_LT(top, bottom * 3 / 4) << space;
+    // Lit from the front: the key light turns with the frame (in LPS too, the
+    // face and not the back of the head); ambient alone gives about 80.
+    int highest = -1, lowest = 0;
+    for (int y = 0; y < im.height; ++y)
+      if (!black(px(im, 32, y))) {
+        if (highest < 0) highest = y;
+        lowest = y;
+      }
+    // The big ball's centre: 11 of the snowman's 31 voxels up from its bottom, facing the camera.
+    EXPECT_GT(px(im, 32, lowest - (lowest - highest) * 11 / 31).r, 120) << space;
   }
   // The same samples with no patient frame are a scene's: from 1,0.8,1.6, y up.
   write_snowman(path("s.nrrd"), "");
