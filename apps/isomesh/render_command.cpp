@@ -128,13 +128,22 @@ struct RenderScene {
   double voxel = 0.0;   // world length of a voxel
   double fog = 0.0;     // --mode fog: density per world unit
   SurfaceImages* surface = nullptr;  // --mode iso fills it (depth and normals for --depth, --normals)
+  float* opacity = nullptr;          // volume and fog modes: the medium's largest opacity over the image
 };
+
+float largest_alpha(const ColorImage& image) {
+  float a = 0.0f;
+  for (std::size_t i = 0; i < image.size(); ++i) a = std::max(a, image.data()[i].a);
+  return a;
+}
 
 // One function per --mode; adding a mode is adding an entry.
 using ModeRenderer = std::function<ColorImage(const RenderScene&, const RenderArgs&)>;
 
 ColorImage render_volume_mode(const RenderScene& s, const RenderArgs&) {
-  return render_volume(*s.field, s.transfer, s.camera, s.options).color;
+  ColorImage image = render_volume(*s.field, s.transfer, s.camera, s.options).color;
+  *s.opacity = largest_alpha(image);
+  return image;
 }
 
 ColorImage render_fog_mode(const RenderScene& s, const RenderArgs& args) {
@@ -142,6 +151,7 @@ ColorImage render_fog_mode(const RenderScene& s, const RenderArgs& args) {
   const Vec3 background = o.background;
   o.background = Vec3(0.0);
   const VolumeImage objects = render_volume(*s.field, s.transfer, s.camera, o);
+  *s.opacity = largest_alpha(objects.color);
   // The background stands at the far side of the bounds' sphere.
   const double far = glm::length(s.camera.eye - s.bounds.center()) + 0.5 * glm::length(s.bounds.size());
   return fog_image(objects, s.fog, color_option("--fog-color", args.fog_color), background, far);
@@ -200,6 +210,9 @@ double fraction_near(const ColorImage& image, const Vec3& colour) {
   for (std::size_t i = 0; i < image.size(); ++i) near += within_one_level(png_bytes(image.data()[i]), ref);
   return image.size() ? double(near) / double(image.size()) : 1.0;
 }
+
+// A medium less opaque than this in every pixel (half a level of 8 bits) shows nothing.
+constexpr float kLeastOpacity = 1.0f / 510.0f;
 
 // Fog hides everything when this share of the pixels is the fog's colour.
 constexpr double kHiddenByFog = 0.99;
@@ -346,6 +359,8 @@ void run_render(const RenderArgs& args) {
   rs.bounds = bounds;
   rs.transfer = transfer;
   rs.camera = camera.camera;
+  float opacity = 1.0f;
+  rs.opacity = &opacity;
   const double fog_lost = args.fog.value_or(kDefaultFog);
   rs.fog = fog_density_per_unit(fog_lost, diagonal);
   VolumeRenderOptions& o = rs.options;
@@ -379,11 +394,12 @@ void run_render(const RenderArgs& args) {
   }
   expose_and_tone_map(image, args.exposure, tone);
 
-  // Nothing to see: a picture of the background alone says nothing, so none is written.
-  const Vec3 shown_background(tone_map(glm::vec3(background) * exposure_scale, tone));
-  if (args.mode == "iso" ? surface.hit_count() == 0 : fraction_near(image, shown_background) == 1.0) {
+  // Nothing to see: a picture of the background (or the fog) alone says
+  // nothing, so none is written: no ray met the surface, or the medium's
+  // opacity stays below half a level of 8 bits everywhere.
+  if (args.mode == "iso" ? surface.hit_count() == 0 : opacity < kLeastOpacity) {
     throw InputError(args.input + (args.mode == "iso" ? ": no ray meets the surface at threshold " + format_number(iso, 9)
-                                                     : ": nothing visible: every pixel is the background") +
+                                                     : ": nothing visible: the medium's opacity stays below 1/510 in every pixel") +
                      " from this camera (" + camera.description + "): the image would be empty");
   }
   double fog_share = 0.0;

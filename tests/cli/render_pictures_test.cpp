@@ -181,6 +181,7 @@ TEST_F(Pictures, EmptyPicturesAreRefused) {
   expect_bad_input(run("render sphere --mode iso --iso 5 -o " + path("x.png")), "no surface at threshold 5");
   expect_bad_input(run("render cloud --transfer bone --size 16x16 -o " + path("x.png")), "maps every value to density 0");
   expect_bad_input(run("render sphere --size 16x16 --eye 10,0,0 --target 20,0,0 -o " + path("x.png")), "nothing visible");
+  expect_bad_input(run("render sphere --mode fog --size 16x16 --eye 10,0,0 --target 20,0,0 -o " + path("x.png")), "nothing visible");
   expect_bad_input(run("render sphere --mode iso --size 16x16 --eye 10,0,0 --target 20,0,0 -o " + path("x.png")), "no ray meets");
   expect_bad_input(run("compare sphere -r 16 --size 16x16 --eye 10,0,0 --target 20,0,0 -o " + path("x.png")), "in view from this camera");
   // A volume whose values the transfer function maps to nothing, before any marching.
