@@ -1,7 +1,8 @@
 // isomesh render INPUT -o OUT.png [--mode volume|fog|iso] [--iso V] [--size WxH] [--step S] [--phase NAME[:g]]
 //                [--transfer PRESET] [--fog H] [--light dir:X,Y,Z|point:X,Y,Z ...]
 //                [--camera-from X,Y,Z | --eye X,Y,Z] [--target X,Y,Z] [--up X,Y,Z] [--fov DEG]
-//                [--exposure STOPS] [--tone-map none|reinhard|filmic] [--background R,G,B] [--pfm OUT.pfm] [--depth OUT.pfm] [--normals OUT.pfm] [--no-skip] [--threads N]
+//                [--exposure STOPS] [--tone-map none|reinhard|filmic] [--background R,G,B]
+//                [--pfm OUT.pfm] [--depth OUT.pfm] [--normals OUT.pfm] [--no-skip] [--threads N]
 #include "render_command.h"
 
 #include "camera_options.h"
