@@ -16,6 +16,8 @@
 #include "isomesh/render/camera.h"
 #include "isomesh/render/default_transfer.h"
 #include "isomesh/render/occupancy_grid.h"
+#include "isomesh/render/tone_map.h"
+#include "isomesh/render/view_defaults.h"
 #include "isomesh/render/volume_marcher.h"
 #include "isomesh/volume/block_range.h"
 #include "isomesh/volume/histogram.h"
@@ -222,11 +224,19 @@ std::shared_ptr<Mesh> extract(const py::object& source, std::optional<double> is
 // RGBA rows, row 0 at the top.
 py::array render(const py::object& source, std::pair<int, int> size, const std::optional<std::string>& transfer_text, double step,
                  double shadow_step, std::optional<double> optical_depth, double ambient, Index resolution,
-                 std::optional<int> threads) {
+                 std::optional<int> threads, double exposure, const std::string& tone_map_name) {
   const auto [width, height] = size;
   if (width < 1 || height < 1 || width > 16384 || height > 16384) throw InputError("size: width and height from 1 to 16384");
   if (!(step > 0.0) || !(shadow_step > 0.0)) throw InputError("step and shadow_step: must be positive (voxels)");
   if (!(ambient >= 0.0 && std::isfinite(ambient))) throw InputError("ambient: must be a number >= 0");
+  if (!(std::abs(exposure) <= 64.0)) throw InputError("exposure: must lie in -64..64 stops");
+  ToneMap tone = ToneMap::none;
+  try {
+    tone = tone_map_from_name(tone_map_name);
+  } catch (const std::exception&) {
+    throw InputError("tone_map: unknown tone map '" + tone_map_name + "'");
+  }
+  std::string frame;  // the patient frame of a scan's positions, as read
   std::optional<Scene> scene;
   std::optional<DenseVolume> volume;
   std::string name;
@@ -237,6 +247,7 @@ py::array render(const py::object& source, std::pair<int, int> size, const std::
     const Volume& v = source.cast<const Volume&>();
     name = v.name;
     hounsfield = v.info && v.info->hounsfield;
+    if (v.info) frame = v.info->frame;
     SampleVolume copy = v.samples;
     volume = std::move(copy).to_dense();
   } else if (py::isinstance<py::str>(source) || py::hasattr(source, "__fspath__")) {
@@ -248,6 +259,7 @@ py::array render(const py::object& source, std::pair<int, int> size, const std::
       py::gil_scoped_release unlocked;
       LoadedInput in = load_input(name, {resolution, 0.0}, {}, false);
       hounsfield = in.volume_info && in.volume_info->hounsfield;
+      if (in.volume_info) frame = in.volume_info->frame;
       volume = std::move(in.volume);
     }
   } else {
@@ -286,7 +298,15 @@ py::array render(const py::object& source, std::pair<int, int> size, const std::
         volume ? OccupancyGrid(BlockRange(*volume, 8), transfer) : OccupancyGrid::from_field(*field, bounds, transfer);
     o.skip = &occupancy;
     o.ambient = Vec3(ambient);
-    image = render_volume(*field, transfer, frame_bounds(bounds, width, height), o).color;
+    // The command's view: what is visible framed, scans upright from the front.
+    const ViewDefaults view = view_defaults(frame == "index" ? std::nullopt : patient_frame_from_code(frame));
+    o.lights = view.lights;
+    Box3 visible = visible_box(volume ? &*volume : nullptr, *field, bounds, transfer, kFramedDensity);
+    if (visible.empty()) visible = Box3::intersect(occupancy.occupied_box(), bounds);
+    if (visible.empty()) throw InputError(name + ": the transfer function maps every value to density 0: the image would be empty");
+    image = render_volume(*field, transfer, default_camera(view, visible, width, height), o).color;
+    for (std::size_t i = 0; i < image.size(); ++i) image.data()[i].a = 1.0f;
+    expose_and_tone_map(image, exposure, tone);
   }
   py::array_t<std::uint8_t> rgba({py::ssize_t(height), py::ssize_t(width), py::ssize_t(4)});
   std::uint8_t* out = rgba.mutable_data();
@@ -460,7 +480,8 @@ void add_library(py::module_& m) {
         py::arg("keep_largest") = 0, py::arg("min_triangles") = 0, py::arg("min_area") = 0.0);
   m.def("render", &render, py::arg("source"), py::kw_only(), py::arg("size") = std::pair<int, int>{512, 512},
         py::arg("transfer") = py::none(), py::arg("step") = 0.5, py::arg("shadow_step") = 1.0, py::arg("optical_depth") = py::none(),
-        py::arg("ambient") = 0.1, py::arg("resolution") = 128, py::arg("threads") = py::none());
+        py::arg("ambient") = 0.1, py::arg("resolution") = 128, py::arg("threads") = py::none(), py::arg("exposure") = 0.0,
+        py::arg("tone_map") = "filmic");
 }
 
 }  // namespace isomesh::python

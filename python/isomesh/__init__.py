@@ -223,7 +223,7 @@ def extract(source, iso=None, *, method="mc", resolution=128, threads=None, min_
 
 
 def render(source, *, size=(512, 512), transfer=None, step=0.5, shadow_step=1.0, optical_depth=None, ambient=0.1,
-           resolution=128, threads=None):
+           resolution=128, threads=None, exposure=0.0, tone_map="filmic"):
     """A ray-marched picture of the volume itself, as ``isomesh render`` makes it.
 
     Parameters
@@ -248,6 +248,13 @@ def render(source, *, size=(512, 512), transfer=None, step=0.5, shadow_step=1.0,
         Voxels across a scene's longest side (sets the step's length).
     threads : int, optional
         Threads to use (default: all cores).
+    exposure : float
+        Stops: the linear picture times 2**exposure before the tone map.
+    tone_map : {'filmic', 'reinhard', 'none'}
+        Applied in linear light before sRGB (the command's --tone-map).
+
+    The view is the command's: it frames what is visible (99% of the
+    density), scans in a patient frame upright from the front.
 
     Returns
     -------
@@ -256,8 +263,8 @@ def render(source, *, size=(512, 512), transfer=None, step=0.5, shadow_step=1.0,
     """
     return _isomesh.render(source, size=(int(size[0]), int(size[1])), transfer=transfer, step=float(step),
                            shadow_step=float(shadow_step), optical_depth=optical_depth, ambient=float(ambient),
-                           resolution=int(resolution),
-                           threads=_optional_threads(threads))
+                           resolution=int(resolution), threads=_optional_threads(threads), exposure=float(exposure),
+                           tone_map=str(tone_map))
 
 
 def _optional_threads(threads):

@@ -250,6 +250,12 @@ def test_render_of_a_volume_matches_the_command(nrrd, tmp_path):
     png = tmp_path / "v.png"
     assert run("render", nrrd, "--size", "32x24", "-o", png, "--quiet").returncode == 0
     np.testing.assert_array_equal(isomesh.render(isomesh.read_volume(nrrd), size=(32, 24)), read_png(png))
+    # The volume is in a patient frame (LPS, read in RAS+): seen from the front, as by the command;
+    # and the tone map and exposure options are the command's.
+    assert run("render", nrrd, "--size", "32x24", "--tone-map", "none", "--exposure", "1", "-o", png, "--quiet").returncode == 0
+    np.testing.assert_array_equal(isomesh.render(str(nrrd), size=(32, 24), tone_map="none", exposure=1.0), read_png(png))
+    with pytest.raises(ValueError, match="tone_map"):
+        isomesh.render(str(nrrd), size=(8, 8), tone_map="aces")
 
 
 @pytest.mark.parametrize("call,args", [
