@@ -30,10 +30,14 @@ int run_cli(int argc, char** argv, const std::function<void(CLI::App&)>& add_com
   add_commands(app);
   std::string names;
   bool known = false;
+  std::string command;  // the first argument that names a command: its help is the one to see
   for (const CLI::App* sub : app.get_subcommands({})) {
     names += (names.empty() ? "" : ", ") + sub->get_name();
     known |= argc > 1 && sub->get_name() == argv[1];
   }
+  for (int a = 1; a < argc && command.empty(); ++a)
+    for (const CLI::App* sub : app.get_subcommands({}))
+      if (sub->get_name() == argv[a]) command = sub->get_name();
   if (argc > 1 && argv[1][0] != '-' && !known) {
     std::cerr << "isomesh: unknown command '" << argv[1] << "' (commands: " << names << "; see isomesh --help)\n";
     return 2;
@@ -47,7 +51,7 @@ int run_cli(int argc, char** argv, const std::function<void(CLI::App&)>& add_com
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "isomesh: " << e.what() << " (see isomesh --help)\n";
+    std::cerr << "isomesh: " << e.what() << " (see isomesh " << (command.empty() ? "" : command + " ") << "--help)\n";
     return 2;
   } catch (const ParameterError& e) {
     // The library names its parameter; the command line names the flag.

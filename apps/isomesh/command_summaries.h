@@ -21,6 +21,8 @@ inline constexpr CommandSummary kCommandSummaries[] = {
     {"view", "Open a VTK window on the mesh of a scene or a volume, beside the volume itself"},
     {"bench", "Speed against accuracy: every method on analytic scenes, timed and measured"},
     {"compare", "Compare the mesh of a volume with its ray-marched iso surface"},
+    {"scenes", "List the built-in scenes, one line each"},
+    {"formats", "List the volume and mesh file formats, the raw layout options and the world frames"},
 };
 
 inline const char* command_description(std::string_view name) {

@@ -1,6 +1,6 @@
 // isomesh extract INPUT [--iso V] [--method NAME] [--resolution N | --voxel-size H]
 //                 -o OUT.{ply,obj,stl,off,vtp} [--stats FILE.json] [--threads T] [--ascii]
-//                 [--raw] [--nan-as outside|inside] [--inf-as sign|outside|inside]
+//                 [--vertex-rule separated|raw] [--nan-as outside|inside] [--inf-as sign|outside|inside]
 #include "extract_command.h"
 
 #include "command_summaries.h"
@@ -236,8 +236,8 @@ void run_extract(const ExtractArgs& args) {
   non_finite.report(r);
   r.add("method", args.method);
   r.add("iso", iso, format_number(iso, 9) + chosen.note);
-  r.add("vertex_rule", {{"raw", args.grid.raw}, {"min_edge_fraction", mopt.min_edge_fraction}},
-        args.grid.raw ? "raw (--raw): a sample equal to iso is inside and vertices may sit on it "
+  r.add("vertex_rule", {{"raw", args.grid.raw()}, {"min_edge_fraction", mopt.min_edge_fraction}},
+        args.grid.raw() ? "raw (--vertex-rule raw): a sample equal to iso is inside and vertices may sit on it "
                    "(coincident vertices, zero-area triangles)"
                  : "a sample equal to iso is inside; vertices kept " + format_number(mopt.min_edge_fraction) +
                        " of an edge from samples (no coincident vertices, no zero-area triangles)");
@@ -255,11 +255,15 @@ void run_extract(const ExtractArgs& args) {
   }
   seconds["mesh"] = mesh_seconds;
   if (keep.active()) seconds["pieces"] = pieces_seconds;
-  if (post_processed) seconds["refine"] = post_seconds;
+  // Named by the steps that ran (refine, smooth, decimate), not all called "refine".
+  std::string post_steps;
+  for (const auto& [ran, name] : {std::pair{args.refine, "refine"}, std::pair{args.smooth > 0, "smooth"}, std::pair{args.max_error > 0.0, "decimate"}})
+    if (ran) post_steps += (post_steps.empty() ? "" : "+") + std::string(name);
+  if (post_processed) seconds[post_steps] = post_seconds;
   seconds["measure"] = measure_seconds;
   seconds["write"] = write_seconds;
   seconds_line += ", mesh " + format_number(mesh_seconds, 3) +
-                  (keep.active() ? ", pieces " + format_number(pieces_seconds, 3) : "") + (post_processed ? ", refine " + format_number(post_seconds, 3) : "") +
+                  (keep.active() ? ", pieces " + format_number(pieces_seconds, 3) : "") + (post_processed ? ", " + post_steps + " " + format_number(post_seconds, 3) : "") +
                   ", measure " + format_number(measure_seconds, 3) +
                   ", write " + format_number(write_seconds, 3);
   r.add("seconds", seconds, seconds_line);
@@ -304,7 +308,7 @@ void add_extract_command(CLI::App& app) {
       "Samples equal to the threshold are inside; by default every vertex is kept at least\n"
       "1e-6 of an edge from the samples, so the mesh has no coincident vertices and no\n"
       "zero-area triangles and stays closed where the surface stays inside the volume;\n"
-      "--raw keeps the vertices where interpolation puts them (on such samples).\n") +
+      "--vertex-rule raw keeps the vertices where interpolation puts them (on such samples).\n") +
       non_finite_help +
       "\nOutput formats by extension: .ply and .stl binary (text with --ascii), .obj and .off\n"
       "text, .vtp VTK XML polydata (binary, text with --ascii).\n"
@@ -334,11 +338,13 @@ void add_extract_command(CLI::App& app) {
                 "Scenes only: move every vertex onto the field's exact surface (Newton steps along the gradient; "
                 "topology and orientation kept)");
   cmd->add_option("--smooth", args->smooth, "Taubin smoothing iterations (lambda 0.5, mu -0.53; the enclosed volume is restored)")
-      ->check(whole_in(0, 10000));
+      ->check(whole_in(0, 10000))
+      ->capture_default_str();
   cmd->add_option("--max-error", args->max_error,
                   "Decimate (OpenMesh's quadric decimater) keeping the original vertices within this many voxels of the result; "
-                  "closed manifold meshes stay so")
-      ->check(real_in(0.0, 1e6));
+                  "closed manifold meshes stay so (0: no decimation)")
+      ->check(real_in(0.0, 1e6))
+      ->capture_default_str();
   cmd->add_option("--save-volume", args->save_volume, "Also write the meshed samples as an OpenVDB file (.vdb, one FloatGrid)")
       ->check(non_empty());
   cmd->add_flag("--sparse", args->sparse,

@@ -9,6 +9,7 @@
 #include "extract_command.h"
 #include "forwarding.h"
 #include "info_command.h"
+#include "listing_commands.h"
 
 #include "isomesh/io/without_libraries.h"
 
@@ -18,7 +19,7 @@ int main(int argc, char** argv) {
   using namespace isomesh::cli;
   const std::string command = command_name(argc, argv);
   if (command == "view") run_sibling("isomesh-view", argv);
-  const bool runs_here = command == "info" || command == "extract";
+  const bool runs_here = command == "info" || command == "extract" || command == "scenes" || command == "formats";
   if (!runs_here) {
     for (const CommandSummary& c : kCommandSummaries) {
       if (command == c.name) run_sibling("isomesh-full", argv);
@@ -32,6 +33,10 @@ int main(int argc, char** argv) {
           add_info_command(app);
         } else if (name == "extract") {
           add_extract_command(app);
+        } else if (name == "scenes") {
+          add_scenes_command(app);
+        } else if (name == "formats") {
+          add_formats_command(app);
         } else {
           add_forwarded_command(app, c.name);
         }

@@ -22,7 +22,14 @@ void add_grid_options(CLI::App& cmd, GridArgs& args) {
   cmd.add_option("--threads,-j", args.threads, "Worker threads (0 = all cores; at most 4 x the cores)")
       ->check(thread_count())
       ->capture_default_str();
-  cmd.add_flag("--raw", args.raw, "Keep the raw output: vertices may sit on samples equal to the threshold (min_edge_fraction 0)");
+  cmd.add_option("--vertex-rule", args.vertex_rule,
+                 "Vertices at samples equal to the threshold: separated (kept 1e-6 of an edge from the sample: no "
+                 "coincident vertices or zero-area triangles) or raw (where interpolation puts them: on the sample)")
+      ->check(one_of({"separated", "raw"}, "vertex rule"))
+      ->capture_default_str();
+  // The old name, refused with the new one (exit code 2), out of --help.
+  cmd.add_flag_callback("--raw", [] { throw InputError("--raw: renamed --vertex-rule raw (vertices where interpolation puts them)"); })
+      ->group("");
 }
 
 std::string GridArgs::option_text() const {

@@ -1,6 +1,6 @@
 #pragma once
-// --resolution / --voxel-size, --threads and --raw, shared by the commands
-// that voxelize an input and mesh it.
+// --resolution / --voxel-size, --threads and --vertex-rule, shared by the
+// commands that voxelize an input and mesh it.
 #include "isomesh/core/grid_geometry.h"
 #include "isomesh/io/volume_reader.h"
 #include "isomesh/mesher/method.h"
@@ -16,7 +16,10 @@ struct GridArgs {
   Index resolution = 128;
   double voxel_size = 0.0;
   int threads = 0;
-  bool raw = false;
+  std::string vertex_rule = "separated";  // or "raw"
+
+  // Vertices where interpolation puts them (min_edge_fraction 0).
+  bool raw() const { return vertex_rule == "raw"; }
 
   VoxelizeOptions voxelize() const { return {resolution, voxel_size}; }
   // "--resolution 128" or "--voxel-size 0.01", for messages.
@@ -27,10 +30,10 @@ struct GridArgs {
   // option when the grid is impossible or would not fit in memory, before
   // any sample is made.
   void check_scene_grid(const std::string& input, const ReadOptions& read) const;
-  // The mesher options these arguments ask for (min_edge_fraction 0 with --raw).
+  // The mesher options these arguments ask for (min_edge_fraction 0 with --vertex-rule raw).
   MeshOptions mesh_options() const {
     MeshOptions o;
-    if (raw) o.min_edge_fraction = 0.0;
+    if (raw()) o.min_edge_fraction = 0.0;
     return o;
   }
 };

@@ -71,8 +71,12 @@ void run_info(const InfoArgs& args) {
   const ValueHistogram fine = histogram(kSuggestionBins);
   nlohmann::json pct = nlohmann::json::object();
   std::string pct_line;
-  for (double q : {0.01, 0.05, 0.25, 0.5, 0.75, 0.95, 0.99}) {
-    const double v = fine.percentile(q);
+  // Stored integers: the stored values themselves (nearest rank), not fractions of a bin.
+  const std::vector<double> qs = {0.01, 0.05, 0.25, 0.5, 0.75, 0.95, 0.99};
+  const std::vector<double> exact = in.stored ? stored_percentiles(*in.stored, qs) : std::vector<double>{};
+  for (std::size_t i = 0; i < qs.size(); ++i) {
+    const double q = qs[i];
+    const double v = exact.empty() ? fine.percentile(q) : exact[i];
     const std::string name = format_number(100.0 * q, 3) + "%";
     pct[name] = v;
     pct_line += (pct_line.empty() ? "" : ", ") + name + " " + format_number(v, 5);
@@ -104,9 +108,12 @@ void add_info_command(CLI::App& app) {
   cmd->footer(std::string(
       "INPUT is anything extract takes; scenes are voxelized first (--resolution).\n"
       "Suggested thresholds: Otsu's two-class threshold; for CT numbers in Hounsfield\n"
-      "units also skin (-500) and bone (300). Percentiles and Otsu use 1024 bins.\n") + volume_help);
+      "units also skin (-500) and bone (300). Otsu uses 1024 bins of the finite samples;\n"
+      "percentiles are stored values for integer samples (nearest rank), else read from those bins.\n") + volume_help);
   cmd->add_option("input", args->input, "Scene name, scene file or volume file")->required()->check(non_empty());
   add_grid_options(*cmd, args->grid);
+  cmd->remove_option(cmd->get_option("--vertex-rule"));  // a mesher option: info makes no mesh
+  cmd->remove_option(cmd->get_option("--raw"));
   add_volume_options(*cmd, args->volume);
   cmd->add_option("--bins", args->bins, "Bins of the printed histogram")->capture_default_str()->check(whole_in(1, 4096));
   cmd->add_option("--stats", args->stats, "Also write the printed figures as JSON to this file")->check(non_empty());

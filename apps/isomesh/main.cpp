@@ -6,6 +6,7 @@
 #include "extract_command.h"
 #include "forwarding.h"
 #include "info_command.h"
+#include "listing_commands.h"
 #include "render_command.h"
 #include "sweep_command.h"
 
@@ -19,5 +20,7 @@ int main(int argc, char** argv) {
     isomesh::cli::add_forwarded_command(app, "view");
     isomesh::cli::add_bench_command(app);
     isomesh::cli::add_compare_command(app);
+    isomesh::cli::add_scenes_command(app);
+    isomesh::cli::add_formats_command(app);
   });
 }

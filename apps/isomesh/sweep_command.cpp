@@ -1,5 +1,5 @@
 // isomesh sweep INPUT [--from A] [--to B] [--count N] [--method mc,...] [--csv OUT.csv]
-//               [--chart OUT.png] [--resolution N | --voxel-size H] [--threads T] [--raw]
+//               [--chart OUT.png] [--resolution N | --voxel-size H] [--threads T] [--vertex-rule separated|raw]
 //               [--nan-as outside|inside] [--inf-as sign|outside|inside] [--quiet]
 //
 // Meshes one volume at N thresholds with each method and measures every mesh:
@@ -214,7 +214,7 @@ void run_sweep(const SweepArgs& args) {
     Report nf;
     non_finite.report(nf);
     std::cout << "# non_finite " << nf.json()["non_finite"].dump() << "\n# vertex_rule "
-              << (args.grid.raw ? "raw (--raw)" : "kept " + format_number(options.min_edge_fraction) + " of an edge from samples")
+              << (args.grid.raw() ? "raw (--vertex-rule raw)" : "kept " + format_number(options.min_edge_fraction) + " of an edge from samples")
               << "; seconds: extraction only\n";
     print_table(std::cout, rows);
   }
@@ -244,7 +244,7 @@ void run_sweep(const SweepArgs& args) {
     ChartSpec spec;
     const GridGeometry& g = in.volume.geometry();
     spec.title = "isomesh sweep " + args.input + " (" + std::to_string(g.nx()) + " x " + std::to_string(g.ny()) + " x " +
-                 std::to_string(g.nz()) + (args.grid.raw ? ", raw" : "") + ")";
+                 std::to_string(g.nz()) + (args.grid.raw() ? ", raw" : "") + ")";
     spec.x_label = "threshold";
     spec.panel_labels = {"area", "components", "Euler characteristic"};
     spec.panel_integer = {false, true, true};
@@ -272,7 +272,7 @@ void add_sweep_command(CLI::App& app) {
       "line per method, with gnuplot (Debian's gnuplot-nox; $ISOMESH_GNUPLOT overrides), stopped\n"
       "after 120 s ($ISOMESH_GNUPLOT_TIMEOUT seconds).\n"
       "Inside is where the value is at or above the threshold; samples equal to it are inside\n"
-      "(vertices kept 1e-6 of an edge from them unless --raw).\n") +
+      "(vertices kept 1e-6 of an edge from them unless --vertex-rule raw).\n") +
       volume_help + non_finite_help +
       "\nExit codes: 0 ok, 2 bad input or option or unwritable output (no file is written),\n"
       "1 failed write (disk full) or internal failure (including gnuplot failing), 128 + N when\n"

@@ -74,12 +74,18 @@ std::string shown(const std::string& s) { return "'" + (s.size() > 40 ? s.substr
 }  // namespace
 
 const char* const volume_help =
+    "Volume file formats, the raw layout options and --frame: isomesh formats; built-in scenes:\n"
+    "isomesh scenes.\n";
+
+const char* const volume_formats_text =
     "Volume files: NRRD (.nrrd, .nhdr), MetaImage (.mha, .mhd), VTK image data (.vti, and\n"
     "legacy .vtk STRUCTURED_POINTS), NIfTI-1 (.nii, .nii.gz), INRIMAGE (.inr, .inr.gz),\n"
     "OpenVDB (.vdb: the first float grid, or --grid NAME), raw (.raw, .bin), and a folder\n"
     "of DICOM slices (one series, ordered by ImagePositionPatient). Spacing,\n"
-    "origin and orientation carry through: mesh coordinates are the file's world coordinates\n"
-    "(millimetres for scans). A raw file needs --raw-dims X,Y,Z and --raw-type T (uint8 int8\n"
+    "origin and orientation carry through: mesh coordinates are world coordinates\n"
+    "(millimetres for scans); --frame auto (default) puts every scan in a patient frame in\n"
+    "RAS+ (NIfTI's frame; DICOM's and ITK's MetaImage's LPS+ turned, a NRRD by its space),\n"
+    "--frame lps in LPS+, --frame index in sample indices. A raw file needs --raw-dims X,Y,Z and --raw-type T (uint8 int8\n"
     "uint16 int16 uint32 int32 float32 float64); --raw-endian little|big (default little),\n"
     "--spacing X,Y,Z (default 1,1,1), --raw-header BYTES to skip; the file must hold exactly\n"
     "the header and the samples. Given --raw-dims, INPUT is read as raw whatever its name.\n"

@@ -34,7 +34,9 @@ struct VolumeArgs {
 
 void add_volume_options(CLI::App& cmd, VolumeArgs& args);
 
-// Help text for the command's footer: the input formats and the raw options.
+// The input formats and the raw options, as `isomesh formats` prints them.
+extern const char* const volume_formats_text;
+// One line for a command's footer, pointing to `isomesh formats` and `isomesh scenes`.
 extern const char* const volume_help;
 
 }  // namespace isomesh::cli

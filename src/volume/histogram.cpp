@@ -68,6 +68,40 @@ double ValueHistogram::percentile(double q) const {
   return max;
 }
 
+std::vector<double> stored_percentiles(const SampleVolume& volume, const std::vector<double>& qs) {
+  if (volume.is_float()) return {};
+  const std::vector<std::uint64_t>& counts = volume.stored_counts();
+  const std::vector<float>& table = volume.value_table();
+  std::vector<std::pair<float, std::uint64_t>> values;  // (value, samples) of the finite codes present
+  std::uint64_t total = 0;
+  for (std::size_t s = 0; s < counts.size(); ++s)
+    if (counts[s] > 0 && std::isfinite(table[s])) {
+      values.emplace_back(table[s], counts[s]);
+      total += counts[s];
+    }
+  std::sort(values.begin(), values.end());  // a negative slope reverses the codes' order
+  std::vector<double> out;
+  for (double q : qs) {
+    if (values.empty()) {
+      out.push_back(0.0);
+      continue;
+    }
+    // The smallest value whose cumulative count reaches ceil(q * total) (at least one sample).
+    const auto rank = std::max<std::uint64_t>(1, std::uint64_t(std::ceil(q * double(total))));
+    std::uint64_t seen = 0;
+    double v = values.back().first;
+    for (const auto& [value, n] : values) {
+      seen += n;
+      if (seen >= rank) {
+        v = value;
+        break;
+      }
+    }
+    out.push_back(v);
+  }
+  return out;
+}
+
 double otsu_threshold(const ValueHistogram& h) {
   // Class sums over bins 0..t-1 (below) and t..n-1 (above); maximise
   // w0 w1 (mu0 - mu1)^2 over the boundary t.

@@ -2,6 +2,7 @@
 // behind (none on error), formats, determinism across thread counts.
 #include <OpenMesh/Core/IO/MeshIO.hh>
 
+#include "isomesh/field/scene.h"
 #include "isomesh/io/nrrd.h"
 #include "isomesh/mesh/tri_mesh.h"
 #include "isomesh/mesher/method.h"
@@ -262,7 +263,7 @@ TEST_F(Cli, HelpExplainsTheCommand) {
 }  // namespace
 
 // ---------------------------------------------------------------------------
-// Non-finite samples, --raw, and `isomesh sweep` (issue 3).
+// Non-finite samples, --vertex-rule raw, and `isomesh sweep` (issue 3).
 
 namespace {
 
@@ -410,12 +411,12 @@ TEST_F(Cli, RawKeepsVerticesOnSamplesEqualToTheThreshold) {
     EXPECT_EQ(j["coincident_vertices"], 0);
     EXPECT_EQ(j["degenerate_triangles"], 0);
 
-    r = run("extract " + path("one.nrrd") + " --iso 5 --raw --method " + method + " -o " + path("o.off") + " --stats " + path("o.json"));
+    r = run("extract " + path("one.nrrd") + " --iso 5 --vertex-rule raw --method " + method + " -o " + path("o.off") + " --stats " + path("o.json"));
     ASSERT_EQ(r.exit_code, 0) << r.err;
     j = read_json(path("o.json"));
     EXPECT_EQ(j["vertex_rule"]["raw"], true);
     EXPECT_EQ(j["vertex_rule"]["min_edge_fraction"], 0.0);
-    EXPECT_NE(r.out.find("raw (--raw)"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("raw (--vertex-rule raw)"), std::string::npos) << r.out;
     EXPECT_EQ(j["vertices"], 6);
     EXPECT_EQ(j["coincident_vertices"], 5);
     EXPECT_EQ(j["degenerate_triangles"], 8);
@@ -477,8 +478,8 @@ TEST_F(Cli, SweepCsvMatchesExtractStats) {
   for (const Input& in : {Input{"gyroid -r 40 --from -0.4 --to 0.4 --count 5", "gyroid -r 40"},
                           Input{path("holey.nrrd") + " --from 300 --to 900 --count 4 --nan-as inside",
                                 path("holey.nrrd") + " --nan-as inside"},
-                          Input{path("holey.nrrd") + " --from 600 --to 600 --count 1 --nan-as outside --raw",
-                                path("holey.nrrd") + " --nan-as outside --raw"}}) {
+                          Input{path("holey.nrrd") + " --from 600 --to 600 --count 1 --nan-as outside --vertex-rule raw",
+                                path("holey.nrrd") + " --nan-as outside --vertex-rule raw"}}) {
     const Result r = run("sweep " + in.args + " --csv " + path("s.csv"));
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const auto csv = read_csv(path("s.csv"));
@@ -552,10 +553,10 @@ TEST_F(Cli, SweepHelpExplainsEveryOption) {
   const Result r = run("sweep --help");
   EXPECT_EQ(r.exit_code, 0);
   for (const char* word : {"--from", "--to", "--count", "--method", "--csv", "--chart", "--resolution", "--voxel-size", "--threads",
-                           "--raw", "--nan-as", "--inf-as", "--quiet", "gnuplot", "boundary_loops", "descending"})
+                           "--vertex-rule", "--nan-as", "--inf-as", "--quiet", "gnuplot", "boundary_loops", "descending"})
     EXPECT_NE(r.out.find(word), std::string::npos) << word;
   const Result e = run("extract --help");
-  for (const char* word : {"--raw", "--nan-as", "--inf-as", "equal to the threshold"})
+  for (const char* word : {"--vertex-rule", "--nan-as", "--inf-as", "equal to the threshold"})
     EXPECT_NE(e.out.find(word), std::string::npos) << word;
 }
 
@@ -580,4 +581,45 @@ TEST_F(Cli, ConstantVolumeGivesAnEmptyMeshAndAWarning) {
     EXPECT_EQ(row[0], "5");
     EXPECT_EQ(row[3], "0");
   }
+}
+
+// Options that read alike (issue 17): old names refused with the new one, a
+// bad option pointing to its command's help, the listings, the step names.
+TEST_F(Cli, RenamedOptionsAndListings) {
+  for (const char* command : {"extract sphere -o ", "sweep sphere --csv "}) {
+    const Result r = run(std::string(command) + path("x.out") + " --raw");
+    expect_bad_input(r, "--raw: renamed --vertex-rule raw");
+  }
+  expect_bad_input(run("extract sphere -o " + path("x.ply") + " --vertex-rule ties"), "--vertex-rule");
+  for (const char* command : {"extract", "render", "info"}) {
+    const Result r = run(std::string(command) + " sphere --no-such-option");
+    expect_bad_input(r, std::string("(see isomesh ") + command + " --help)");
+  }
+  EXPECT_EQ(run("info --help").out.find("--vertex-rule"), std::string::npos);
+  EXPECT_NE(run("extract --help").out.find("--smooth INT:in 0..10000=0"), std::string::npos);
+  EXPECT_EQ(file_count(), 0u);
+
+  // Every built-in scene, one line each, with its threshold.
+  const Result scenes = run("scenes");
+  ASSERT_EQ(scenes.exit_code, 0) << scenes.err;
+  std::vector<std::string> first_words;
+  std::istringstream lines(scenes.out);
+  for (std::string line; std::getline(lines, line);) {
+    first_words.push_back(line.substr(0, line.find(' ')));
+    EXPECT_NE(line.find("(iso "), std::string::npos) << line;
+  }
+  EXPECT_EQ(first_words, isomesh::builtin_scene_names());
+  const Result formats = run("formats");
+  ASSERT_EQ(formats.exit_code, 0) << formats.err;
+  for (const char* word : {"NRRD", "NIfTI-1", "DICOM", "--raw-dims", "--frame", ".vtp"})
+    EXPECT_NE(formats.out.find(word), std::string::npos) << word;
+  // The format paragraph lives there, not in each command's help.
+  EXPECT_EQ(run("extract --help").out.find("--raw-endian little|big (default little)"), std::string::npos);
+  EXPECT_NE(run("extract --help").out.find("isomesh formats"), std::string::npos);
+
+  // The post-processing time is named by the steps that ran.
+  const Result s = run("extract sphere -r 16 --smooth 2 -o " + path("s.ply"));
+  const std::string seconds = s.out.substr(s.out.find("\nseconds"), s.out.find('\n', s.out.find("\nseconds") + 1) - s.out.find("\nseconds"));
+  EXPECT_NE(seconds.find(", smooth "), std::string::npos) << seconds;
+  EXPECT_EQ(seconds.find("refine"), std::string::npos) << seconds;
 }

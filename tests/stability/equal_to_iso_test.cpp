@@ -9,7 +9,7 @@
 //    edge from both samples, so the vertices of the edges that leave a sample
 //    at iso do not coincide: no coincident vertices and no zero-area
 //    triangles, and the surface moves by at most 1e-6 of a voxel.
-//  - With min_edge_fraction = 0 (--raw) those vertices sit on the sample:
+//  - With min_edge_fraction = 0 (--vertex-rule raw) those vertices sit on the sample:
 //    coincident vertices and zero-area triangles, as the cases below show.
 //  - Where the border samples are outside the surface stays inside the
 //    volume and is closed and manifold; where inside samples reach the border

@@ -8,6 +8,9 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <algorithm>
+#include <cstdint>
+#include <vector>
 
 namespace {
 
@@ -127,6 +130,30 @@ TEST(Histogram, StoredSamplesGiveTheirFloatCopysHistogram) {
       EXPECT_EQ(all, v.size());
     }
   EXPECT_EQ(compared, 64);
+}
+
+}  // namespace
+
+namespace {
+
+// Stored integer samples: percentiles are stored values (nearest rank), also
+// with a negative slope, which reverses the order of the codes.
+TEST(StoredPercentiles, NearestRankOfTheStoredValues) {
+  isomesh::GridGeometry g;
+  g.dims = {10, 1, 1};
+  for (double slope : {1.0, -2.0}) {
+    isomesh::SampleVolume v(g, isomesh::StoredType::uint8, slope, 0.0);
+    auto* s = static_cast<std::uint8_t*>(v.stored_data());
+    // Codes 0 (x4), 3 (x3), 7 (x2), 200 (x1).
+    const std::uint8_t codes[10] = {0, 3, 0, 7, 3, 0, 200, 3, 7, 0};
+    std::copy(codes, codes + 10, s);
+    const std::vector<double> p = isomesh::stored_percentiles(v, {0.0, 0.1, 0.4, 0.41, 0.7, 0.71, 0.9, 0.91, 1.0});
+    if (slope > 0)
+      EXPECT_EQ(p, (std::vector<double>{0, 0, 0, 3, 3, 7, 7, 200, 200}));
+    else  // values 0, -6, -14, -400: sorted -400 (x1), -14 (x2), -6 (x3), 0 (x4); cumulative 1, 3, 6, 10
+      EXPECT_EQ(p, (std::vector<double>{-400, -400, -6, -6, 0, 0, 0, 0, 0}));
+  }
+  EXPECT_TRUE(isomesh::stored_percentiles(isomesh::SampleVolume(isomesh::DenseVolume(g)), {0.5}).empty());
 }
 
 }  // namespace

@@ -29,6 +29,12 @@ ValueHistogram value_histogram(const DenseVolume& volume, int bins = 256);
 // the count of each stored value (one pass over the samples, none per bin).
 ValueHistogram value_histogram(const SampleVolume& volume, int bins = 256);
 
+// Percentiles of stored integer samples, exactly: for each q in [0, 1] the
+// smallest value at or below which a fraction q of the finite samples lie
+// (nearest rank), so 8-bit data gives stored values, not fractions of a bin.
+// Empty for float samples (use the histogram's percentile).
+std::vector<double> stored_percentiles(const SampleVolume& volume, const std::vector<double>& qs);
+
 // Otsu's threshold (Otsu 1979): the bin boundary that maximises the
 // between-class variance of the two classes it separates. Returns the
 // boundary's value; min for a histogram with fewer than two occupied bins.
