@@ -29,6 +29,7 @@
 #include "isomesh/mesher/method.h"
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -37,6 +38,25 @@
 
 namespace isomesh::cli {
 namespace {
+
+// An error bound as given: a number of voxels, or of world units with "mm".
+struct ErrorBound {
+  double value = 0.0;
+  bool world = false;
+};
+
+std::optional<ErrorBound> parse_error_bound(std::string text) {
+  ErrorBound b;
+  if (text.size() > 2 && text.compare(text.size() - 2, 2, "mm") == 0) {
+    b.world = true;
+    text.resize(text.size() - 2);
+  }
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), b.value);
+  if (text.empty() || ec != std::errc() || end != text.data() + text.size() || !std::isfinite(b.value) || b.value < 0.0 ||
+      b.value > 1e6)
+    return std::nullopt;
+  return b;
+}
 
 struct ExtractArgs {
   std::string input;
@@ -54,7 +74,7 @@ struct ExtractArgs {
   // Output refinement, in this order (each optional):
   bool refine = false;         // vertices onto a procedural field's exact surface
   int smooth = 0;              // Taubin iterations (volume restored)
-  double max_error = 0.0;      // decimate within this Hausdorff bound, in voxels
+  std::string max_error = "0";  // decimate within this Hausdorff bound: voxels, or world units as "0.2mm"
   std::string save_volume;     // also write the meshed volume as .vdb
   ComponentArgs components;
   bool sparse = false;         // scenes: voxelize and mesh only the band around iso
@@ -93,7 +113,7 @@ void run_extract(const ExtractArgs& args) {
     check_openvdb_output(args.save_volume);
   }
   if (args.smooth < 0 || args.smooth > 10000) throw InputError("--smooth: the number of iterations must lie in 0..10000");
-  if (!(args.max_error >= 0.0) || !std::isfinite(args.max_error)) throw InputError("--max-error: must be a number of voxels >= 0");
+
   if (args.iso && !std::isfinite(*args.iso)) throw InputError("--iso: the threshold must be a finite number");
   check_distinct_outputs({{"-o", args.output}, {"--stats", args.stats}, {"--save-volume", args.save_volume}});
   const MeshMethod method = mesh_method_from_name(args.method);
@@ -181,6 +201,8 @@ void run_extract(const ExtractArgs& args) {
   // Refinement steps, each reported; the figures below are of the final mesh.
   const Vec3 h = grid.spacing;
   const double voxel = std::max({h.x, h.y, h.z});
+  const ErrorBound max_error = *parse_error_bound(args.max_error);  // checked by the option's validator
+  const double max_error_world = max_error.world ? max_error.value : max_error.value * voxel;
   nlohmann::json post = nlohmann::json::object();
   std::string post_line;
   t = std::chrono::steady_clock::now();
@@ -192,20 +214,21 @@ void run_extract(const ExtractArgs& args) {
   }
   // The half-edge mesh only where smoothing or decimation need its connectivity.
   std::optional<TriMesh> mesh;
-  if (args.smooth > 0 || args.max_error > 0.0) mesh = to_trimesh(indexed);
+  if (args.smooth > 0 || max_error.value > 0.0) mesh = to_trimesh(indexed);
   if (args.smooth > 0) {
     taubin_smooth(*mesh, args.smooth);
     post["smooth"] = args.smooth;
     post_line += std::string(post_line.empty() ? "" : "; ") + "Taubin " + std::to_string(args.smooth) + " iterations";
   }
-  if (args.max_error > 0.0) {
+  if (max_error.value > 0.0) {
     const std::size_t before = mesh->n_faces();
-    decimate(*mesh, {args.max_error * voxel, 0});
-    post["decimate"] = {{"max_error_voxels", args.max_error}, {"max_error", args.max_error * voxel}, {"triangles_before", before}};
+    decimate(*mesh, {max_error_world, 0});
+    post["decimate"] = {{"max_error_voxels", max_error_world / voxel}, {"max_error", max_error_world}, {"triangles_before", before}};
     post_line += std::string(post_line.empty() ? "" : "; ") + "decimated " + std::to_string(before) + " -> " +
-                 std::to_string(mesh->n_faces()) + " triangles within " + format_number(args.max_error) + " voxel";
+                 std::to_string(mesh->n_faces()) + " triangles within " + format_number(max_error_world / voxel) + " voxel (" +
+                 format_number(max_error_world) + " world units)";
   }
-  const bool post_processed = args.refine || args.smooth > 0 || args.max_error > 0.0;
+  const bool post_processed = args.refine || args.smooth > 0 || max_error.value > 0.0;
   if (mesh) indexed = to_indexed(*mesh);
   const double post_seconds = seconds_since(t);
 
@@ -257,7 +280,7 @@ void run_extract(const ExtractArgs& args) {
   if (keep.active()) seconds["pieces"] = pieces_seconds;
   // Named by the steps that ran (refine, smooth, decimate), not all called "refine".
   std::string post_steps;
-  for (const auto& [ran, name] : {std::pair{args.refine, "refine"}, std::pair{args.smooth > 0, "smooth"}, std::pair{args.max_error > 0.0, "decimate"}})
+  for (const auto& [ran, name] : {std::pair{args.refine, "refine"}, std::pair{args.smooth > 0, "smooth"}, std::pair{max_error.value > 0.0, "decimate"}})
     if (ran) post_steps += (post_steps.empty() ? "" : "+") + std::string(name);
   if (post_processed) seconds[post_steps] = post_seconds;
   seconds["measure"] = measure_seconds;
@@ -341,9 +364,13 @@ void add_extract_command(CLI::App& app) {
       ->check(whole_in(0, 10000))
       ->capture_default_str();
   cmd->add_option("--max-error", args->max_error,
-                  "Decimate (OpenMesh's quadric decimater) keeping the original vertices within this many voxels of the result; "
-                  "closed manifold meshes stay so (0: no decimation)")
-      ->check(real_in(0.0, 1e6))
+                  "Decimate (OpenMesh's quadric decimater) keeping the original vertices within this bound of the result: "
+                  "voxels (0.5), or world units with mm (0.2mm); closed manifold meshes stay so (0: no decimation)")
+      ->check(CLI::Validator(
+          [](const std::string& t) {
+            return parse_error_bound(t) ? std::string() : "voxels (0.5) or world units (0.2mm), 0 or more, not '" + t + "'";
+          },
+          "E[mm]"))
       ->capture_default_str();
   cmd->add_option("--save-volume", args->save_volume, "Also write the meshed samples as an OpenVDB file (.vdb, one FloatGrid)")
       ->check(non_empty());

@@ -617,6 +617,17 @@ TEST_F(Cli, RenamedOptionsAndListings) {
   EXPECT_EQ(run("extract --help").out.find("--raw-endian little|big (default little)"), std::string::npos);
   EXPECT_NE(run("extract --help").out.find("isomesh formats"), std::string::npos);
 
+  // Error bounds in voxels, or in world units with mm: -r 32 on the sphere's
+  // 1.2-wide box is 0.0375 per voxel, so 0.5 voxel is 0.01875.
+  const Result v = run("extract sphere -r 32 --max-error 0.5 -o " + path("v.ply"));
+  const Result w = run("extract sphere -r 32 --max-error 0.01875mm -o " + path("w.ply"));
+  ASSERT_EQ(v.exit_code, 0) << v.err;
+  ASSERT_EQ(w.exit_code, 0) << w.err;
+  EXPECT_TRUE(slurp(path("v.ply")) == slurp(path("w.ply")));
+  EXPECT_NE(w.out.find("within 0.5 voxel (0.01875 world units)"), std::string::npos) << w.out;
+  expect_bad_input(run("extract sphere --max-error 1m -o " + path("x.ply")), "--max-error");
+  expect_bad_input(run("extract sphere --max-error -1 -o " + path("x.ply")), "--max-error");
+
   // The post-processing time is named by the steps that ran.
   const Result s = run("extract sphere -r 16 --smooth 2 -o " + path("s.ply"));
   const std::string seconds = s.out.substr(s.out.find("\nseconds"), s.out.find('\n', s.out.find("\nseconds") + 1) - s.out.find("\nseconds"));
