@@ -62,7 +62,7 @@ void add_component_options(CLI::App& command, ComponentArgs& args) {
           "SIZE"));
 }
 
-void add_component_report(Report& report, const ComponentArgs& args, const ComponentFilterReport& d) {
+void add_component_report(Report& report, const ComponentArgs& args, const ComponentFilterReport& d, const std::string& unit) {
   const ComponentFilter f = args.filter();
   if (!f.active()) return;
   std::string rule;
@@ -80,7 +80,7 @@ void add_component_report(Report& report, const ComponentArgs& args, const Compo
               {"min_area", f.min_area}},
              component_summary(d) + " (" + rule + "); dropped " + std::to_string(d.dropped_triangles) +
                  (d.dropped_triangles == 1 ? " triangle, " : " triangles, ") + format_number(d.dropped_area, 6) +
-                 " of area");
+                 (unit.empty() ? " of area" : " " + unit + "² of area"));
 }
 
 std::string component_summary(const ComponentFilterReport& d) {

@@ -25,7 +25,9 @@ void add_component_options(CLI::App& command, ComponentArgs& args);
 
 // "pieces": how many there were, how many were dropped and what they held;
 // nothing when neither option was given.
-void add_component_report(Report& report, const ComponentArgs& args, const ComponentFilterReport& dropped);
+// `unit` is the length unit ("mm" on scans, "" otherwise) for the area.
+void add_component_report(Report& report, const ComponentArgs& args, const ComponentFilterReport& dropped,
+                          const std::string& unit);
 
 // "kept 1 of 1608 pieces (93.8% of the area)".
 std::string component_summary(const ComponentFilterReport& dropped);

@@ -265,7 +265,7 @@ void run_extract(const ExtractArgs& args) {
                  : "a sample equal to iso is inside; vertices kept " + format_number(mopt.min_edge_fraction) +
                        " of an edge from samples (no coincident vertices, no zero-area triangles)");
   if (searched) add_resolution_search(r, args.goal, *searched);
-  add_component_report(r, args.components, pieces);
+  add_component_report(r, args.components, pieces, length_unit(in));
   if (post_processed) r.add("refinement", post, post_line);
   r.add("vertices", m.vertices);
   r.add("triangles", m.triangles);
