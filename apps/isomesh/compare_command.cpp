@@ -134,6 +134,7 @@ void run_compare(const CompareArgs& args) {
   labels.titles[2] = "DEPTH: MARCHED - MESH";
   labels.scale_voxels = kHeatScaleVoxels;
   labels.voxel = voxel;
+  if (length_unit(in) == "mm") labels.unit = "MM";
   labels.background = kBackground;
   const ColorImage picture = compose_compare_picture(cast.color, marched.color, heat, labels);
   write_png(args.output, picture);

@@ -81,7 +81,7 @@ ColorImage compose_compare_picture(const ColorImage& mesh, const ColorImage& mar
   centred(out, x0 + bar / 2, ty, "0 VOXEL", bar - 2 * (text_width(hi, s) + 2 * s), s);
   draw_text(out, x0 + bar - text_width(hi, s), ty, hi, kText, s);
   centred(out, 2 * w + w / 2, ty + text_height(s) + 3 * s,
-          sv + " VOXEL = " + format_number(labels.scale_voxels * labels.voxel, 4) + " WORLD UNITS", w - 2 * s, s);
+          sv + " VOXEL = " + format_number(labels.scale_voxels * labels.voxel, 4) + " " + labels.unit, w - 2 * s, s);
   return out;
 }
 

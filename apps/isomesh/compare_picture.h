@@ -16,6 +16,7 @@ struct ComparePicture {
   std::string titles[3];            // above each panel
   double scale_voxels = 0.5;        // the heat map's full colour
   double voxel = 1.0;               // world length of a voxel
+  std::string unit = "WORLD UNITS";  // of the world length: "MM" on scans
   glm::vec4 background{0.12f, 0.12f, 0.14f, 1.0f};
 };
 
