@@ -14,7 +14,15 @@ void add_resolution_goal_options(CLI::App& cmd, ResolutionGoalArgs& args) {
   CLI::Option* tolerance =
       cmd.add_option("--tolerance", args.tolerance,
                      "Scenes only: choose the coarsest resolution whose mesh lies within this distance of the true "
-                     "surface (world units; largest distance at points inside every triangle, measured on the fly)")
+                     "surface, in world units (0.01, or 0.01mm as --max-error writes them: not voxels, since the "
+                     "voxel is what is chosen); largest distance at points inside every triangle, measured on the fly")
+          // "0.01mm" reads as 0.01: world units, written as other error bounds write them.
+          ->transform(CLI::Validator(
+              [](std::string& text) {
+                if (text.size() > 2 && text.compare(text.size() - 2, 2, "mm") == 0) text.resize(text.size() - 2);
+                return std::string();
+              },
+              "E[mm]"))
           ->check(positive_real());
   CLI::Option* budget = cmd.add_option("--max-triangles", args.max_triangles,
                                        "Scenes only: choose the finest resolution whose mesh has at most this many triangles "

@@ -628,6 +628,13 @@ TEST_F(Cli, RenamedOptionsAndListings) {
   expect_bad_input(run("extract sphere --max-error 1m -o " + path("x.ply")), "--max-error");
   expect_bad_input(run("extract sphere --max-error -1 -o " + path("x.ply")), "--max-error");
 
+  // --tolerance is in world units (the voxel is what it chooses), written plain or with mm.
+  const Result t1 = run("extract sphere --tolerance 0.01 -o " + path("t1.ply"));
+  const Result t2 = run("extract sphere --tolerance 0.01mm -o " + path("t2.ply"));
+  ASSERT_EQ(t2.exit_code, 0) << t2.err;
+  EXPECT_TRUE(slurp(path("t1.ply")) == slurp(path("t2.ply")));
+  expect_bad_input(run("extract sphere --tolerance 0.01m -o " + path("x.ply")), "--tolerance");
+
   // The post-processing time is named by the steps that ran.
   const Result s = run("extract sphere -r 16 --smooth 2 -o " + path("s.ply"));
   const std::string seconds = s.out.substr(s.out.find("\nseconds"), s.out.find('\n', s.out.find("\nseconds") + 1) - s.out.find("\nseconds"));
