@@ -1,4 +1,4 @@
-// isomesh bench [--scene NAME...] [--resolutions 32,64,...] [--methods mc,...]
+// isomesh bench [--scene NAME...] [--resolutions 32,64,...] [--method mc,...]
 //               [--repeats N] [--threads T] [--raymarch-steps 2,1,...] [--raymarch-size WxH]
 //               [--csv OUT.csv] [--chart OUT.png]
 // Speed against accuracy on analytic scenes: every method on the same volume
@@ -48,7 +48,7 @@ struct BenchArgs {
   std::vector<Index> resolutions = {32, 64, 128, 256};
   std::vector<std::string> methods = bench_method_names();
   int repeats = 5;
-  int threads = 1;
+  int threads = 0;  // all cores, as every command; the count used is printed
   std::size_t error_triangles = 200000;
   Index cgal_max_resolution = 64;
   std::vector<double> raymarch_steps = {2.0, 1.0, 0.5, 0.25};  // voxels
@@ -121,6 +121,16 @@ void write_csv(ByteSink& out, const std::vector<Row>& rows) {
   out.write(text);
 }
 
+// The table's legend: what the run used, and its columns' jargon in a line each.
+void print_legend(std::ostream& out, int threads, bool given) {
+  out << "# threads " << threads << (given ? " (--threads)" : " (all cores; --threads 1 for one-thread figures)") << "; every method alike\n"
+      << "# ms: median of --repeats timed runs; MB: peak memory above the start (warm-up run)\n"
+      << "# mem+: peak memory beyond the output mesh, as a share of input volume plus output mesh\n"
+      << "# h: the voxel size; mean and max dist/h: distance to the true surface, in voxels\n"
+      << "# normal°: mean angle to the true normal; area and vol err: relative to the closed form (sphere, torus)\n"
+      << "# hit/miss (raymarch-iso): share of covered pixels where hit or miss differs from the true surface's\n";
+}
+
 void print_header(std::ostream& out) {
   out << std::left << std::setw(15) << "scene" << std::right << std::setw(5) << "res" << "  " << std::left << std::setw(19) << "method"
       << std::right << std::setw(10) << "ms" << std::setw(9) << "MB" << std::setw(9) << "mem+" << std::setw(11) << "triangles" << std::setw(13) << "mean dist/h"
@@ -148,54 +158,53 @@ void print_row(std::ostream& out, const Row& r) {
 
 // Per scene (a column each): error against time, error against resolution,
 // triangles against time, and with raymarch-iso a fourth row of its hit/miss
-// disagreement against the step. Meshers are a line each, points labelled by
-// resolution; raymarch-iso is a line per resolution, points labelled by step
-// ("s=0.5"), in the first row, and a line per step in the second.
-XyChartSpec chart_of(const BenchArgs& args, const std::vector<Row>& rows) {
+// disagreement against the resolution. Distances in voxels, as the table
+// prints them. Every line is one series name in every panel (so one colour
+// and one legend entry): a mesher each, and raymarch-iso a line per march
+// step ("raymarch-iso s=0.5"); points in the error-against-time panels are
+// labelled by resolution.
+XyChartSpec chart_of(const BenchArgs& args, int threads, const std::vector<Row>& rows) {
   const bool raymarch = std::any_of(args.methods.begin(), args.methods.end(), renders_rays);
   XyChartSpec spec;
-  spec.title = "isomesh bench: speed against accuracy (" + std::to_string(args.threads) + " thread" + (args.threads == 1 ? "" : "s") + ")";
+  spec.title = "isomesh bench: speed against accuracy (" + std::to_string(threads) + " thread" + (threads == 1 ? "" : "s") + ")";
   spec.rows = raymarch ? 4 : 3;
   spec.columns = int(args.scenes.size());
-  spec.width = std::max(600, 520 * spec.columns);
-  spec.height = raymarch ? 1730 : 1300;
+  spec.width = std::max(640, 520 * spec.columns);
+  spec.height = raymarch ? 1800 : 1400;
   const std::size_t n = args.scenes.size();
   spec.panels.resize(std::size_t(spec.rows) * n);
-  auto error_of = [](const Row& r) { return std::max(r.error.mean_distance, 1e-12); };
+  auto error_of = [](const Row& r) { return std::max(r.error.mean_distance / r.voxel, 1e-12); };
+  const std::string distance = "mean distance to the surface (voxels)";
   for (std::size_t s = 0; s < n; ++s) {
     const std::string& scene = args.scenes[s];
     XyPanel& speed = spec.panels[s];
     XyPanel& convergence = spec.panels[n + s];
     XyPanel& size = spec.panels[2 * n + s];
-    speed = {scene + ": error against time", "time (ms)", "mean distance to the surface", true, true, {}};
-    convergence = {scene + ": error against resolution", "resolution (voxels across)", "mean distance to the surface", true, true, {}};
-    size = {scene + ": triangles against time", "time (ms)", "triangles", true, true, {}};
+    speed = {scene + ": error against time (labels: resolution)", "time (ms)", distance, true, true, false, {}};
+    convergence = {scene + ": error against resolution", "resolution (voxels across)", distance, true, true, false, {}};
+    size = {scene + ": triangles against time", "time (ms)", "triangles", true, true, false, {}};
     for (const std::string& m : args.methods) {
       if (renders_rays(m)) {
-        XyPanel& steps = spec.panels[3 * n + s];
-        steps = {scene + ": " + m + ", hit/miss wrong against step", "march step (voxels)", "pixels hit/miss wrong (% of covered)", true, false, {}};
-        for (Index res : args.resolutions) {
-          XySeries a{m + " res " + std::to_string(res), {}, {}, {}}, d{m + " res " + std::to_string(res), {}, {}, {}};
+        XyPanel& hits = spec.panels[3 * n + s];
+        hits = {scene + ": " + m + ", hit/miss wrong against resolution", "resolution (voxels across)",
+                "pixels hit/miss wrong (% of covered)", true, false, false, {}};
+        for (double step : args.raymarch_steps) {
+          const std::string name = m + " s=" + format_number(step, 3);
+          XySeries a{name, {}, {}, {}}, b{name, {}, {}, {}}, d{name, {}, {}, {}};
           for (const Row& r : rows) {
-            if (r.scene != scene || r.method != m || r.resolution != res) continue;
+            if (r.scene != scene || r.method != m || r.step_voxels != step) continue;
             a.x.push_back(1e3 * r.median_seconds);
             a.y.push_back(error_of(r));
-            a.labels.push_back("s=" + format_number(r.step_voxels, 3));
-            d.x.push_back(r.step_voxels);
+            a.labels.push_back(std::to_string(r.resolution));
+            b.x.push_back(double(r.resolution));
+            b.y.push_back(error_of(r));
+            d.x.push_back(double(r.resolution));
             d.y.push_back(100.0 * r.hit_miss_disagreement);
           }
           if (a.x.empty()) continue;
           speed.series.push_back(a);
-          steps.series.push_back(d);
-        }
-        for (double step : args.raymarch_steps) {
-          XySeries b{m + " s=" + format_number(step, 3), {}, {}, {}};
-          for (const Row& r : rows) {
-            if (r.scene != scene || r.method != m || r.step_voxels != step) continue;
-            b.x.push_back(double(r.resolution));
-            b.y.push_back(error_of(r));
-          }
-          if (!b.x.empty()) convergence.series.push_back(b);
+          convergence.series.push_back(b);
+          hits.series.push_back(d);
         }
         continue;  // no triangles
       }
@@ -267,10 +276,12 @@ void run_bench(const BenchArgs& args) {
     gnuplot = find_gnuplot("--chart");
   }
   check_distinct_outputs({{"--csv", args.csv}, {"--chart", args.chart}});
-  ThreadLimit limit(args.threads);
+  const int threads = args.threads > 0 ? args.threads : default_thread_count();
+  ThreadLimit limit(threads);
 
   std::vector<Row> rows;
   ProgressLine progress("bench", false);  // what runs, on a terminal only
+  print_legend(std::cout, threads, args.threads > 0);
   print_header(std::cout);
   for (const std::string& name : args.scenes) {
     const Scene scene = builtin_scene(name);
@@ -291,7 +302,7 @@ void run_bench(const BenchArgs& args) {
         r.method = method;
         r.resolution = res;
         r.voxel = std::max({h.x, h.y, h.z});
-        r.threads = args.threads;
+        r.threads = threads;
         if (renders_rays(method)) {
           for (double step : args.raymarch_steps) {
             rows.push_back(raymarch_row(r, *rays, volume, step, args.repeats));
@@ -299,7 +310,7 @@ void run_bench(const BenchArgs& args) {
           }
           continue;
         }
-        std::unique_ptr<BenchRunner> runner = prepare_bench_method(method, {scene, volume, r.voxel, args.threads});
+        std::unique_ptr<BenchRunner> runner = prepare_bench_method(method, {scene, volume, r.voxel, threads});
         // Warm-up run, which also gives the peak memory (the sampler's cost stays out of the timings).
         r.peak_mb = double(peak_extra_memory([&] { runner->run(scene.iso); })) / (1024.0 * 1024.0);
         r.median_seconds = median_of_runs(args.repeats, [&] { r.triangles = runner->run(scene.iso); }, r.min_seconds);
@@ -331,7 +342,7 @@ void run_bench(const BenchArgs& args) {
   }
   if (!args.chart.empty()) {
     chart_out.emplace(args.chart);
-    render_xy_chart(gnuplot, *chart_out, chart_of(args, rows));
+    render_xy_chart(gnuplot, *chart_out, chart_of(args, threads, rows));
   }
   if (csv_out) csv_out->commit();
   if (chart_out) chart_out->commit();
@@ -347,8 +358,11 @@ void add_bench_command(CLI::App& app) {
       "same volume at the same thread count (TBB's limit, and vtkSMPTools for VTK's filters):\n"
       "a warm-up run that also records the peak memory above the start (resident set sampled\n"
       "every millisecond; 'mem+' is the peak beyond the output mesh as a share of input plus\n"
-      "output), then --repeats timed runs (median and minimum). isomesh and VTK compute\n"
-      "vertex normals; OpenVDB's volumeToMesh (on a FloatGrid copy of the volume, not timed) does not.\n"
+      "output), then --repeats timed runs (median and minimum). --threads defaults to all cores\n"
+      "(0), as in every command; the count used heads the table, is in the CSV's threads column\n"
+      "and the chart's title: figures quoted for one thread need --threads 1.\n"
+      "isomesh and VTK compute vertex normals; OpenVDB's volumeToMesh (on a FloatGrid copy of the\n"
+      "volume, not timed) does not.\n"
       "CGAL's Surface_mesher meshes the scene's field itself (facet circumradius up to a voxel,\n"
       "distance up to a tenth of one, angles of 30° and more; single-threaded and slow: only up\n"
       "to --cgal-max-resolution).\n"
@@ -356,8 +370,9 @@ void add_bench_command(CLI::App& app) {
       "sphere and torus, a closest-point search otherwise; every k-th triangle beyond\n"
       "--error-triangles), mean angle between triangle and surface normals, and for sphere and torus\n"
       "the relative error of area and enclosed volume. Means are area-weighted. Distances print\n"
-      "in voxels (h) and are saved in world units. Resolutions up to 2048 are accepted (512 needs\n"
-      "about 0.5 GiB per volume and minutes per scene).\n"
+      "in voxels (h: the voxel size; 'dist/h' is a distance in voxels), and are saved in world\n"
+      "units in the CSV; the chart plots them in voxels, as the table. Resolutions up to 2048\n"
+      "are accepted (512 needs about 0.5 GiB per volume and minutes per scene).\n"
       "raymarch-iso renders the same volume (its trilinear interpolant) in iso mode, one row per\n"
       "--raymarch-steps step (voxels): a --raymarch-size image framed on the scene's bounds, first\n"
       "crossing refined by regula falsi. Its distances and normal angles are of the hit points,\n"
@@ -365,18 +380,25 @@ void add_bench_command(CLI::App& app) {
       "disagrees with the true surface (sphere-traced on the exact distance, else marched on the\n"
       "field in steps of 1/4096 of its size). Mesh columns are empty in its CSV rows, and its\n"
       "columns (step_voxels, image_pixels, hit_pixels, hit_miss_disagreement) in the meshers'.\n"
-      "Methods: " + join_names(bench_method_names()) + ".\n"
+      "Methods (--method, a comma-separated list): " + join_names(bench_method_names()) + ".\n"
+      "--chart: per scene, error against time (points labelled by resolution), error against\n"
+      "resolution, triangles against time and, with raymarch-iso, its hit/miss against\n"
+      "resolution (a line per step); one legend below the panels.\n"
       "Exit codes: 0 ok, 2 bad option or unwritable output, 1 failed write (disk full) or internal\n"
       "failure, 128 + N when stopped by signal N.");
   cmd->add_option("--scene", args->scenes, "Built-in scenes (repeatable)")
       ->capture_default_str()
       ->check(one_of(builtin_scene_names(), "scene"));
   add_list_option(*cmd, "--resolutions", args->resolutions, "Voxels across each scene's longest side (4..2048)", whole_in(4, 2048));
-  add_list_option(*cmd, "--methods", args->methods, "Methods to compare", one_of(bench_method_names(), "method"));
+  add_list_option(*cmd, "--method", args->methods, "Methods to compare, comma separated (repeatable)", one_of(bench_method_names(), "method"));
+  // The old name, refused with the new one (exit code 2), out of --help: one name, --method, in every command.
+  cmd->add_option_function<std::string>("--methods", [](const std::string&) {
+       throw InputError("--methods: renamed --method (a comma-separated list, as in sweep, extract and compare)");
+     })->group("");
   cmd->add_option("--repeats", args->repeats, "Timed runs per measurement (after one warm-up)")
       ->capture_default_str()
       ->check(whole_in(1, 1000));
-  cmd->add_option("--threads", args->threads, "Threads for every method (0: all cores; at most 4 x the cores)")
+  cmd->add_option("--threads", args->threads, "Threads for every method (0 = all cores, printed as the count used; at most 4 x the cores)")
       ->capture_default_str()
       ->check(thread_count());
   cmd->add_option("--error-triangles", args->error_triangles, "Measure the error on at most this many triangles")

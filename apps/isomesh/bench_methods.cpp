@@ -103,7 +103,7 @@ std::unique_ptr<BenchRunner> prepare_bench_method(const std::string& name, const
   if (name == "openvdb") return std::make_unique<VdbRunner>(in.volume);
   if (name == "cgal-surface-mesher") return std::make_unique<CgalRunner>(in);
   if (renders_rays(name)) throw std::logic_error("bench: " + name + " renders an image; it has no mesh runner (bench_raymarch.h)");
-  throw InputError("--methods: unknown method '" + name + "' (known: " + join_names(bench_method_names()) + ")");
+  throw InputError("--method: unknown method '" + name + "' (known: " + join_names(bench_method_names()) + ")");
 }
 
 }  // namespace isomesh::cli

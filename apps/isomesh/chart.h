@@ -32,7 +32,12 @@ struct ChartSpec {
 std::filesystem::path find_gnuplot(const std::string& option_name);
 
 // Scatter-line charts on a grid of panels (rows × columns), each panel with
-// its own series of (x, y) points, optional point labels and log axes.
+// its own series of (x, y) points, optional point labels and log axes. A
+// series keeps its colour and marker (chart_palette.h) in every panel, by
+// name; one legend for the whole chart sits below the panels, off the data.
+// Point labels that would overlap another label or a marker are left out.
+// Text is drawn as given (no enhanced-text markup: `skull_2` stays `skull_2`),
+// and an axis of values that are all >= 0 starts at 0 at the lowest.
 struct XySeries {
   std::string name;
   std::vector<double> x, y;
@@ -41,6 +46,7 @@ struct XySeries {
 struct XyPanel {
   std::string title, x_label, y_label;
   bool log_x = false, log_y = false;
+  bool integer_y = false;  // whole-number ticks
   std::vector<XySeries> series;
 };
 struct XyChartSpec {
@@ -51,7 +57,8 @@ struct XyChartSpec {
 };
 void render_xy_chart(const std::filesystem::path& gnuplot, OutputFile& png, const XyChartSpec& spec);
 
-// Renders the panels one above the other into `png`. Throws
+// Renders the panels one above the other into `png` (render_xy_chart with
+// one column). Throws
 // std::runtime_error naming png and with gnuplot's first error line if it fails.
 void render_line_chart(const std::filesystem::path& gnuplot, OutputFile& png, const ChartSpec& spec,
                        const std::vector<ChartSeries>& series);

@@ -265,6 +265,9 @@ void add_sweep_command(CLI::App& app) {
       "method, prints one row: iso, method, vertices, triangles, area, volume, components,\n"
       "euler (Euler characteristic), boundary_loops, non_manifold_edges, degenerate_triangles,\n"
       "seconds (extraction only). The figures are those `isomesh extract --iso V --stats` gives.\n"
+      "The '# vertex_rule' line says where vertices go at samples equal to the threshold: kept\n"
+      "a fraction of an edge away from them (extract's min_edge_fraction), so that no triangle\n"
+      "has zero area, or on them (raw).\n"
       "Lines before the table start with '#'. Progress goes to stderr (a terminal)\n"
       "once a run lasts a second.\n"
       "--csv writes the rows with exact numbers (the iso column can be passed to --iso).\n"
@@ -284,6 +287,10 @@ void add_sweep_command(CLI::App& app) {
   // Split by split_list(), not CLI11's delimiter, which drops empty items ("mc,,mc33").
   cmd->add_option("--method", args->methods, "Methods, comma separated (default: all: " + join_names(mesh_method_names(), ",") + ")")
       ->check(list_of(one_of(mesh_method_names(), "method")));
+  // bench's old spelling, refused with the name every command uses (exit code 2), out of --help.
+  cmd->add_option_function<std::string>("--methods", [](const std::string&) {
+       throw InputError("--methods: renamed --method (a comma-separated list, as in bench)");
+     })->group("");
   cmd->add_option("--csv", args->csv, "Also write the rows as CSV to this file")->check(non_empty());
   cmd->add_option("--chart", args->chart, "Also draw area, components and Euler characteristic against threshold (PNG)")
       ->check(non_empty());

@@ -38,7 +38,7 @@ std::vector<std::map<std::string, std::string>> read_csv(const std::string& path
 }
 
 TEST_F(BenchCli, MeasuresEveryMethodOnTheSameVolume) {
-  const auto r = run("bench --scene sphere --scene torus --resolutions 16,32 --methods mc,mc33,vtk-flying-edges,openvdb,cgal-surface-mesher --repeats 2 --csv " +
+  const auto r = run("bench --scene sphere --scene torus --resolutions 16,32 --method mc,mc33,vtk-flying-edges,openvdb,cgal-surface-mesher --repeats 2 --csv " +
                      path("b.csv") + " --chart " + path("b.png"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto rows = read_csv(path("b.csv"));
@@ -77,7 +77,7 @@ TEST_F(BenchCli, MeasuresEveryMethodOnTheSameVolume) {
 // raymarch-iso: a row per step on the meshers' volume, its hits measured
 // against the sphere; the mesh columns empty in its rows, its own in the mesh's.
 TEST_F(BenchCli, RaymarchIsoRowsPerStep) {
-  const auto r = run("bench --scene sphere --resolutions 32 --methods mc,raymarch-iso --raymarch-steps 2,1,0.5,0.25 --raymarch-size 96x80 "
+  const auto r = run("bench --scene sphere --resolutions 32 --method mc,raymarch-iso --raymarch-steps 2,1,0.5,0.25 --raymarch-size 96x80 "
                      "--repeats 1 --threads 2 --csv " + path("r.csv") + " --chart " + path("r.png"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto rows = read_csv(path("r.csv"));
@@ -123,14 +123,14 @@ TEST_F(BenchCli, RaymarchIsoRowsPerStep) {
 
 TEST_F(BenchCli, BadOptionsExitWith2AndWriteNothing) {
   expect_bad_input(run("bench --scene nope --csv " + path("x.csv")), "unknown scene");
-  expect_bad_input(run("bench --methods mc,nope --csv " + path("x.csv")), "unknown method");
+  expect_bad_input(run("bench --method mc,nope --csv " + path("x.csv")), "unknown method");
   expect_bad_input(run("bench --resolutions 2 --csv " + path("x.csv")), "--resolutions");
   expect_bad_input(run("bench --repeats 0 --csv " + path("x.csv")), "--repeats");
   expect_bad_input(run("bench --chart " + path("x.svg")), ".png");
-  expect_bad_input(run("bench --methods raymarch-iso --raymarch-steps 0 --csv " + path("x.csv")), "--raymarch-steps");
-  expect_bad_input(run("bench --methods raymarch-iso --raymarch-size 0x5 --csv " + path("x.csv")), "--raymarch-size");
+  expect_bad_input(run("bench --method raymarch-iso --raymarch-steps 0 --csv " + path("x.csv")), "--raymarch-steps");
+  expect_bad_input(run("bench --method raymarch-iso --raymarch-size 0x5 --csv " + path("x.csv")), "--raymarch-size");
   // CGAL only up to --cgal-max-resolution: no row above it.
-  ASSERT_EQ(run("bench --scene sphere --resolutions 16,24 --methods cgal-surface-mesher --cgal-max-resolution 16 --repeats 1 --csv " +
+  ASSERT_EQ(run("bench --scene sphere --resolutions 16,24 --method cgal-surface-mesher --cgal-max-resolution 16 --repeats 1 --csv " +
                 path("c.csv")).exit_code, 0);
   EXPECT_EQ(read_csv(path("c.csv")).size(), 1u);
   std::filesystem::remove(path("c.csv"));

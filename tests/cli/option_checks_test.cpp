@@ -155,16 +155,16 @@ std::vector<Table> tables() {
                {"--method", {"", "nope", "mc,,mc33", "mc,", ",mc", "mc;mc33"}},
                {"--csv", kText},
                {"--chart", kText}})},
-      {{"bench", "bench --scene sphere --resolutions 8 --methods mc --repeats 1 --csv @/x.csv"},
+      {{"bench", "bench --scene sphere --resolutions 8 --method mc --repeats 1 --csv @/x.csv"},
        {{"--scene", {"", "nope"}},
         {"--resolutions", {"", "2", "2049", "8,,16", "8,", "nan", "-8", "18446744073709551616", "8;16"}},
-        {"--methods", {"", "nope", "mc,,mc33", "mc,"}},
+        {"--method", {"", "nope", "mc,,mc33", "mc,"}},
         {"--repeats", with(kCount, {"0", "1001"})},
         {"--threads", with(kCount, {"2147483647"})},
         {"--error-triangles", with(kCount, {"0"})},
         {"--cgal-max-resolution", with(kCount, {"2049"})},
-        {"--raymarch-steps", {"", "0", "nan", "inf", "1e-9", "1,,2", "101"}, "--raymarch-steps", "--methods raymarch-iso"},
-        {"--raymarch-size", {"", "0x8", "nanx8"}, "--raymarch-size", "--methods raymarch-iso"},
+        {"--raymarch-steps", {"", "0", "nan", "inf", "1e-9", "1,,2", "101"}, "--raymarch-steps", "--method raymarch-iso"},
+        {"--raymarch-size", {"", "0x8", "nanx8"}, "--raymarch-size", "--method raymarch-iso"},
         {"--csv", kText},
         {"--chart", kText}}},
       {{"info", "info sphere -r 8 --stats @/x.json"},
@@ -254,7 +254,7 @@ TEST_F(OptionChecks, ReportedCasesAreOneLineNamingTheOption) {
       {"render sphere --transfer '' -o " + d + "/x.png", "--transfer"},
       {"sweep sphere -r 8 --from '' --to 1", "--from"},
       {"sweep sphere -r 8 --method mc,,mc33", "--method"},
-      {"bench --threads -1 --scene sphere --resolutions 8 --methods mc --repeats 1", "--threads"},
+      {"bench --threads -1 --scene sphere --resolutions 8 --method mc --repeats 1", "--threads"},
   };
   for (const Case& c : cases) {
     const CliResult r = run(c.args);
@@ -308,7 +308,7 @@ TEST_F(OptionChecks, TwoOutputsOfOneCommandMayNotNameOneFile) {
       {"extract sphere -r 8 -o " + d + "/x.ply --stats " + d + "/x.ply", "-o " + d + "/x.ply and --stats"},
       {"compare sphere -r 8 --size 8x8 -o " + d + "/x.png --stats " + d + "/x.png", "name the same file"},
       {"sweep sphere -r 8 --count 2 --csv " + d + "/x.png --chart " + d + "/x.png", "--csv"},
-      {"bench --scene sphere --resolutions 8 --methods mc --repeats 1 --csv " + d + "/x.png --chart " + d + "/x.png", "--csv"},
+      {"bench --scene sphere --resolutions 8 --method mc --repeats 1 --csv " + d + "/x.png --chart " + d + "/x.png", "--csv"},
   };
   std::filesystem::create_directories(dir_ / "sub");
   for (const Case& c : cases) {
@@ -337,7 +337,7 @@ TEST_F(OptionChecks, AGnuplotThatHangsIsStopped) {
   std::filesystem::permissions(dir_ / "bin" / "gnuplot", std::filesystem::perms::owner_all);
   const std::string env = "PATH=" + (dir_ / "bin").string() + ":/usr/bin:/bin ISOMESH_GNUPLOT_TIMEOUT=1";
   for (const std::string& args : {"sweep sphere -r 8 --count 2 --csv " + path("x.csv") + " --chart " + path("x.png"),
-                                   "bench --scene sphere --resolutions 8 --methods mc --repeats 1 --csv " + path("x.csv") +
+                                   "bench --scene sphere --resolutions 8 --method mc --repeats 1 --csv " + path("x.csv") +
                                        " --chart " + path("x.png")}) {
     const auto t0 = std::chrono::steady_clock::now();
     const CliResult r = run(args, env);

@@ -170,7 +170,7 @@ TEST_F(Faults, EveryOutputOfEveryCommandUnderAFileSizeLimit) {
   cases.push_back({"out.csv", "sweep sphere --from -0.1 --to 0.1 --count 2 -r 16 --csv out.csv"});
   cases.push_back({"out.png", "sweep sphere --from -0.1 --to 0.1 --count 2 -r 16 --chart out.png", true});
   cases.push_back({"out.json", "info sphere -r 16 --stats out.json"});
-  const std::string bench = "bench --scene sphere --resolutions 8 --methods mc --repeats 1 --error-triangles 100";
+  const std::string bench = "bench --scene sphere --resolutions 8 --method mc --repeats 1 --error-triangles 100";
   cases.push_back({"out.csv", bench + " --csv out.csv"});
   cases.push_back({"out.png", bench + " --chart out.png", true});
   const bool gnuplot = have_gnuplot();
