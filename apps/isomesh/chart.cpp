@@ -299,14 +299,14 @@ std::string point_labels(const XyPanel& panel, const Rect& frame, const Range& x
                         i < s.labels.size() && !s.labels[i].empty() ? &s.labels[i] : nullptr});
     }
   std::vector<Rect> taken;
-  for (const Point& p : points) taken.push_back({p.x - 5.0, p.y - 5.0, p.x + 5.0, p.y + 5.0});
+  for (const Point& p : points) taken.push_back({p.x - 6.0, p.y - 6.0, p.x + 6.0, p.y + 6.0});  // the largest marker's size
   std::ostringstream g;
   for (const Point& p : points) {
     if (!p.label) continue;
     const double w = 6.5 * double(p.label->size()) + 4.0, h = 12.0;
-    const Rect candidates[] = {{p.x + 6.0, p.y - h - 2.0, p.x + 6.0 + w, p.y - 2.0}, {p.x + 6.0, p.y + 2.0, p.x + 6.0 + w, p.y + 2.0 + h},
-                               {p.x - 6.0 - w, p.y - h - 2.0, p.x - 6.0, p.y - 2.0}, {p.x - 6.0 - w, p.y + 2.0, p.x - 6.0, p.y + 2.0 + h},
-                               {p.x - w / 2, p.y - h - 6.0, p.x + w / 2, p.y - 6.0},   {p.x - w / 2, p.y + 6.0, p.x + w / 2, p.y + 6.0 + h}};
+    const Rect candidates[] = {{p.x + 7.0, p.y - h - 2.0, p.x + 7.0 + w, p.y - 2.0}, {p.x + 7.0, p.y + 2.0, p.x + 7.0 + w, p.y + 2.0 + h},
+                               {p.x - 7.0 - w, p.y - h - 2.0, p.x - 7.0, p.y - 2.0}, {p.x - 7.0 - w, p.y + 2.0, p.x - 7.0, p.y + 2.0 + h},
+                               {p.x - w / 2, p.y - h - 7.0, p.x + w / 2, p.y - 7.0},   {p.x - w / 2, p.y + 7.0, p.x + w / 2, p.y + 7.0 + h}};
     for (const Rect& c : candidates) {
       if (!c.inside(frame) || std::any_of(taken.begin(), taken.end(), [&](const Rect& t) { return c.overlaps(t); })) continue;
       taken.push_back(c);

@@ -14,10 +14,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -183,6 +186,34 @@ TEST_F(Charts, BenchChartStandsAlone) {
   EXPECT_NE(script.find("(1 thread)"), std::string::npos);
   EXPECT_NE(script.find("mean distance to the surface (voxels)"), std::string::npos);  // the table's unit
   EXPECT_NE(script.find("set label '16'"), std::string::npos);  // points labelled by resolution, where they fit
+  // No two labels of a panel overlap (boxes of 6.5 pixels a character by 12,
+  // the estimate the chart places them by; "unset label" starts each panel).
+  struct Box {
+    double x0, y0, x1, y1;
+  };
+  std::vector<std::vector<Box>> panels;
+  std::istringstream lines(script);
+  std::string line;
+  while (std::getline(lines, line)) {
+    if (line == "unset label") panels.emplace_back();
+    double x = 0, y = 0;
+    char text[64];
+    if (std::sscanf(line.c_str(), "set label '%63[^']' at screen %lf,%lf", text, &x, &y) != 3) continue;
+    ASSERT_FALSE(panels.empty());
+    const double left = x * 1040.0 - 2.0, mid = (1.0 - y) * 1800.0, w = 6.5 * double(std::strlen(text)) + 4.0;
+    panels.back().push_back({left, mid - 6.0, left + w, mid + 6.0});
+  }
+  std::size_t labels = 0;
+  for (const auto& boxes : panels) {
+    labels += boxes.size();
+    for (std::size_t i = 0; i < boxes.size(); ++i)
+      for (std::size_t j = i + 1; j < boxes.size(); ++j) {
+        const Box &a = boxes[i], &b = boxes[j];
+        EXPECT_FALSE(a.x0 < b.x1 - 0.01 && b.x0 < a.x1 - 0.01 && a.y0 < b.y1 - 0.01 && b.y0 < a.y1 - 0.01)
+            << "labels at " << a.x0 << "," << a.y0 << " and " << b.x0 << "," << b.y0;
+      }
+  }
+  EXPECT_GE(labels, 6u);  // some labels in each error-against-time panel
 }
 
 TEST_F(Charts, BenchDefaultsToAllCoresAndSaysHowMany) {
