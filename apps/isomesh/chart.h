@@ -37,7 +37,7 @@ std::filesystem::path find_gnuplot(const std::string& option_name);
 // name; one legend for the whole chart sits below the panels, off the data.
 // Point labels that would overlap another label or a marker are left out.
 // Text is drawn as given (no enhanced-text markup: `skull_2` stays `skull_2`),
-// and an axis of values that are all >= 0 starts at 0 at the lowest.
+// and the axis of values that are all >= 0 does not go below 0.
 struct XySeries {
   std::string name;
   std::vector<double> x, y;
@@ -57,9 +57,9 @@ struct XyChartSpec {
 };
 void render_xy_chart(const std::filesystem::path& gnuplot, OutputFile& png, const XyChartSpec& spec);
 
-// Renders the panels one above the other into `png` (render_xy_chart with
-// one column). Throws
-// std::runtime_error naming png and with gnuplot's first error line if it fails.
+// Renders the panels one above the other into `png` (render_xy_chart with one
+// column). Both throw std::runtime_error naming png and with gnuplot's first
+// error line if it fails.
 void render_line_chart(const std::filesystem::path& gnuplot, OutputFile& png, const ChartSpec& spec,
                        const std::vector<ChartSeries>& series);
 
