@@ -394,7 +394,9 @@ void add_bench_command(CLI::App& app) {
   // The old name, refused with the new one (exit code 2), out of --help: one name, --method, in every command.
   cmd->add_option_function<std::string>("--methods", [](const std::string&) {
        throw InputError("--methods: renamed --method (a comma-separated list, as in sweep, extract and compare)");
-     })->group("");
+     })
+      ->expected(0, 1)  // refused with the hint even with no value
+      ->group("");
   cmd->add_option("--repeats", args->repeats, "Timed runs per measurement (after one warm-up)")
       ->capture_default_str()
       ->check(whole_in(1, 1000));

@@ -290,7 +290,9 @@ void add_sweep_command(CLI::App& app) {
   // bench's old spelling, refused with the name every command uses (exit code 2), out of --help.
   cmd->add_option_function<std::string>("--methods", [](const std::string&) {
        throw InputError("--methods: renamed --method (a comma-separated list, as in bench)");
-     })->group("");
+     })
+      ->expected(0, 1)  // refused with the hint even with no value
+      ->group("");
   cmd->add_option("--csv", args->csv, "Also write the rows as CSV to this file")->check(non_empty());
   cmd->add_option("--chart", args->chart, "Also draw area, components and Euler characteristic against threshold (PNG)")
       ->check(non_empty());

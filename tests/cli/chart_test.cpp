@@ -233,6 +233,7 @@ TEST_F(Charts, BenchDefaultsToAllCoresAndSaysHowMany) {
 TEST_F(Charts, MethodsIsRenamedMethodEverywhere) {
   expect_bad_input(run("bench --methods mc --csv " + path("x.csv")), "--methods: renamed --method (a comma-separated list");
   expect_bad_input(run("sweep sphere -r 8 --methods mc --csv " + path("x.csv")), "--methods: renamed --method (a comma-separated list");
+  expect_bad_input(run("bench --methods --csv " + path("x.csv")), "--methods: renamed --method");  // with no value too
   EXPECT_EQ(file_count(), 0u);
   const auto help = run("bench --help");
   EXPECT_NE(help.out.find("--method "), std::string::npos);
