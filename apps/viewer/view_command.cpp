@@ -4,7 +4,9 @@
 
 #include "command_summaries.h"
 
+#include "camera_options.h"
 #include "component_options.h"
+#include "patient_frame.h"
 #include "grid_options.h"
 #include "image_size_option.h"
 #include "non_finite_options.h"
@@ -40,6 +42,7 @@ struct ViewArgs {
   bool no_volume = false;
   std::string screenshot;
   ComponentArgs components;
+  CameraArgs camera;
 };
 
 void run_view(const ViewArgs& args) {
@@ -55,6 +58,7 @@ void run_view(const ViewArgs& args) {
   }
   if (args.iso && !std::isfinite(*args.iso)) throw InputError("--iso: the threshold must be a finite number");
   const MeshMethod method = mesh_method_from_name(args.method);
+  const CameraRequest camera_request = parse_camera_args(args.camera);  // its errors before any long work
   // VTK needs an X server even off-screen; without one it would crash.
   const char* display = std::getenv("DISPLAY");
   if (!display || !*display)
@@ -74,6 +78,12 @@ void run_view(const ViewArgs& args) {
   opt.iso = chosen.iso;
   opt.method = method;
   opt.pieces = args.components.filter();
+  // The camera as render and compare choose it, on the volume's box: scans
+  // in a patient frame upright from the front, scenes from 1,0.8,1.6.
+  const std::optional<PatientFrame> frame = in.volume_info ? patient_frame(*in.volume_info) : std::nullopt;
+  const ChosenCamera chosen_camera = choose_camera(camera_request, view_defaults(frame), in.volume.geometry().bounds(), args.no_volume ? width : width / 2, height);
+  opt.camera = viewer::ViewerOptions::StartCamera{chosen_camera.camera.eye, chosen_camera.camera.target, chosen_camera.camera.up,
+                                          chosen_camera.camera.fov_y_degrees};
   opt.show_volume = !args.no_volume;
   opt.width = width;
   opt.height = height;
@@ -115,6 +125,7 @@ void add_view_command(CLI::App& app) {
   add_volume_options(*cmd, args->volume);
   add_non_finite_options(*cmd, args->non_finite);
   add_component_options(*cmd, args->components);
+  add_camera_options(*cmd, args->camera);
   cmd->add_option("--size", args->size, "Window (or screenshot) size WxH")->capture_default_str()->check(non_empty());
   cmd->add_flag("--no-volume", args->no_volume, "Start with the volume viewport hidden (key v shows it)");
   cmd->add_option("--screenshot", args->screenshot, "Render once off-screen to this PNG and exit")->check(non_empty());

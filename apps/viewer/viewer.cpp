@@ -124,8 +124,17 @@ struct Viewer::Impl {
     volume_on = o.show_volume;
     build_scene();
     show(mesh_now(volume, wanted));
-    mesh_view->ResetCamera();
-    camera->Zoom(1.1);
+    if (options.camera) {
+      const ViewerOptions::StartCamera& c = *options.camera;
+      camera->SetFocalPoint(c.target.x, c.target.y, c.target.z);
+      camera->SetPosition(c.eye.x, c.eye.y, c.eye.z);
+      camera->SetViewUp(c.up.x, c.up.y, c.up.z);
+      camera->SetViewAngle(c.fov_degrees);
+      mesh_view->ResetCameraClippingRange();
+    } else {
+      mesh_view->ResetCamera();
+      camera->Zoom(1.1);
+    }
   }
 
   void build_scene() {

@@ -25,6 +25,13 @@ struct ViewerOptions {
   std::string title = "isomesh view";
   std::string screenshot_prefix = "isomesh-view";  // the 's' key writes <prefix>-<n>.png
   ComponentFilter pieces;       // --keep-largest, --min-component: applied to every mesh shown
+  // The starting camera (the command chooses it as render does); none: from
+  // 1.6,-2.4,1.2 with z up, fitted to the mesh. The 'r' key refits either.
+  struct StartCamera {
+    Vec3 eye, target, up;
+    double fov_degrees = 35.0;
+  };
+  std::optional<StartCamera> camera;
 };
 
 // What the overlay shows about the mesh on screen.

@@ -28,12 +28,30 @@ TEST_F(ViewCli, KeepLargestShowsOnePiece) {
   EXPECT_NE(r.out.find("kept 1 of "), std::string::npos) << r.out;
 }
 
+// The camera options of render and compare: looking down z onto the torus
+// (around z) shows its hole; seen edge-on along x it is a band with none.
+TEST_F(ViewCli, CameraOptionsAsInRender) {
+  auto hole_is_empty = [&](const std::string& options) {
+    const auto r = run("view torus -r 32 --size 320x200 --no-volume " + options + " --screenshot " + path("c.png"));
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    const isomesh::Rgba8Image img = isomesh::read_png(path("c.png"));
+    // The centre of the mesh viewport (the left half, or all of it without the volume).
+    const std::size_t x = std::size_t(img.width) / 2, y = std::size_t(img.height) / 2;
+    const auto* p = &img.rgba[4 * (y * std::size_t(img.width) + x)];
+    return p[0] < 60 && p[1] < 60 && p[2] < 60;  // the dark background
+  };
+  EXPECT_TRUE(hole_is_empty("--camera-from 0,0,1 --up 0,1,0"));
+  EXPECT_FALSE(hole_is_empty("--camera-from 1,0,0 --up 0,0,1"));
+}
+
 TEST_F(ViewCli, BadOptionsExitWith2AndWriteNothing) {
   expect_bad_input(run("view torus --size 0x5 --screenshot " + path("a.png")), "--size");
   expect_bad_input(run("view torus --size 300 --screenshot " + path("a.png")), "--size");
   expect_bad_input(run("view torus --screenshot " + path("a.jpg")), "must be a .png");
   expect_bad_input(run("view no-such-scene --screenshot " + path("a.png")), "unknown scene");
   expect_bad_input(run("view torus --keep-largest 0 --screenshot " + path("a.png")), "--keep-largest");
+  expect_bad_input(run("view torus --camera-from 1,0,0 --eye 1,2,3 --screenshot " + path("a.png")), "--camera-from and --eye");
+  expect_bad_input(run("view torus --camera-from 0,0,1 --up 0,0,2 --screenshot " + path("a.png")), "--up");
   expect_bad_input(run("view torus --min-component 5mm --screenshot " + path("a.png")), "--min-component");
   expect_bad_input(run("view torus --screenshot /no/such/folder/a.png"), "does not exist");
   EXPECT_EQ(file_count(), 0u);
