@@ -1,9 +1,8 @@
 #include "isomesh/io/world_frame.h"
 
 #include "isomesh/core/error.h"
+#include "isomesh/core/patient_frame.h"
 
-#include <algorithm>
-#include <cctype>
 
 namespace isomesh {
 
@@ -63,16 +62,8 @@ GridGeometry in_frame(const GridGeometry& grid, const std::string& file_frame, F
 }
 
 std::string nrrd_patient_frame(std::string_view space) {
-  std::string s(space);
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  for (const char* suffix : {"-time"}) {
-    const std::string t(suffix);
-    if (s.size() > t.size() && s.compare(s.size() - t.size(), t.size(), t) == 0) s.resize(s.size() - t.size());
-  }
-  if (s == "right-anterior-superior" || s == "ras" || s == "rast") return "RAS";
-  if (s == "left-anterior-superior" || s == "las" || s == "last") return "LAS";
-  if (s == "left-posterior-superior" || s == "lps" || s == "lpst") return "LPS";
-  return "";
+  const std::optional<PatientFrame> f = patient_frame_from_code(space);
+  return f ? f->name : std::string();
 }
 
 }  // namespace isomesh

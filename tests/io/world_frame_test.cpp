@@ -4,6 +4,7 @@
 #include "isomesh/io/world_frame.h"
 
 #include "isomesh/core/error.h"
+#include "isomesh/core/patient_frame.h"
 
 #include <gtest/gtest.h>
 
@@ -106,6 +107,24 @@ TEST(WorldFrame, NrrdSpaces) {
   EXPECT_EQ(frame_choice_from_name("ras"), FrameChoice::ras);
   EXPECT_EQ(frame_choice_from_name("auto"), FrameChoice::automatic);
   EXPECT_FALSE(frame_choice_from_name("RAS"));
+}
+
+}  // namespace
+}  // namespace isomesh
+
+namespace isomesh {
+namespace {
+
+TEST(PatientFrameCode, DirectionsOfSuperiorAndAnterior) {
+  const std::optional<PatientFrame> lps = patient_frame_from_code("LPS");
+  ASSERT_TRUE(lps);
+  EXPECT_EQ(lps->superior, Vec3(0, 0, 1));
+  EXPECT_EQ(lps->anterior, Vec3(0, -1, 0));
+  const std::optional<PatientFrame> las = patient_frame_from_code("left-anterior-superior");
+  ASSERT_TRUE(las);
+  EXPECT_EQ(las->name, "LAS");
+  EXPECT_EQ(las->anterior, Vec3(0, 1, 0));
+  for (const char* bad : {"RRS", "RAX", "RA", "scanner-xyz", "3D-left-handed", ""}) EXPECT_FALSE(patient_frame_from_code(bad)) << bad;
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // no patient frame) is seen from 1,0.8,1.6 with y up; a scan in a patient
 // frame upright, superior up, from anterior, lit on its face. Shared by the
 // command's render and compare and by Python's render.
+#include "isomesh/core/patient_frame.h"
 #include "isomesh/core/vec.h"
 #include "isomesh/render/camera.h"
 #include "isomesh/render/light.h"
@@ -11,24 +12,11 @@
 
 #include <optional>
 #include <string>
-#include <string_view>
 #include <vector>
 
 namespace isomesh {
 
 class Field;
-
-// A patient frame as the directions of superior and anterior in world coordinates.
-struct PatientFrame {
-  std::string name;  // "RAS", "LPS", ...: the positive directions of world x, y, z
-  Vec3 superior{0.0, 0.0, 1.0};
-  Vec3 anterior{0.0, 1.0, 0.0};
-};
-
-// From a three-letter code ("RAS", "lps", "LAS") or a NRRD space name
-// ("right-anterior-superior", "left-posterior-superior-time"); nullopt for
-// anything that does not name one of R/L, A/P and S/I on each axis.
-std::optional<PatientFrame> patient_frame_from_code(std::string_view code);
 
 struct ViewDefaults {
   Vec3 from{1.0, 0.8, 1.6};           // direction from the target to the eye
