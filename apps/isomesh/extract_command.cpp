@@ -113,7 +113,6 @@ void run_extract(const ExtractArgs& args) {
     check_openvdb_output(args.save_volume);
   }
   if (args.smooth < 0 || args.smooth > 10000) throw InputError("--smooth: the number of iterations must lie in 0..10000");
-
   if (args.iso && !std::isfinite(*args.iso)) throw InputError("--iso: the threshold must be a finite number");
   check_distinct_outputs({{"-o", args.output}, {"--stats", args.stats}, {"--save-volume", args.save_volume}});
   const MeshMethod method = mesh_method_from_name(args.method);
