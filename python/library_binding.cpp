@@ -198,10 +198,7 @@ std::shared_ptr<Mesh> extract(const py::object& source, std::optional<double> is
     py::gil_scoped_release unlocked;
     ThreadLimit limit(t);
     LoadedInput in = load_input(input, {resolution, 0.0}, {}, true);
-    const double level = iso                ? *iso
-                         : in.default_iso   ? *in.default_iso
-                         : in.stored        ? default_threshold(value_histogram(*in.stored, kSuggestionBins))
-                                            : default_threshold(value_histogram(in.volume, kSuggestionBins));
+    const double level = iso ? *iso : default_threshold(in);
     out->mesh = in.stored ? extract_isosurface(*in.stored, level, m, o) : extract_isosurface(in.volume, level, m, o);
   } else if (py::isinstance<py::array>(source)) {
     const py::array a = source.cast<py::array>();

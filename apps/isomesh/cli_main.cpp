@@ -1,6 +1,8 @@
 // The shared main of the isomesh executables (cli_main.h).
 #include "cli_main.h"
 
+#include "forwarding.h"
+
 #include "isomesh/core/error.h"
 #include "isomesh/core/interrupt_cleanup.h"
 #include "isomesh/io/library_messages.h"
@@ -30,14 +32,14 @@ int run_cli(int argc, char** argv, const std::function<void(CLI::App&)>& add_com
   add_commands(app);
   std::string names;
   bool known = false;
-  std::string command;  // the first argument that names a command: its help is the one to see
+  // The command named (forwarding.h): its help is the one a bad option points to.
+  const std::string named = command_name(argc, argv);
+  std::string command;
   for (const CLI::App* sub : app.get_subcommands({})) {
     names += (names.empty() ? "" : ", ") + sub->get_name();
     known |= argc > 1 && sub->get_name() == argv[1];
+    if (sub->get_name() == named) command = named;
   }
-  for (int a = 1; a < argc && command.empty(); ++a)
-    for (const CLI::App* sub : app.get_subcommands({}))
-      if (sub->get_name() == argv[a]) command = sub->get_name();
   if (argc > 1 && argv[1][0] != '-' && !known) {
     std::cerr << "isomesh: unknown command '" << argv[1] << "' (commands: " << names << "; see isomesh --help)\n";
     return 2;

@@ -12,7 +12,7 @@
 
 namespace isomesh::cli {
 
-void add_grid_options(CLI::App& cmd, GridArgs& args) {
+void add_grid_options(CLI::App& cmd, GridArgs& args, bool meshes) {
   auto* res = cmd.add_option("--resolution,-r", args.resolution, "Voxels across the longest side of a scene's bounds")
                   ->check(whole_in(1, 100000))
                   ->capture_default_str();
@@ -22,6 +22,7 @@ void add_grid_options(CLI::App& cmd, GridArgs& args) {
   cmd.add_option("--threads,-j", args.threads, "Worker threads (0 = all cores; at most 4 x the cores)")
       ->check(thread_count())
       ->capture_default_str();
+  if (!meshes) return;
   cmd.add_option("--vertex-rule", args.vertex_rule,
                  "Vertices at samples equal to the threshold: separated (kept 1e-6 of an edge from the sample: no "
                  "coincident vertices or zero-area triangles) or raw (where interpolation puts them: on the sample)")

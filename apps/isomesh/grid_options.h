@@ -38,6 +38,8 @@ struct GridArgs {
   }
 };
 
-void add_grid_options(CLI::App& cmd, GridArgs& args);
+// `meshes`: the command makes a mesh, so it takes --vertex-rule (info and
+// render do not).
+void add_grid_options(CLI::App& cmd, GridArgs& args, bool meshes = true);
 
 }  // namespace isomesh::cli

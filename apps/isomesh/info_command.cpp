@@ -111,9 +111,7 @@ void add_info_command(CLI::App& app) {
       "units also skin (-500) and bone (300). Otsu uses 1024 bins of the finite samples;\n"
       "percentiles are stored values for integer samples (nearest rank), else read from those bins.\n") + volume_help);
   cmd->add_option("input", args->input, "Scene name, scene file or volume file")->required()->check(non_empty());
-  add_grid_options(*cmd, args->grid);
-  cmd->remove_option(cmd->get_option("--vertex-rule"));  // a mesher option: info makes no mesh
-  cmd->remove_option(cmd->get_option("--raw"));
+  add_grid_options(*cmd, args->grid, false);  // info makes no mesh
   add_volume_options(*cmd, args->volume);
   cmd->add_option("--bins", args->bins, "Bins of the printed histogram")->capture_default_str()->check(whole_in(1, 4096));
   cmd->add_option("--stats", args->stats, "Also write the printed figures as JSON to this file")->check(non_empty());

@@ -541,9 +541,7 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--pfm", args->pfm, "Also write the linear float image (RGB PFM)")->check(non_empty());
   cmd->add_flag("--no-skip", args->no_skip, "March empty space too (no empty-space skipping; the same image, slower)");
   cmd->add_flag("--quiet,-q", args->quiet, "Print no summary and no progress");
-  add_grid_options(*cmd, args->grid);
-  cmd->remove_option(cmd->get_option("--vertex-rule"));  // a mesher option: nothing to do with rendering
-  cmd->remove_option(cmd->get_option("--raw"));
+  add_grid_options(*cmd, args->grid, false);  // rendering makes no mesh
   add_volume_options(*cmd, args->volume);
   cmd->callback([args] { run_render(*args); });
 }

@@ -4,6 +4,8 @@
 
 #include "isomesh/core/error.h"
 #include "isomesh/io/volume_reader.h"
+#include "isomesh/volume/histogram.h"
+#include "isomesh/volume/threshold_suggestions.h"
 
 #include <algorithm>
 #include <chrono>
@@ -56,6 +58,11 @@ InputKind classify_input(const std::string& input, const ReadOptions& read) {
   // without extension is a DICOM folder that is not there.
   if (ext.empty() && input.find('/') == std::string::npos) (void)builtin_scene(input);  // throws "unknown scene", with the list
   throw InputError(input + (ext.empty() ? ": no such file or folder" : ": no such file"));
+}
+
+double default_threshold(const LoadedInput& input) {
+  if (input.default_iso) return *input.default_iso;
+  return default_threshold(input.stored ? value_histogram(*input.stored, kSuggestionBins) : value_histogram(input.volume, kSuggestionBins));
 }
 
 LoadedInput load_input(const std::string& input, const VoxelizeOptions& voxelize_options, const ReadOptions& read,

@@ -39,6 +39,11 @@ InputKind classify_input(const std::string& input, const ReadOptions& read = {})
 
 // Throws InputError if `read` asks for what the input cannot give (a grid
 // name for anything but an OpenVDB file).
+// The threshold meshing takes when none is given: the scene's own, else
+// Otsu's threshold of the volume's samples (volume/threshold_suggestions.h's
+// default_threshold, of the stored samples where they are kept).
+double default_threshold(const LoadedInput& input);
+
 LoadedInput load_input(const std::string& input, const VoxelizeOptions& voxelize, const ReadOptions& read = {},
                        bool keep_stored_type = false);
 
