@@ -27,6 +27,9 @@ add_library(isomesh_mesher
   marching_cubes_33.cpp
   resolution_search.cpp
   sparse_marching_cubes.cpp
+  label_samples.cpp
+  label_surfaces.cpp
+  label_interfaces.cpp
 )
 target_link_libraries(isomesh_mesher PUBLIC isomesh_core isomesh_volume isomesh_mesh PRIVATE isomesh_cell_topology TBB::tbb
   isomesh_build_options)
