@@ -25,6 +25,7 @@ add_library(isomesh_io
   library_formats.cpp
   image_writer.cpp
   vtk_polydata.cpp
+  label_names.cpp
 )
 target_link_libraries(isomesh_io PUBLIC isomesh_core isomesh_field isomesh_volume isomesh_mesh isomesh_render
   PRIVATE ZLIB::ZLIB OpenMeshCore VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOImage

@@ -3,7 +3,7 @@ isomesh_add_test(test_io io
   HEAVY "OpenVdb.DamagedFilesOnlyEverThrowInputError"
   SOURCES world_frame_test.cpp nrrd_test.cpp nrrd_vtk_test.cpp data_cache_test.cpp volume_reader_test.cpp raw_reader_test.cpp metaimage_reader_test.cpp
           vti_reader_test.cpp vtk_legacy_reader_test.cpp nifti_reader_test.cpp image_writer_test.cpp vtk_polydata_test.cpp
-          header_checks_test.cpp reading_child_test.cpp
+          header_checks_test.cpp reading_child_test.cpp label_names_test.cpp
   LIBS isomesh_io isomesh_test_data ZLIB::ZLIB VTK::IOImage VTK::IOXML VTK::IOLegacy VTK::CommonDataModel VTK::CommonCore)
 
 # The DICOM series reader: hand-built files, its parser (an internal header
