@@ -5,7 +5,8 @@
 add_library(isomesh_cli STATIC cli_main.cpp extract_command.cpp sweep_command.cpp info_command.cpp render_command.cpp chart.cpp report.cpp
   non_finite_options.cpp grid_options.cpp volume_options.cpp bench_command.cpp bench_methods.cpp bench_raymarch.cpp peak_memory.cpp
   compare_command.cpp image_size_option.cpp threshold_choice.cpp resolution_goal.cpp sparse_input.cpp option_checks.cpp progress.cpp
-  forwarding.cpp component_options.cpp listing_commands.cpp vector_options.cpp patient_frame.cpp camera_options.cpp compare_picture.cpp)
+  forwarding.cpp component_options.cpp listing_commands.cpp vector_options.cpp patient_frame.cpp camera_options.cpp compare_picture.cpp
+  labels_command.cpp label_selection.cpp)
 target_include_directories(isomesh_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(isomesh_cli PUBLIC CLI11::CLI11 isomesh_io isomesh_render isomesh_mesher isomesh_mesh isomesh_volume isomesh_field
   isomesh_core PRIVATE isomesh_peers isomesh_peers_vdb isomesh_peers_cgal nlohmann_json::nlohmann_json isomesh_build_options)

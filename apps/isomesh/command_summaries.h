@@ -15,6 +15,7 @@ struct CommandSummary {
 
 inline constexpr CommandSummary kCommandSummaries[] = {
     {"extract", "Extract an isosurface mesh from a scene or a volume"},
+    {"labels", "Mesh every label of a label map: a surface per label, or the interfaces between them"},
     {"sweep", "Mesh and measure at many thresholds, with each method: a table, CSV and a chart"},
     {"info", "Describe a volume: grid, orientation, values, histogram, thresholds to try"},
     {"render", "Ray-march a scene or a volume into an image"},

@@ -6,6 +6,7 @@
 #include "extract_command.h"
 #include "forwarding.h"
 #include "info_command.h"
+#include "labels_command.h"
 #include "listing_commands.h"
 #include "render_command.h"
 #include "sweep_command.h"
@@ -14,6 +15,7 @@ int main(int argc, char** argv) {
   isomesh::cli::forward_view_command(argc, argv);
   return isomesh::cli::run_cli(argc, argv, [](CLI::App& app) {
     isomesh::cli::add_extract_command(app);
+    isomesh::cli::add_labels_command(app);
     isomesh::cli::add_sweep_command(app);
     isomesh::cli::add_info_command(app);
     isomesh::cli::add_render_command(app);

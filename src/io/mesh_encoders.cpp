@@ -7,6 +7,7 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -59,6 +60,23 @@ void encode_chunks(ByteSink& sink, std::size_t count, Tally& tally, Encode encod
   }
 }
 
+const std::vector<FaceProperty>& face_properties(const MeshEncoding& e) {
+  static const std::vector<FaceProperty> none;
+  return e.face_properties ? *e.face_properties : none;
+}
+
+// Comment lines as given, one line each (a line break would end the comment).
+std::string comment_lines(const MeshEncoding& e, const char* prefix) {
+  std::string out;
+  if (!e.comments) return out;
+  for (std::string c : *e.comments) {
+    std::replace(c.begin(), c.end(), '\n', ' ');
+    std::replace(c.begin(), c.end(), '\r', ' ');
+    out += prefix + c + "\n";
+  }
+  return out;
+}
+
 bool has_normals(const IndexedMesh& mesh, const MeshEncoding& e) {
   return e.normals && !mesh.normals.empty() && mesh.normals.size() == mesh.positions.size();
 }
@@ -71,6 +89,16 @@ void put(std::string& s, float v) {
 void put(std::string& s, std::uint64_t v) {
   char buf[24];
   s.append(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+}
+void put_int(std::string& s, std::int32_t v) {
+  char buf[16];
+  s.append(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+}
+
+// STL and OFF have no place for per-face values: refuse rather than drop them.
+void refuse_face_properties(const MeshEncoding& e, const char* format) {
+  if (e.face_properties && !e.face_properties->empty())
+    throw InputError(std::string(format) + " cannot hold per-face labels: write .ply, .vtp or .obj, or one file per label");
 }
 template <typename T>
 void put3(std::string& s, const T& v) {
@@ -118,11 +146,14 @@ void encode_ply(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e) 
   const bool normals = has_normals(mesh, e);
   std::string h = "ply\nformat ";
   h += e.ascii ? "ascii 1.0\n" : "binary_little_endian 1.0\n";
-  h += "comment isomesh\nelement vertex " + std::to_string(mesh.positions.size()) + "\n";
+  h += "comment isomesh\n" + comment_lines(e, "comment ") + "element vertex " + std::to_string(mesh.positions.size()) + "\n";
   for (const char* axis : {"x", "y", "z"}) h += std::string("property float ") + axis + "\n";
   if (normals)
     for (const char* axis : {"nx", "ny", "nz"}) h += std::string("property float ") + axis + "\n";
-  h += "element face " + std::to_string(mesh.triangles.size()) + "\nproperty list uchar int vertex_indices\nend_header\n";
+  h += "element face " + std::to_string(mesh.triangles.size()) + "\nproperty list uchar int vertex_indices\n";
+  const std::vector<FaceProperty>& faces = face_properties(e);
+  for (const FaceProperty& f : faces) h += "property int " + f.name + "\n";
+  h += "end_header\n";
   sink.write(h);
   encode_chunks(sink, mesh.positions.size(), tally, [&](std::size_t b, std::size_t end, std::string& s) {
     for (std::size_t v = b; v < end; ++v) {
@@ -146,15 +177,25 @@ void encode_ply(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e) 
       const Triangle& t = mesh.triangles[f];
       if (e.ascii) {
         put_face(s, t);
+        if (!faces.empty()) {
+          s.pop_back();  // the line goes on with the face's properties
+          for (const FaceProperty& p : faces) {
+            s += ' ';
+            put_int(s, p.values[f]);
+          }
+          s += '\n';
+        }
       } else {
         put_binary(s, std::uint8_t(3));
         for (VertexId v : t) put_binary(s, std::int32_t(v));
+        for (const FaceProperty& p : faces) put_binary(s, p.values[f]);
       }
     }
-  }, e.ascii ? 0 : 13);
+  }, e.ascii ? 0 : 13 + 4 * faces.size());
 }
 
 void encode_stl(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e) {
+  refuse_face_properties(e, "STL");
   Tally tally{e.progress, mesh.triangles.size()};
   if (e.ascii) {
     sink.write("solid isomesh\n");
@@ -195,7 +236,16 @@ void encode_stl(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e) 
 void encode_obj(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e) {
   Tally tally{e.progress, mesh.positions.size() + mesh.triangles.size()};
   const bool normals = has_normals(mesh, e);
-  sink.write("# isomesh\n");
+  sink.write("# isomesh\n" + comment_lines(e, "# "));
+  const std::vector<FaceProperty>& faces = face_properties(e);
+  const std::int32_t* group = faces.empty() ? nullptr : faces.front().values;
+  auto group_line = [&](std::string& s, std::int32_t value) {
+    s += "g ";
+    std::string name = e.group_name && *e.group_name ? (*e.group_name)(value) : std::to_string(value);
+    std::replace_if(name.begin(), name.end(), [](unsigned char c) { return std::isspace(c); }, '_');
+    s += name;
+    s += '\n';
+  };
   encode_chunks(sink, mesh.positions.size(), tally, [&](std::size_t b, std::size_t end, std::string& s) {
     for (std::size_t v = b; v < end; ++v) {
       s += "v ";
@@ -210,6 +260,7 @@ void encode_obj(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e) 
   });
   encode_chunks(sink, mesh.triangles.size(), tally, [&](std::size_t b, std::size_t end, std::string& s) {
     for (std::size_t f = b; f < end; ++f) {
+      if (group && (f == 0 || group[f] != group[f - 1])) group_line(s, group[f]);
       s += 'f';
       for (VertexId v : mesh.triangles[f]) {
         s += ' ';
@@ -225,6 +276,7 @@ void encode_obj(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e) 
 }
 
 void encode_off(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e) {
+  refuse_face_properties(e, "OFF");
   Tally tally{e.progress, mesh.positions.size() + mesh.triangles.size()};
   sink.write("OFF\n" + std::to_string(mesh.positions.size()) + " " + std::to_string(mesh.triangles.size()) + " 0\n");
   encode_chunks(sink, mesh.positions.size(), tally, [&](std::size_t b, std::size_t end, std::string& s) {

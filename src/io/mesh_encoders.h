@@ -5,6 +5,7 @@
 // output is the same whatever the thread count: fixed chunks, written in order.
 #include "isomesh/core/progress.h"
 #include "isomesh/io/byte_sink.h"
+#include "isomesh/io/mesh_writer.h"
 #include "isomesh/mesh/indexed_mesh.h"
 
 namespace isomesh::detail {
@@ -13,6 +14,9 @@ struct MeshEncoding {
   bool ascii = false;    // PLY and STL: text instead of binary
   bool normals = true;   // PLY and OBJ: vertex normals, if the mesh has them
   ProgressCallback progress;  // the fraction of vertices and triangles written
+  const std::vector<FaceProperty>* face_properties = nullptr;  // PLY, OBJ (see mesh_writer.h)
+  const std::function<std::string(std::int32_t)>* group_name = nullptr;
+  const std::vector<std::string>* comments = nullptr;
 };
 
 void encode_ply(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e);
@@ -22,7 +26,8 @@ void encode_off(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e);
 
 // VTK's XML polydata, encoded by VTK (vtp_encoder.cpp; its own file, for
 // which without_libraries.cpp has stand-ins): binary appended or ASCII.
-void encode_vtp(ByteSink& sink, const IndexedMesh& mesh, bool ascii, bool normals);
+void encode_vtp(ByteSink& sink, const IndexedMesh& mesh, bool ascii, bool normals, const std::vector<FaceProperty>& faces = {},
+                const std::vector<std::string>& comments = {});
 // Returns if encode_vtp can run here; the stand-in throws LibraryNeeded.
 void check_vtp_encoder();
 

@@ -34,13 +34,14 @@ void check_mesh_format_writable(MeshFormat format) {
 }
 
 void write_mesh(ByteSink& sink, MeshFormat format, const IndexedMesh& mesh, const MeshWriteOptions& options) {
-  const detail::MeshEncoding e{options.ascii, options.normals, options.progress};
+  const detail::MeshEncoding e{options.ascii, options.normals, options.progress, &options.face_properties, &options.group_name,
+                               &options.comments};
   switch (format) {
     case MeshFormat::ply: return detail::encode_ply(sink, mesh, e);
     case MeshFormat::stl: return detail::encode_stl(sink, mesh, e);
     case MeshFormat::obj: return detail::encode_obj(sink, mesh, e);
     case MeshFormat::off: return detail::encode_off(sink, mesh, e);
-    case MeshFormat::vtp: return detail::encode_vtp(sink, mesh, options.ascii, options.normals);
+    case MeshFormat::vtp: return detail::encode_vtp(sink, mesh, options.ascii, options.normals, options.face_properties, options.comments);
   }
 }
 

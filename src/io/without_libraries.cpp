@@ -29,7 +29,9 @@ SampleVolume read_library_format(const std::filesystem::path&, const std::string
 
 void check_vtp_encoder() { throw LibraryNeeded{"VTK, to write .vtp files"}; }
 
-void encode_vtp(ByteSink&, const IndexedMesh&, bool, bool) { throw LibraryNeeded{"VTK, to write .vtp files"}; }
+void encode_vtp(ByteSink&, const IndexedMesh&, bool, bool, const std::vector<FaceProperty>&, const std::vector<std::string>&) {
+  throw LibraryNeeded{"VTK, to write .vtp files"};
+}
 
 DenseVolume decode_nifti_with_vtk(const std::filesystem::path&, const GridGeometry&, const char*, std::size_t, VolumeInfo&,
                                   std::vector<std::string>&) {

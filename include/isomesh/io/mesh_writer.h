@@ -9,9 +9,12 @@
 #include "isomesh/mesh/indexed_mesh.h"
 #include "isomesh/mesh/tri_mesh.h"
 
+#include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace isomesh {
 
@@ -26,11 +29,25 @@ std::optional<MeshFormat> mesh_format_named(const std::string& name);
 void check_mesh_format_writable(MeshFormat format);
 std::string mesh_format_list();  // "ply, obj, stl, off, vtp" for messages
 
+// An integer per triangle (a label), `values` one per triangle of the mesh written.
+struct FaceProperty {
+  std::string name;
+  const std::int32_t* values = nullptr;
+};
+
 struct MeshWriteOptions {
   bool ascii = false;    // text PLY / STL / VTP instead of binary
   bool normals = true;   // write vertex normals where the format has them (PLY, OBJ, VTP)
   std::optional<MeshFormat> format;  // else from the extension (needed for "-", standard output)
   ProgressCallback progress;  // PLY, STL, OBJ, OFF: the fraction of vertices and triangles written
+  // Written as PLY face properties (int) and VTP cell data (Int32); OBJ
+  // starts a group ("g NAME") wherever the first property's value changes,
+  // NAME from group_name (else the value). STL and OFF cannot hold them:
+  // writing them there throws InputError.
+  std::vector<FaceProperty> face_properties;
+  std::function<std::string(std::int32_t)> group_name;
+  // One line each: PLY comments, OBJ comments, VTP field data "comments".
+  std::vector<std::string> comments;
 };
 
 // Throws InputError for an unknown format, OutputError if the target cannot
