@@ -32,6 +32,8 @@ option(ISOMESH_BUILD_FUZZERS "Build the libFuzzer targets (clang)" OFF)
 
 # Order matters: VTK before OpenVDB, or the TBB targets clash at configure time.
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel FiltersCore IOImage IOXML IOLegacy
+  # The label-map peers (peers/vtk_discrete_peer.cpp): vtkDiscreteFlyingEdges3D, vtkDiscreteMarchingCubes.
+  FiltersGeneral
   # The viewer only (apps/viewer):
   RenderingCore RenderingOpenGL2 RenderingFreeType RenderingVolume RenderingVolumeOpenGL2 InteractionStyle InteractionWidgets)
 find_package(Threads REQUIRED)

@@ -7,6 +7,14 @@ target_link_libraries(isomesh_peers PUBLIC isomesh_volume isomesh_mesh
 # rejects; this file is the only one that includes it.
 set_target_properties(isomesh_peers PROPERTIES CXX_STANDARD 17)
 
+# VTK's label-map contouring (vtkDiscreteFlyingEdges3D, vtkDiscreteMarchingCubes:
+# VTK::FiltersGeneral) on the project's SampleVolume. C++20: it does not include
+# vtkSMPTools.h (the thread count is vtk_peer.h's set_vtk_threads).
+add_library(isomesh_peers_discrete STATIC vtk_discrete_peer.cpp)
+target_include_directories(isomesh_peers_discrete PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(isomesh_peers_discrete PUBLIC isomesh_volume isomesh_mesh
+  PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersGeneral isomesh_build_options)
+
 # OpenVDB's volumeToMesh (C++20 is fine here).
 add_library(isomesh_peers_vdb STATIC openvdb_peer.cpp)
 target_include_directories(isomesh_peers_vdb PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
