@@ -34,6 +34,8 @@ class VtkDiscreteSurfaces {
   // label values. A label is a sample value (for integers with a slope or
   // intercept, the value the stored integer stands for).
   VtkDiscreteSurfaces(const SampleVolume& labels, VtkDiscreteFilter filter);
+  // A temporary volume would be gone before VTK reads it.
+  VtkDiscreteSurfaces(SampleVolume&& labels, VtkDiscreteFilter filter) = delete;
   ~VtkDiscreteSurfaces();
   VtkDiscreteSurfaces(const VtkDiscreteSurfaces&) = delete;
   VtkDiscreteSurfaces& operator=(const VtkDiscreteSurfaces&) = delete;

@@ -7,5 +7,5 @@ isomesh_add_test(test_mesher mesher
 # label's indicator and against ours; the atlas timing (data cache) is heavy.
 isomesh_add_test(test_labels mesher
   HEAVY "VtkDiscreteAal.*"
-  SOURCES label_surfaces_test.cpp vtk_discrete_peer_test.cpp
+  SOURCES label_surfaces_test.cpp vtk_discrete_peer_test.cpp label_peer_test.cpp
   LIBS isomesh_mesher isomesh_mesh isomesh_io isomesh_peers isomesh_peers_discrete isomesh_test_data)

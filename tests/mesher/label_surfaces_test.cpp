@@ -177,7 +177,9 @@ TEST(LabelSurfaces, RandomLabelsUnderEverySymmetry) {
         EXPECT_TRUE(mm.closed() && mm.manifold() && mm.oriented()) << "label " << index.labels[l];
         const auto figures = std::make_pair(mm.triangles, mm.euler);
         auto [it, first] = reference.emplace(index.labels[l], figures);
-        if (!first) EXPECT_EQ(it->second, figures) << "label " << index.labels[l] << " perm " << perm[0] << perm[1] << perm[2] << " flips " << flips;
+        if (!first) {
+          EXPECT_EQ(it->second, figures) << "label " << index.labels[l] << " perm " << perm[0] << perm[1] << perm[2] << " flips " << flips;
+        }
       }
     }
 }

@@ -238,7 +238,8 @@ TEST(VtkDiscretePeer, EverySampleTypeAndValueMap) {
   const LabelAt labels = box(1, 3, 1, 6, 1, 5, 7, box(4, 7, 2, 5, 2, 4, 9, kBackground));
   std::map<std::int32_t, std::size_t> reference;
   {
-    VtkDiscreteSurfaces vtk(label_volume(g, StoredType::uint8, labels), VtkDiscreteFilter::flying_edges);
+    const SampleVolume held1 = label_volume(g, StoredType::uint8, labels);  // VTK reads it in place: it must outlive vtk
+    VtkDiscreteSurfaces vtk(held1, VtkDiscreteFilter::flying_edges);
     reference = vtk.run({7, 9}).triangles_per_label;
     ASSERT_GT(reference.at(7), 0u);
     ASSERT_GT(reference.at(9), 0u);
@@ -265,7 +266,8 @@ TEST(VtkDiscretePeer, EverySampleTypeAndValueMap) {
     EXPECT_EQ(r.triangles, reference.at(7) + reference.at(9));
   }
   // No label at all: an empty output.
-  VtkDiscreteSurfaces vtk(label_volume(g, StoredType::uint8, labels), VtkDiscreteFilter::flying_edges);
+  const SampleVolume held2 = label_volume(g, StoredType::uint8, labels);  // VTK reads it in place: it must outlive vtk
+  VtkDiscreteSurfaces vtk(held2, VtkDiscreteFilter::flying_edges);
   EXPECT_EQ(vtk.run({}).triangles, 0u);
   EXPECT_EQ(vtk.mesh().triangle_count(), 0u);
 }
