@@ -126,10 +126,10 @@ void run_labels(const LabelsArgs& args) {
   ReadOptions read = args.volume.read_options();
   LoadedInput in = load_input(args.input, {}, read, /*keep_stored_type=*/args.volume.roi.empty());
   args.volume.reduce(in);
-  const SampleVolume samples = in.stored ? std::move(*in.stored) : SampleVolume(std::move(in.volume));
+  std::optional<SampleVolume> samples(in.stored ? std::move(*in.stored) : SampleVolume(std::move(in.volume)));
   in.stored.reset();
-  const GridGeometry grid = samples.geometry();
-  const std::vector<LabelCount> counts = label_counts(samples);
+  const GridGeometry grid = samples->geometry();
+  const std::vector<LabelCount> counts = label_counts(*samples);
 
   LabelOptions lopt;
   lopt.labels = chosen;
@@ -139,17 +139,20 @@ void run_labels(const LabelsArgs& args) {
   auto t = std::chrono::steady_clock::now();
   InterfaceOptions iopt;
   iopt.smoothing_iterations = args.smooth;
-  LabeledMesh mesh = interfaces ? label_interfaces(samples, lopt, iopt) : label_surfaces(samples, lopt);
+  LabeledMesh mesh = interfaces ? label_interfaces(*samples, lopt, iopt) : label_surfaces(*samples, lopt);
   const double mesh_seconds = seconds_since(t);
+  samples.reset();  // not needed past meshing: its memory goes back before the figures and the write
 
   t = std::chrono::steady_clock::now();
-  const LabelTriangles index = triangles_by_label(mesh);
+  LabelTriangles index = triangles_by_label(mesh);
   const Box3 box = grid.bounds();
   const Vec3 centre = box.empty() ? Vec3(0.0) : 0.5 * (box.lo + box.hi);
   const std::vector<LabelFigures> figures = label_figures(mesh, centre);
   std::vector<MeshMeasures> shapes(index.labels.size());  // per label of `index`
   tbb::parallel_for(std::size_t(0), index.labels.size(), [&](std::size_t n) { shapes[n] = measure_mesh(label_surface(mesh, index, n)); });
-  const MeshMeasures whole = measure_mesh(mesh.mesh);
+  // The whole mesh's figures only say something new for interfaces (where
+  // they meet); measuring costs a few times the triangles' memory.
+  const MeshMeasures whole = mesh.interfaces() ? measure_mesh(mesh.mesh) : MeshMeasures{};
   const double measure_seconds = seconds_since(t);
 
   // The labels' names and colours go into the files.
@@ -181,6 +184,8 @@ void run_labels(const LabelsArgs& args) {
       written.push_back(path.string());
     }
   } else {
+    // The one-file outputs need no index past the figures: its memory goes back before the write.
+    if (!(interfaces && !args.multi_material)) MeshBuffer<std::uint32_t>().swap(index.triangles);
     LabeledMesh separate;
     LabeledMesh& out = interfaces && !args.multi_material ? (separate = separate_surfaces(mesh, index, args.background)) : mesh;
     if (*format == MeshFormat::obj) sort_by_label(out);  // one group per label

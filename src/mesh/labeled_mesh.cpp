@@ -8,6 +8,7 @@
 #include <numeric>
 #include <stdexcept>
 #include <unordered_map>
+#include <unordered_set>
 
 namespace isomesh {
 namespace {
@@ -49,10 +50,16 @@ IndexedMesh gather(const IndexedMesh& from, std::size_t count, auto&& triangle_a
 }  // namespace
 
 std::vector<Label> labels_in(const LabeledMesh& mesh) {
-  std::vector<Label> all(mesh.inside.begin(), mesh.inside.end());
-  all.insert(all.end(), mesh.outside.begin(), mesh.outside.end());
+  // A set of the few distinct labels, not a sorted copy of every triangle's.
+  std::unordered_set<Label> seen;
+  auto add = [&seen](const MeshBuffer<Label>& column) {
+    for (std::size_t t = 0; t < column.size(); ++t)
+      if (t == 0 || column[t] != column[t - 1]) seen.insert(column[t]);  // neighbours mostly share a label
+  };
+  add(mesh.inside);
+  add(mesh.outside);
+  std::vector<Label> all(seen.begin(), seen.end());
   std::sort(all.begin(), all.end());
-  all.erase(std::unique(all.begin(), all.end()), all.end());
   return all;
 }
 
@@ -63,17 +70,18 @@ LabelTriangles triangles_by_label(const LabeledMesh& mesh) {
   LabelTriangles index;
   index.labels = numbers.labels;
   index.start.assign(numbers.labels.size() + 1, 0);
-  std::vector<std::uint32_t> inside(nt), outside(mesh.interfaces() ? nt : 0);
+  // Two passes over the labels (count, then place) rather than keeping
+  // their numbers: the index is the only memory this takes.
   for (std::size_t t = 0; t < nt; ++t) {
-    ++index.start[(inside[t] = numbers(mesh.inside[t])) + 1];
-    if (mesh.interfaces()) ++index.start[(outside[t] = numbers(mesh.outside[t])) + 1];
+    ++index.start[numbers(mesh.inside[t]) + 1];
+    if (mesh.interfaces()) ++index.start[numbers(mesh.outside[t]) + 1];
   }
   std::partial_sum(index.start.begin(), index.start.end(), index.start.begin());
   index.triangles.resize(index.start.back());
   std::vector<std::size_t> next(index.start.begin(), index.start.end() - 1);
   for (std::size_t t = 0; t < nt; ++t) {
-    index.triangles[next[inside[t]]++] = std::uint32_t(t);
-    if (mesh.interfaces()) index.triangles[next[outside[t]]++] = std::uint32_t(t) | LabelTriangles::kReversed;
+    index.triangles[next[numbers(mesh.inside[t])]++] = std::uint32_t(t);
+    if (mesh.interfaces()) index.triangles[next[numbers(mesh.outside[t])]++] = std::uint32_t(t) | LabelTriangles::kReversed;
   }
   return index;
 }
