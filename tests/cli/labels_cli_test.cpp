@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <map>
 
 namespace isomesh::test {
@@ -153,6 +154,49 @@ TEST_F(Labels, SmallLabelMapFiguresAndTopology) {
   EXPECT_LT(s["labels"][0]["volume"].get<double>(), 0.0);
   EXPECT_NEAR(s["labels"][2]["volume"].get<double>() / s["labels"][2]["voxel_volume"].get<double>(), 1.0, 1e-9);
   EXPECT_EQ(s["interfaces"], 4);  // 0|1, 1|2, 0|3 and 1|3 (the box touches the shell)
+}
+
+// A 3D Slicer segmentation: names, colours and label values from its header.
+TEST_F(Labels, SlicerSegmentationNamesItsLabels) {
+  std::string header =
+      "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 8 8 8\nencoding: raw\nspace: left-posterior-superior\n"
+      "space directions: (1,0,0) (0,1,0) (0,0,1)\nspace origin: (0,0,0)\n"
+      "Segment0_Name:=Liver\nSegment0_Color:=0.5 0.25 0\nSegment0_LabelValue:=4\nSegment0_Layer:=0\n"
+      "Segment1_Name:=Left kidney\nSegment1_Color:=0 0 1\nSegment1_LabelValue:=9\nSegment1_Layer:=0\n\n";
+  std::string samples(512, '\0');
+  for (int k = 2; k < 6; ++k)
+    for (int j = 2; j < 6; ++j)
+      for (int i = 1; i < 7; ++i) samples[std::size_t(i + 8 * (j + 8 * k))] = i < 4 ? 4 : 9;
+  {
+    std::ofstream f(dir_ / "seg.seg.nrrd", std::ios::binary);
+    f << header << samples;
+  }
+  const CliResult r = run("labels " + path("seg.seg.nrrd") + " --split -o " + path("organ.ply") + " --stats " + path("s.json") + " -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "organ_4_Liver.ply"));
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "organ_9_Left_kidney.ply"));
+  const nlohmann::json s = stats("s.json");
+  ASSERT_EQ(s["labels"].size(), 2u);
+  EXPECT_EQ(s["labels"][1]["name"], "Left kidney");
+  EXPECT_NE(slurp(dir_ / "organ_4_Liver.ply").find("comment label 4 Liver color 128 64 0\n"), std::string::npos);
+}
+
+// Smoothed per-label surfaces are the interfaces' triangles, label by label.
+TEST_F(Labels, SmoothedSurfacesAreTheSharedInterfaces) {
+  const std::string in = write_labels("l.nrrd");
+  ASSERT_EQ(run("labels " + in + " --smooth 5 -o " + path("a.ply") + " --stats " + path("a.json") + " -q").exit_code, 0);
+  ASSERT_EQ(run("labels " + in + " --smooth 5 --multi-material -o " + path("b.ply") + " --stats " + path("b.json") + " -q").exit_code, 0);
+  const nlohmann::json a = stats("a.json"), b = stats("b.json");
+  ASSERT_EQ(a["labels"].size(), b["labels"].size());
+  std::size_t sum = 0;
+  for (std::size_t n = 0; n < a["labels"].size(); ++n) {
+    EXPECT_EQ(a["labels"][n]["triangles"], b["labels"][n]["triangles"]) << n;
+    EXPECT_NEAR(a["labels"][n]["volume"].get<double>(), b["labels"][n]["volume"].get<double>(), 1e-9) << n;
+    sum += a["labels"][n]["triangles"].get<std::size_t>();
+  }
+  // Each label's own copy: the interfaces between two labels twice, those with the background once.
+  EXPECT_EQ(ply_face_labels(slurp(dir_ / "a.ply"), 1).size(), a["labels"].size());
+  EXPECT_GT(sum, b["triangles"].get<std::size_t>());
 }
 
 TEST_F(Labels, ErrorsNameTheProblem) {
