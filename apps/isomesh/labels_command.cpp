@@ -139,7 +139,8 @@ void run_labels(const LabelsArgs& args) {
   auto t = std::chrono::steady_clock::now();
   InterfaceOptions iopt;
   iopt.smoothing_iterations = args.smooth;
-  LabeledMesh mesh = interfaces ? label_interfaces(*samples, lopt, iopt) : label_surfaces(*samples, lopt);
+  InterfaceCounts interface_counts;
+  LabeledMesh mesh = interfaces ? label_interfaces(*samples, lopt, iopt, &interface_counts) : label_surfaces(*samples, lopt);
   const double mesh_seconds = seconds_since(t);
   samples.reset();  // not needed past meshing: its memory goes back before the figures and the write
 
@@ -149,10 +150,10 @@ void run_labels(const LabelsArgs& args) {
   const Vec3 centre = box.empty() ? Vec3(0.0) : 0.5 * (box.lo + box.hi);
   const std::vector<LabelFigures> figures = label_figures(mesh, centre);
   std::vector<MeshMeasures> shapes(index.labels.size());  // per label of `index`
-  tbb::parallel_for(std::size_t(0), index.labels.size(), [&](std::size_t n) { shapes[n] = measure_mesh(label_surface(mesh, index, n)); });
-  // The whole mesh's figures only say something new for interfaces (where
-  // they meet); measuring costs a few times the triangles' memory.
-  const MeshMeasures whole = mesh.interfaces() ? measure_mesh(mesh.mesh) : MeshMeasures{};
+  tbb::parallel_for(std::size_t(0), index.labels.size(), [&](std::size_t n) {
+    // The background's surface in the interfaces is every other label's: not in the table.
+    if (!(interfaces && index.labels[n] == args.background)) shapes[n] = measure_mesh(label_surface(mesh, index, n));
+  });
   const double measure_seconds = seconds_since(t);
 
   // The labels' names and colours go into the files.
@@ -231,8 +232,10 @@ void run_labels(const LabelsArgs& args) {
     for (std::size_t t2 = 0; t2 < mesh.inside.size(); ++t2)
       ++pairs[{std::min(mesh.inside[t2], mesh.outside[t2]), std::max(mesh.inside[t2], mesh.outside[t2])}];
     r.add("interfaces", pairs.size(), std::to_string(pairs.size()) + " pairs of labels that touch");
-    r.add("non_manifold_edges", whole.non_manifold_edges,
-          std::to_string(whole.non_manifold_edges) + " (edges where three or more labels meet, shared by their interfaces)");
+    // From the volume (label_surfaces.h's InterfaceCounts): measuring the whole mesh would take a few times its memory.
+    const std::size_t junctions = interface_counts.junction_edges;
+    r.add("non_manifold_edges", junctions,
+          std::to_string(junctions) + " (edges where three or more labels meet, shared by their interfaces)");
   }
   r.add("seconds", {{"read", in.seconds}, {"mesh", mesh_seconds}, {"measure", measure_seconds}, {"write", write_seconds}},
         "read " + format_number(in.seconds, 3) + ", mesh " + format_number(mesh_seconds, 3) + ", measure " +

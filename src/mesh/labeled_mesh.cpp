@@ -24,11 +24,12 @@ struct LabelNumbers {
   std::uint32_t operator()(Label l) const { return number.at(l); }
 };
 
-// The triangles' vertices renumbered densely in first-use order.
+// The triangles' vertices renumbered densely in first-use order (a map of
+// the used ones: one label's surface is a small part of the mesh).
 IndexedMesh gather(const IndexedMesh& from, std::size_t count, auto&& triangle_at) {
   IndexedMesh out;
   std::unordered_map<VertexId, VertexId> renumber;
-  renumber.reserve(count * 2);
+  renumber.reserve(count / 2 + 16);  // a closed triangle mesh has about half as many vertices
   out.triangles.resize(count);
   for (std::size_t n = 0; n < count; ++n) {
     const auto [t, reversed] = triangle_at(n);

@@ -14,12 +14,14 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
 #include <algorithm>
 #include <atomic>
+#include <functional>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -35,6 +37,47 @@ class InterfaceNet {
  public:
   InterfaceNet(const LabelSamples<T>& s, const GridGeometry& g, const ProgressCallback& progress)
       : s_(s), g_(g), progress_(progress), nx_(s.nx), ny_(s.ny), nz_(s.nz) {}
+
+  // The mesh edge between two cells that share a face is a side of one quad
+  // for each of the face's four sample edges that is crossed and gets a quad
+  // (not on the volume's border): shared by three or more where three or
+  // four of them are.
+  std::size_t junction_edges() const {
+    return tbb::parallel_reduce(
+        tbb::blocked_range<Index>(0, nz_), std::size_t(0),
+        [&](const tbb::blocked_range<Index>& r, std::size_t n) {
+          auto crossed = [&](Index i, Index j, Index k, int axis) {  // edge from sample (i, j, k) along axis, with a quad
+            const Index at[3] = {i, j, k}, dims[3] = {nx_, ny_, nz_};
+            for (int a = 0; a < 3; ++a)
+              if (a != axis && (at[a] < 1 || at[a] + 1 >= dims[a])) return 0;
+            if (at[axis] + 1 >= dims[axis]) return 0;
+            Index i2 = i, j2 = j, k2 = k;
+            (axis == 0 ? i2 : axis == 1 ? j2 : k2) += 1;
+            return int(m(s_.row(j, k), i) != m(s_.row(j2, k2), i2));
+          };
+          for (Index k = r.begin(); k < r.end(); ++k)
+            for (Index j = 0; j < ny_; ++j) {
+              const std::size_t row = row_index(j, k);
+              // The faces' samples all lie in rows (j..j+1, k..k+1): all one material there, no crossing.
+              if (flat_[row] && (j + 1 >= ny_ || same_flat(j, k, j + 1, k)) &&
+                  (k + 1 >= nz_ || same_flat(j, k, j, k + 1)) && (j + 1 >= ny_ || k + 1 >= nz_ || same_flat(j, k, j + 1, k + 1)))
+                continue;
+              for (Index i = 0; i < nx_; ++i) {
+                // The face at x = i (cells i - 1 and i), its edges along y and z.
+                if (i >= 1 && i + 1 < nx_ && j + 1 < ny_ && k + 1 < nz_)
+                  n += crossed(i, j, k, 1) + crossed(i, j, k + 1, 1) + crossed(i, j, k, 2) + crossed(i, j + 1, k, 2) >= 3;
+                // The face at y = j, its edges along x and z.
+                if (j >= 1 && j + 1 < ny_ && i + 1 < nx_ && k + 1 < nz_)
+                  n += crossed(i, j, k, 0) + crossed(i, j, k + 1, 0) + crossed(i, j, k, 2) + crossed(i + 1, j, k, 2) >= 3;
+                // The face at z = k, its edges along x and y.
+                if (k >= 1 && k + 1 < nz_ && i + 1 < nx_ && j + 1 < ny_)
+                  n += crossed(i, j, k, 0) + crossed(i, j + 1, k, 0) + crossed(i, j, k, 1) + crossed(i + 1, j, k, 1) >= 3;
+              }
+            }
+          return n;
+        },
+        std::plus<>());
+  }
 
   // Also gives each vertex's count of materials (`materials`, for smoothing).
   LabeledMesh run(std::vector<std::uint8_t>& materials) {
@@ -274,7 +317,8 @@ void smooth(LabeledMesh& net, const GridGeometry& g, const std::vector<std::uint
 }  // namespace
 }  // namespace detail
 
-LabeledMesh label_interfaces(const SampleVolume& volume, const LabelOptions& options, const InterfaceOptions& interface) {
+LabeledMesh label_interfaces(const SampleVolume& volume, const LabelOptions& options, const InterfaceOptions& interface,
+                             InterfaceCounts* counts) {
   if (interface.smoothing_iterations < 0) throw ParameterError("smoothing_iterations", std::to_string(interface.smoothing_iterations), "must be 0 or more");
   if (!(interface.relaxation > 0.0 && interface.relaxation <= 1.0))
     throw ParameterError("relaxation", std::to_string(interface.relaxation), "must be in (0, 1]");
@@ -282,7 +326,10 @@ LabeledMesh label_interfaces(const SampleVolume& volume, const LabelOptions& opt
   LabeledMesh net = volume.visit([&](auto reader) {
     using T = std::remove_cv_t<std::remove_pointer_t<decltype(reader.samples)>>;
     const detail::LabelSamples<T> samples = detail::label_samples(volume, reader, options);
-    return detail::InterfaceNet<T>(samples, volume.geometry(), options.progress).run(materials);
+    detail::InterfaceNet<T> net(samples, volume.geometry(), options.progress);
+    LabeledMesh mesh = net.run(materials);
+    if (counts) counts->junction_edges = net.junction_edges();
+    return mesh;
   });
   if (interface.smoothing_iterations > 0) detail::smooth(net, volume.geometry(), materials, interface);
   // Wound in the grid's frame: mirrored axes turn the winding (after

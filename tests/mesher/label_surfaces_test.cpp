@@ -304,6 +304,28 @@ TEST(LabelInterfaces, JunctionsAreSharedEdges) {
   }
 }
 
+// The junction edges counted from the volume are the mesh's non-manifold
+// edges: random labels (junctions, checkerboard faces, the border), selections.
+TEST(LabelInterfaces, JunctionEdgesAreTheNonManifoldEdges) {
+  for (std::uint32_t seed = 1; seed <= 6; ++seed) {
+    std::mt19937 rng(seed);
+    std::uniform_int_distribution<int> pick(0, int(seed % 3) + 2);
+    const Index3 dims{Index(6 + seed), 9, Index(13 - seed)};
+    std::vector<int> r(std::size_t(dims[0] * dims[1] * dims[2]));
+    for (int& x : r) x = pick(rng);
+    const SampleVolume v = labels8(dims, [&](Index i, Index j, Index k) { return r[std::size_t(i + dims[0] * (j + dims[1] * k))]; });
+    for (const bool some : {false, true}) {
+      LabelOptions o;
+      if (some) o.labels = std::vector<Label>{1, 2};
+      InterfaceCounts counts;
+      const LabeledMesh net = label_interfaces(v, o, {}, &counts);
+      const MeshMeasures mm = measure_mesh(net.mesh);
+      EXPECT_GT(mm.non_manifold_edges, 0u);
+      EXPECT_EQ(counts.junction_edges, mm.non_manifold_edges) << "seed " << seed << (some ? " labels 1,2" : "");
+    }
+  }
+}
+
 // Smoothing keeps each vertex within its cell, the interfaces shared, and
 // each label's volume near its voxel count (measured: +0.9% on the
 // sphere, -3.4% on the one-voxel slab).

@@ -50,8 +50,17 @@ struct InterfaceOptions {
   double relaxation = 0.5;       // fraction of the way to the neighbours' mean per iteration, in (0, 1]
 };
 
+// Figures of the interface mesh known from the volume, without measuring
+// the mesh (which takes a few times its memory).
+struct InterfaceCounts {
+  // Mesh edges shared by three or more triangles: where three or more
+  // materials meet (junction curves), or two meet diagonally across a cell
+  // face (a checkerboard face). measure_mesh's non_manifold_edges.
+  std::size_t junction_edges = 0;
+};
+
 LabeledMesh label_interfaces(const SampleVolume& volume, const LabelOptions& options = {},
-                             const InterfaceOptions& interface = {});
+                             const InterfaceOptions& interface = {}, InterfaceCounts* counts = nullptr);
 
 // How many samples hold each label, ascending by label (every label present,
 // selected or not).
