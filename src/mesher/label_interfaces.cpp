@@ -267,45 +267,67 @@ std::array<VertexId, 4> quad(const IndexedMesh& mesh, std::size_t q) {
 void smooth(LabeledMesh& net, const GridGeometry& g, const std::vector<std::uint8_t>& materials, const InterfaceOptions& o) {
   IndexedMesh& mesh = net.mesh;
   const std::size_t nv = mesh.positions.size(), nq = mesh.triangles.size() / 2;
+  // Who follows whom, once: vertex v's neighbours are follow[first[v] ..
+  // first[v + 1]), a side shared by two quads counted twice (as each quad
+  // pulls once), so every step is a parallel gather.
+  std::vector<std::uint32_t> first(nv + 1, 0), follow;
+  auto sides = [&](auto&& f) {
+    for (std::size_t q = 0; q < nq; ++q) {
+      const auto v = quad(mesh, q);
+      for (int e = 0; e < 4; ++e) {
+        const VertexId u = v[std::size_t(e)], w = v[std::size_t((e + 1) & 3)];
+        if (materials[w] >= materials[u]) f(u, w);
+        if (materials[u] >= materials[w]) f(w, u);
+      }
+    }
+  };
+  sides([&](VertexId u, VertexId) { ++first[u + 1]; });
+  for (std::size_t v = 0; v < nv; ++v) first[v + 1] += first[v];
+  follow.resize(first[nv]);
+  {
+    std::vector<std::uint32_t> next(first.begin(), first.end() - 1);
+    sides([&](VertexId u, VertexId w) { follow[next[u]++] = w; });
+  }
   // Within 0.49 of the centre: two vertices never meet on a shared face.
-  constexpr double kReach = 0.49;
-  std::vector<Vec3> at(nv), centre(nv), sum(nv);
-  std::vector<std::uint32_t> weight(nv);
-  for (std::size_t v = 0; v < nv; ++v) at[v] = centre[v] = g.grid_coords(Vec3(mesh.positions[v]));
+  // Grid coordinates in float: steps of 2^-11 voxel at 4096 samples across.
+  constexpr float kReach = 0.49f;
+  std::vector<Vec3f> at(nv), centre(nv), moved(nv);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nv, 1 << 14), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t v = r.begin(); v < r.end(); ++v) at[v] = centre[v] = Vec3f(g.grid_coords(Vec3(mesh.positions[v])));
+  });
   // Taubin's two steps per iteration (Taubin 1995, "A signal processing
   // approach to fair surface design"): forward by the relaxation, back by a
   // little more, so that the staircase is smoothed and the shape does not
   // shrink (pass band 1/lambda + 1/mu = 0.1).
   const double lambda = o.relaxation, mu = -1.0 / (1.0 / lambda - 0.1);
-  auto step = [&](double factor) {
-    std::fill(sum.begin(), sum.end(), Vec3(0.0));
-    std::fill(weight.begin(), weight.end(), 0u);
-    for (std::size_t q = 0; q < nq; ++q) {
-      const auto v = quad(mesh, q);
-      for (int e = 0; e < 4; ++e) {
-        const VertexId u = v[std::size_t(e)], w = v[std::size_t((e + 1) & 3)];
-        if (materials[w] >= materials[u]) sum[u] += at[w], ++weight[u];
-        if (materials[u] >= materials[w]) sum[w] += at[u], ++weight[w];
-      }
-    }
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nv, 1 << 14), [&](const tbb::blocked_range<std::size_t>& r) {
+  auto step = [&](float factor) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nv, 1 << 12), [&](const tbb::blocked_range<std::size_t>& r) {
       for (std::size_t v = r.begin(); v < r.end(); ++v) {
-        if (weight[v] == 0) continue;
-        const Vec3 target = sum[v] / double(weight[v]);
-        at[v] = glm::clamp(at[v] + factor * (target - at[v]), centre[v] - kReach, centre[v] + kReach);
+        const std::uint32_t b = first[v], e = first[v + 1];
+        if (b == e) {
+          moved[v] = at[v];
+          continue;
+        }
+        Vec3f sum(0.0f);
+        for (std::uint32_t n = b; n < e; ++n) sum += at[follow[n]];
+        const Vec3f target = sum / float(e - b);
+        moved[v] = glm::clamp(at[v] + factor * (target - at[v]), centre[v] - kReach, centre[v] + kReach);
       }
     });
+    at.swap(moved);
   };
   for (int it = 0; it < o.smoothing_iterations; ++it) {
-    step(lambda);
-    step(mu);
+    step(float(lambda));
+    step(float(mu));
   }
-  for (std::size_t v = 0; v < nv; ++v) mesh.positions[v] = Vec3f(g.world(at[v].x, at[v].y, at[v].z));
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nv, 1 << 14), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t v = r.begin(); v < r.end(); ++v) mesh.positions[v] = Vec3f(g.world(at[v].x, at[v].y, at[v].z));
+  });
   // Each quad split along its shorter diagonal, now that it is not flat.
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nq, 1 << 14), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t q = r.begin(); q < r.end(); ++q) {
       const auto [a, b, c, d] = quad(mesh, q);
-      const double ac = glm::length(at[a] - at[c]), bd = glm::length(at[b] - at[d]);
+      const float ac = glm::length(at[a] - at[c]), bd = glm::length(at[b] - at[d]);
       if (bd < ac) {
         mesh.triangles[2 * q] = {a, b, d};
         mesh.triangles[2 * q + 1] = {b, c, d};
