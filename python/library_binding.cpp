@@ -8,10 +8,13 @@
 #include "isomesh/field/scene.h"
 #include "isomesh/io/image_writer.h"
 #include "isomesh/io/input_source.h"
+#include "isomesh/io/label_names.h"
 #include "isomesh/io/mesh_writer.h"
 #include "isomesh/io/volume_reader.h"
 #include "isomesh/mesh/component_filter.h"
+#include "isomesh/mesh/labeled_mesh.h"
 #include "isomesh/mesh/measures.h"
+#include "isomesh/mesher/label_surfaces.h"
 #include "isomesh/mesher/method.h"
 #include "isomesh/render/camera.h"
 #include "isomesh/render/default_transfer.h"
@@ -32,6 +35,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <memory>
 #include <string>
 #include <variant>
@@ -49,6 +53,15 @@ struct Volume {
 struct Mesh {
   IndexedMesh mesh;
   std::optional<ComponentFilterReport> pieces;  // what the last component filter dropped
+};
+
+// The surfaces of a label map's labels (isomesh labels): a label per
+// triangle, two for interfaces; the names that came with the file.
+struct LabelMesh {
+  LabeledMesh mesh;
+  LabelNames names;
+  double voxel_volume = 1.0;
+  std::vector<LabelCount> counts;
 };
 
 py::dict pieces_dict(const ComponentFilterReport& r) {
@@ -213,6 +226,97 @@ std::shared_ptr<Mesh> extract(const py::object& source, std::optional<double> is
   if (pieces.active()) {
     py::gil_scoped_release unlocked;
     out->pieces = filter_components(out->mesh, pieces);
+  }
+  return out;
+}
+
+// A numpy array of labels as a SampleVolume (a copy: the label meshers read
+// SampleVolumes): 8- and 16-bit integers at their type, 32-bit integers and
+// floats as floats, which must hold the labels exactly.
+SampleVolume label_array(const py::array& a, const std::vector<double>& spacing, const std::vector<double>& origin) {
+  const ArrayView view = array_view(a, spacing, origin);
+  const GridGeometry& g = view.geometry;
+  const ElementType type = view.type;
+  auto fill = [&](auto* out) {
+    visit(view, [&](auto reader) {
+      for (Index k = 0; k < g.nz(); ++k)
+        for (Index j = 0; j < g.ny(); ++j)
+          for (Index i = 0; i < g.nx(); ++i) {
+            const Index n = g.linear(i, j, k);
+            out[n] = static_cast<std::remove_pointer_t<decltype(out)>>(reader.samples[i * view.strides[0] + j * view.strides[1] + k * view.strides[2]]);
+          }
+    });
+  };
+  const std::optional<StoredType> stored = type == ElementType::uint8    ? std::optional(StoredType::uint8)
+                                           : type == ElementType::int8   ? std::optional(StoredType::int8)
+                                           : type == ElementType::uint16 ? std::optional(StoredType::uint16)
+                                           : type == ElementType::int16  ? std::optional(StoredType::int16)
+                                                                         : std::nullopt;
+  if (stored) {
+    SampleVolume v(g, *stored);
+    switch (*stored) {
+      case StoredType::uint8: fill(static_cast<std::uint8_t*>(v.stored_data())); break;
+      case StoredType::int8: fill(static_cast<std::int8_t*>(v.stored_data())); break;
+      case StoredType::uint16: fill(static_cast<std::uint16_t*>(v.stored_data())); break;
+      case StoredType::int16: fill(static_cast<std::int16_t*>(v.stored_data())); break;
+      case StoredType::float32: break;
+    }
+    return v;
+  }
+  DenseVolume f(g);
+  visit(view, [&](auto reader) {
+    for (Index k = 0; k < g.nz(); ++k)
+      for (Index j = 0; j < g.ny(); ++j)
+        for (Index i = 0; i < g.nx(); ++i) {
+          const double x = double(reader.samples[i * view.strides[0] + j * view.strides[1] + k * view.strides[2]]);
+          if (x != double(float(x)))
+            throw InputError("labels: sample (" + std::to_string(i) + ", " + std::to_string(j) + ", " + std::to_string(k) +
+                             ") is " + std::to_string(x) + ", which a float does not hold exactly");
+          f.at(i, j, k) = float(x);
+        }
+  });
+  return SampleVolume(std::move(f));
+}
+
+std::shared_ptr<LabelMesh> labels(const py::object& source, const std::optional<std::vector<Label>>& chosen, Label background,
+                                  bool multi_material, int smooth, std::optional<int> threads, const std::vector<double>& spacing,
+                                  const std::vector<double>& origin) {
+  if (smooth < 0 || smooth > 10000) throw InputError("smooth: the number of iterations must lie in 0..10000");
+  auto out = std::make_shared<LabelMesh>();
+  std::optional<SampleVolume> own;
+  const SampleVolume* volume = nullptr;
+  if (py::isinstance<Volume>(source)) {
+    const Volume& v = source.cast<const Volume&>();
+    volume = &v.samples;
+    if (v.info) out->names = names_beside(v.name);
+  } else if (py::isinstance<py::str>(source) || py::hasattr(source, "__fspath__")) {
+    const std::string input = py::str(py::module_::import("os").attr("fspath")(source));
+    if (classify_input(input) != InputKind::volume_file)
+      throw InputError(input + ": labels meshes a label map (a volume file of integer labels), not a procedural scene");
+    out->names = names_beside(input);
+    py::gil_scoped_release unlocked;
+    own = read_volume_samples(input);
+    volume = &*own;
+  } else if (py::isinstance<py::array>(source)) {
+    own = label_array(source.cast<py::array>(), spacing, origin);
+    volume = &*own;
+  } else {
+    throw InputError("labels: the source is a Volume, a numpy array of labels, or a path");
+  }
+  py::gil_scoped_release unlocked;
+  ThreadLimit limit(threads.value_or(0));
+  LabelOptions o;
+  o.labels = chosen;
+  o.background = background;
+  out->counts = label_counts(*volume);
+  const Vec3 h = volume->geometry().spacing;
+  out->voxel_volume = h.x * h.y * h.z;
+  if (multi_material || smooth > 0) {
+    InterfaceOptions i;
+    i.smoothing_iterations = smooth;
+    out->mesh = label_interfaces(*volume, o, i);
+  } else {
+    out->mesh = label_surfaces(*volume, o);
   }
   return out;
 }
@@ -435,6 +539,95 @@ void add_library(py::module_& m) {
                " triangles>";
       });
 
+  py::class_<LabelMesh, std::shared_ptr<LabelMesh>>(
+      m, "LabelMesh",
+      "The surfaces of a label map's labels (labels()): a mesh with a label per triangle (`labels`), and for interfaces\n"
+      "the label in front of each (`outside_labels`).")
+      .def_property_readonly("vertices", [](const py::object& self) { return rows_of_three<float>(self.cast<LabelMesh&>().mesh.mesh.positions, self); },
+                             "(V, 3) float32 positions (world), over the mesh's own memory.")
+      .def_property_readonly("faces", [](const py::object& self) { return rows_of_three<std::uint32_t>(self.cast<LabelMesh&>().mesh.mesh.triangles, self); },
+                             "(F, 3) uint32 vertex indices, counter-clockwise seen from outside their label.")
+      .def_property_readonly("labels",
+                             [](const py::object& self) {
+                               const auto& l = self.cast<LabelMesh&>().mesh.inside;
+                               return py::array(py::dtype::of<Label>(), {py::ssize_t(l.size())}, {py::ssize_t(sizeof(Label))}, l.data(), self);
+                             },
+                             "(F,) int32: the label each triangle bounds (behind it: its normal points out of it).")
+      .def_property_readonly("outside_labels",
+                             [](const py::object& self) -> py::object {
+                               const auto& l = self.cast<LabelMesh&>().mesh.outside;
+                               if (l.empty()) return py::none();
+                               return py::array(py::dtype::of<Label>(), {py::ssize_t(l.size())}, {py::ssize_t(sizeof(Label))}, l.data(), self);
+                             },
+                             "(F,) int32 for interfaces: the label in front of each triangle; None for per-label surfaces.")
+      .def_property_readonly("names", [](const LabelMesh& me) {
+        py::dict d;
+        for (const auto& [label, style] : me.names) d[py::int_(label)] = style.name;
+        return d;
+      }, "{label: name} from the tables that came with the file (as isomesh labels finds them), else empty.")
+      .def("surface",
+           [](const LabelMesh& me, Label label) {
+             IndexedMesh s;
+             {
+               py::gil_scoped_release unlocked;
+               s = label_surface(me.mesh, label);
+             }
+             const auto nv = py::ssize_t(s.positions.size()), nt = py::ssize_t(s.triangles.size());
+             py::array v = owning_array<MeshBuffer<Vec3f>, float>(std::move(s.positions), {nv, 3});
+             py::array f = owning_array<MeshBuffer<Triangle>, std::uint32_t>(std::move(s.triangles), {nt, 3});
+             return py::make_tuple(v, f);
+           },
+           py::arg("label"),
+           "One label's closed surface as (vertices, faces) arrays: its triangles wound outward (interface triangles\n"
+           "with the label in front reversed), with only the vertices they use.")
+      .def("figures",
+           [](const LabelMesh& me) {
+             std::vector<LabelFigures> f;
+             {
+               py::gil_scoped_release unlocked;
+               const IndexedMesh& m = me.mesh.mesh;
+               Box3 b;
+               for (const Vec3f& p : m.positions) b.expand(Vec3(p));
+               f = label_figures(me.mesh, b.empty() ? Vec3(0.0) : 0.5 * (b.lo + b.hi));
+             }
+             std::map<Label, std::uint64_t> voxels;
+             for (const LabelCount& c : me.counts) voxels[c.label] = c.samples;
+             py::list rows;
+             for (const LabelFigures& x : f) {
+               py::dict d;
+               d["label"] = x.label;
+               const auto it = me.names.find(x.label);
+               d["name"] = it == me.names.end() ? std::string() : it->second.name;
+               d["triangles"] = x.triangles;
+               d["area"] = x.area;
+               d["volume"] = x.volume;
+               d["voxels"] = voxels[x.label];
+               d["voxel_volume"] = double(voxels[x.label]) * me.voxel_volume;
+               rows.append(d);
+             }
+             return rows;
+           },
+           "Per label, as isomesh labels' table: label, name, triangles, area, volume (enclosed by its surface, by the\n"
+           "divergence theorem), voxels and voxel_volume (voxels times the voxel's volume).")
+      .def("write",
+           [](const LabelMesh& me, const std::filesystem::path& path, bool ascii) {
+             MeshWriteOptions o;
+             o.ascii = ascii;
+             o.normals = false;
+             if (me.mesh.interfaces())
+               o.face_properties = {{"inside_label", me.mesh.inside.data()}, {"outside_label", me.mesh.outside.data()}};
+             else
+               o.face_properties = {{"label", me.mesh.inside.data()}};
+             py::gil_scoped_release unlocked;
+             write_mesh(path, me.mesh.mesh, o);
+           },
+           py::arg("path"), py::kw_only(), py::arg("ascii") = false,
+           "Writes PLY (an int face property per label column), VTP (cell data) or OBJ (a group where the label changes).")
+      .def("__repr__", [](const LabelMesh& me) {
+        return "<isomesh.LabelMesh: " + std::to_string(labels_in(me.mesh).size()) + " labels, " +
+               std::to_string(me.mesh.mesh.triangle_count()) + " triangles" + (me.mesh.interfaces() ? ", interfaces>" : ">");
+      });
+
   py::class_<Scene>(m, "Scene", "A procedural density: a built-in scene or a scene file.")
       .def_readonly("name", &Scene::name)
       .def_readonly("description", &Scene::description)
@@ -475,6 +668,9 @@ void add_library(py::module_& m) {
         py::arg("resolution") = 128, py::arg("threads") = py::none(), py::arg("min_edge_fraction") = 1e-6, py::arg("normals") = true,
         py::arg("spacing") = std::vector<double>{1.0, 1.0, 1.0}, py::arg("origin") = std::vector<double>{0.0, 0.0, 0.0},
         py::arg("keep_largest") = 0, py::arg("min_triangles") = 0, py::arg("min_area") = 0.0);
+  m.def("labels", &labels, py::arg("source"), py::kw_only(), py::arg("labels") = py::none(), py::arg("background") = 0,
+        py::arg("multi_material") = false, py::arg("smooth") = 0, py::arg("threads") = py::none(),
+        py::arg("spacing") = std::vector<double>{1.0, 1.0, 1.0}, py::arg("origin") = std::vector<double>{0.0, 0.0, 0.0});
   m.def("render", &render, py::arg("source"), py::kw_only(), py::arg("size") = std::pair<int, int>{512, 512},
         py::arg("transfer") = py::none(), py::arg("step") = 0.5, py::arg("shadow_step") = 1.0, py::arg("optical_depth") = py::none(),
         py::arg("ambient") = 0.1, py::arg("resolution") = 128, py::arg("threads") = py::none(), py::arg("exposure") = 0.0,

@@ -28,9 +28,10 @@ import numpy as _np
 from . import _isomesh
 from ._version import __version__
 
-from ._isomesh import Mesh, Scene, Volume, read_volume, scene, scene_names
+from ._isomesh import LabelMesh, Mesh, Scene, Volume, read_volume, scene, scene_names
 
-__all__ = ["__version__", "marching_cubes", "read_volume", "extract", "render", "scene", "scene_names", "Volume", "Mesh", "Scene"]
+__all__ = ["__version__", "marching_cubes", "read_volume", "extract", "labels", "render", "scene", "scene_names", "Volume", "Mesh",
+           "LabelMesh", "Scene"]
 
 _METHODS = {"lewiner": True, "lorensen": False, "_lorensen": False}
 
@@ -220,6 +221,47 @@ def extract(source, iso=None, *, method="mc", resolution=128, threads=None, min_
                             min_edge_fraction=float(min_edge_fraction), normals=bool(normals), spacing=list(spacing),
                             origin=list(origin), keep_largest=_count("keep_largest", keep_largest),
                             min_triangles=_count("min_triangles", min_triangles), min_area=float(min_area))
+
+
+def labels(source, *, labels=None, background=0, multi_material=False, smooth=0, threads=None, spacing=(1.0, 1.0, 1.0),
+           origin=(0.0, 0.0, 0.0)):
+    """The surfaces of every label of a label map, in one pass, as ``isomesh labels`` makes them.
+
+    Parameters
+    ----------
+    source : Volume, numpy.ndarray, str or path
+        A label map: a volume (read_volume), an integer array samples[k, j, i]
+        (x fastest; copied, floats must hold integers; placed by ``spacing``
+        and ``origin``), or a volume file.
+    labels : sequence of int, optional
+        The labels to mesh (default: every label but the background).
+    background : int
+        The label that is not meshed.
+    multi_material : bool
+        The interfaces between labels instead, each once (SurfaceNets):
+        ``outside_labels`` then gives the label in front of each triangle.
+    smooth : int
+        Smoothing iterations of the interface mesh, each vertex kept in its
+        cell; without ``multi_material`` the result is still the interfaces
+        (``surface(label)`` takes one label's closed surface out of them).
+    threads : int, optional
+        Threads to use (default: all cores). The mesh does not depend on it.
+    spacing, origin : (x, y, z)
+        For arrays only.
+
+    Returns
+    -------
+    LabelMesh
+        ``vertices`` (V, 3) float32, ``faces`` (F, 3) uint32, ``labels`` (F,)
+        int32 (the label behind each triangle), ``outside_labels`` (F,) int32
+        or None, ``names`` {label: name} from the tables beside a file,
+        ``surface(label)`` -> (vertices, faces), ``figures()`` (per label:
+        triangles, area, volume, voxels, voxel_volume), ``write(path)``.
+    """
+    chosen = None if labels is None else [int(l) for l in labels]
+    return _isomesh.labels(source, labels=chosen, background=int(background), multi_material=bool(multi_material),
+                           smooth=_count("smooth", smooth), threads=_optional_threads(threads), spacing=list(spacing),
+                           origin=list(origin))
 
 
 def render(source, *, size=(512, 512), transfer=None, step=0.5, shadow_step=1.0, optical_depth=None, ambient=0.1,

@@ -6,7 +6,7 @@ if(no_pytest)
   message(STATUS "isomesh: the Python tests are not registered (needs python3-pytest)")
   return()
 endif()
-foreach(name marching_cubes library install)
+foreach(name marching_cubes library install labels)
   add_test(NAME python.${name}
     COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py)
   set_tests_properties(python.${name} PROPERTIES LABELS python
