@@ -83,27 +83,11 @@ class InterfaceNet {
   LabeledMesh run(std::vector<std::uint8_t>& materials) {
     LabeledMesh out;
     if (nx_ < 2 || ny_ < 2 || nz_ < 2) return out;
-    flat_.resize(std::size_t(ny_ * nz_));
-    tbb::parallel_for(tbb::blocked_range<Index>(0, nz_), [&](const tbb::blocked_range<Index>& r) {
-      for (Index k = r.begin(); k < r.end(); ++k)
-        for (Index j = 0; j < ny_; ++j) {
-          const T* row = s_.row(j, k);
-          flat_[row_index(j, k)] = std::all_of(row + 1, row + nx_, [&](T v) { return s_.material(v) == s_.material(row[0]); });
-        }
-    });
+    flat_ = uniform_rows(s_, [this](T a, T b) { return s_.material(a) == s_.material(b); });
     counts_.resize(flat_.size());
     tbb::parallel_for(tbb::blocked_range<Index>(0, nz_), [&](const tbb::blocked_range<Index>& r) { count(r.begin(), r.end()); });
-    vertex_base_.resize(counts_.size());
-    quad_base_.resize(counts_.size());
-    std::uint64_t vertices = 0, quads = 0;
-    for (std::size_t r = 0; r < counts_.size(); ++r) {
-      vertex_base_[r] = vertices;
-      quad_base_[r] = quads;
-      vertices += counts_[r].vertices;
-      quads += counts_[r].quads;
-    }
-    if (vertices >= kNoVertex)
-      throw std::runtime_error("labels: " + std::to_string(vertices) + " vertices exceed the 32-bit index range");
+    starts_ = row_starts(counts_, &RowCount::quads);
+    const std::uint64_t vertices = starts_.vertex.back(), quads = starts_.element.back();
     out.mesh.positions.resize(vertices);
     out.mesh.triangles.resize(2 * quads);
     out.inside.resize(2 * quads);
@@ -191,7 +175,7 @@ class InterfaceNet {
     for (Index j = 0; j + 1 < ny_; ++j) {
       const std::size_t row = row_index(j, k);
       if (counts_[row].vertices == 0) continue;
-      std::uint32_t next = std::uint32_t(vertex_base_[row]);
+      std::uint32_t next = std::uint32_t(starts_.vertex[row]);
       const T *r00 = s_.row(j, k), *r10 = s_.row(j + 1, k), *r01 = s_.row(j, k + 1), *r11 = s_.row(j + 1, k + 1);
       for (Index i = 0; i + 1 < nx_; ++i) {
         const int distinct = cell_materials(r00, r10, r01, r11, i);
@@ -217,7 +201,7 @@ class InterfaceNet {
         const Index j = Index(jj);
         const std::size_t row = row_index(j, k);
         if (counts_[row].quads == 0) continue;
-        std::size_t t = 2 * quad_base_[row];
+        std::size_t t = 2 * starts_.element[row];
         auto cell = [&](const std::vector<std::uint32_t>& layer, Index i, Index jc) { return layer[std::size_t(jc * cx + i)]; };
         for_each_quad_edge(j, k, [&](int axis, Index i, std::int64_t p, std::int64_t q) {
           std::uint32_t a, b, c, d;  // counter-clockwise seen from the + side of the edge's axis
@@ -247,7 +231,7 @@ class InterfaceNet {
   Index nx_, ny_, nz_;
   std::vector<std::uint8_t> flat_;
   std::vector<RowCount> counts_;
-  std::vector<std::uint64_t> vertex_base_, quad_base_;
+  RowStarts starts_;
   LabeledMesh* out_ = nullptr;
   std::uint8_t* materials_ = nullptr;
   std::atomic<std::size_t> layers_done_{0};
@@ -348,9 +332,9 @@ LabeledMesh label_interfaces(const SampleVolume& volume, const LabelOptions& opt
   LabeledMesh net = volume.visit([&](auto reader) {
     using T = std::remove_cv_t<std::remove_pointer_t<decltype(reader.samples)>>;
     const detail::LabelSamples<T> samples = detail::label_samples(volume, reader, options);
-    detail::InterfaceNet<T> net(samples, volume.geometry(), options.progress);
-    LabeledMesh mesh = net.run(materials);
-    if (counts) counts->junction_edges = net.junction_edges();
+    detail::InterfaceNet<T> builder(samples, volume.geometry(), options.progress);
+    LabeledMesh mesh = builder.run(materials);
+    if (counts) counts->junction_edges = builder.junction_edges();
     return mesh;
   });
   if (interface.smoothing_iterations > 0) detail::smooth(net, volume.geometry(), materials, interface);

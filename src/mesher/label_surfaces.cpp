@@ -36,28 +36,11 @@ class LabelMarcher {
   LabeledMesh run() {
     LabeledMesh out;
     if (nx_ < 2 || ny_ < 2 || nz_ < 2) return out;
-    flat_.resize(std::size_t(ny_ * nz_));
-    tbb::parallel_for(tbb::blocked_range<Index>(0, nz_), [&](const tbb::blocked_range<Index>& r) {
-      for (Index k = r.begin(); k < r.end(); ++k)
-        for (Index j = 0; j < ny_; ++j) {
-          const T* row = s_.row(j, k);
-          flat_[row_index(j, k)] = std::all_of(row + 1, row + nx_, [&](T v) { return v == row[0]; });
-        }
-    });
+    flat_ = uniform_rows(s_, [](T a, T b) { return a == b; });
     counts_.resize(flat_.size());
     tbb::parallel_for(tbb::blocked_range<Index>(0, nz_), [&](const tbb::blocked_range<Index>& r) { count(r.begin(), r.end()); });
-
-    vertex_base_.resize(counts_.size());
-    triangle_base_.resize(counts_.size());
-    std::uint64_t vertices = 0, triangles = 0;
-    for (std::size_t r = 0; r < counts_.size(); ++r) {
-      vertex_base_[r] = vertices;
-      triangle_base_[r] = triangles;
-      vertices += counts_[r].vertices;
-      triangles += counts_[r].triangles;
-    }
-    if (vertices > std::numeric_limits<VertexId>::max())
-      throw std::runtime_error("labels: " + std::to_string(vertices) + " vertices exceed the 32-bit index range");
+    starts_ = row_starts(counts_, &RowCount::triangles);
+    const std::uint64_t vertices = starts_.vertex.back(), triangles = starts_.element.back();
     out.mesh.positions.resize(vertices);
     out.mesh.triangles.resize(triangles);
     out.inside.resize(triangles);
@@ -152,7 +135,7 @@ class LabelMarcher {
     layer.held.resize(std::size_t(nx_ * ny_));
     for (Index j = 0; j < ny_; ++j) {
       const std::size_t row = row_index(j, k);
-      std::uint32_t next = std::uint32_t(vertex_base_[row]);
+      std::uint32_t next = std::uint32_t(starts_.vertex[row]);
       std::uint32_t* first = layer.first.data() + j * nx_;
       std::uint8_t* held = layer.held.data() + j * nx_;
       if (counts_[row].vertices == 0) {
@@ -199,8 +182,8 @@ class LabelMarcher {
       for (Index j = 0; j + 1 < ny_; ++j) {
         const std::size_t row = row_index(j, k);
         if (counts_[row].triangles == 0) continue;
-        Triangle* tri = out_->mesh.triangles.data() + triangle_base_[row];
-        Label* tag = out_->inside.data() + triangle_base_[row];
+        Triangle* tri = out_->mesh.triangles.data() + starts_.element[row];
+        Label* tag = out_->inside.data() + starts_.element[row];
         const T *r00 = s_.row(j, k), *r10 = s_.row(j + 1, k), *r01 = s_.row(j, k + 1), *r11 = s_.row(j + 1, k + 1);
         for (Index i = 0; i + 1 < nx_; ++i) {
           if (!corners(r00, r10, r01, r11, i, c)) continue;
@@ -238,7 +221,7 @@ class LabelMarcher {
   Index nx_, ny_, nz_;
   std::vector<std::uint8_t> flat_;  // per row: one label throughout
   std::vector<RowCount> counts_;
-  std::vector<std::uint64_t> vertex_base_, triangle_base_;
+  RowStarts starts_;
   LabeledMesh* out_ = nullptr;
   std::atomic<std::size_t> layers_done_{0};
 };

@@ -94,6 +94,16 @@ int sphere_label(Index i, Index j, Index k, double cx, double r) {
   return x * x + y * y + z * z <= r * r ? 1 : 0;
 }
 
+// Label 2 a shell around a ball of label 1, label 3 a box touching the shell.
+SampleVolume shell_ball_and_box() {
+  return labels8({24, 22, 22}, [](Index i, Index j, Index k) {
+    if (sphere_label(i, j, k, 10.0, 3.5)) return 1;
+    if (sphere_label(i, j, k, 10.0, 7.0)) return 2;
+    if (i >= 17 && i <= 21 && j >= 4 && j <= 14 && k >= 5 && k <= 15) return 3;
+    return 0;
+  });
+}
+
 TEST(LabelSurfaces, SphereIsMcOfItsIndicatorAndClosed) {
   const SampleVolume v = labels8({20, 20, 20}, [](Index i, Index j, Index k) { return 7 * sphere_label(i, j, k, 9.3, 6.2); });
   expect_each_label_is_mc(v);
@@ -113,14 +123,7 @@ TEST(LabelSurfaces, SphereIsMcOfItsIndicatorAndClosed) {
 }
 
 TEST(LabelSurfaces, NestedAndTouchingLabelsEachClosedWithTheirOwnTopology) {
-  // Label 2 a shell around label 1, label 3 a box touching the shell.
-  auto at = [](Index i, Index j, Index k) {
-    if (sphere_label(i, j, k, 10.0, 3.5)) return 1;
-    if (sphere_label(i, j, k, 10.0, 7.0)) return 2;
-    if (i >= 17 && i <= 21 && j >= 4 && j <= 14 && k >= 5 && k <= 15) return 3;
-    return 0;
-  };
-  const SampleVolume v = labels8({24, 22, 22}, at);
+  const SampleVolume v = shell_ball_and_box();
   expect_each_label_is_mc(v);
   const LabeledMesh m = label_surfaces(v);
   std::map<Label, long long> euler_expected{{1, 2}, {2, 4}, {3, 2}};
@@ -238,13 +241,7 @@ TEST(LabelSurfaces, RefusesSamplesThatAreNotLabels) {
 // Per label, from the interface mesh: closed, and (unsmoothed) enclosing
 // exactly its voxels, with an area of one per voxel face it shows.
 TEST(LabelInterfaces, EachLabelEnclosesExactlyItsVoxels) {
-  auto at = [](Index i, Index j, Index k) {
-    if (sphere_label(i, j, k, 10.0, 3.5)) return 1;
-    if (sphere_label(i, j, k, 10.0, 7.0)) return 2;
-    if (i >= 17 && i <= 21 && j >= 4 && j <= 14 && k >= 5 && k <= 15) return 3;
-    return 0;
-  };
-  const SampleVolume v = labels8({24, 22, 22}, at);
+  const SampleVolume v = shell_ball_and_box();
   const LabeledMesh net = label_interfaces(v);
   const LabelTriangles index = triangles_by_label(net);
   ASSERT_EQ(index.labels, (std::vector<Label>{0, 1, 2, 3}));
