@@ -3,6 +3,7 @@
 #include "isomesh/core/error.h"
 #include "isomesh/field/scene.h"
 #include "isomesh/io/inrimage.h"
+#include "isomesh/io/label_names.h"
 #include "isomesh/io/nrrd.h"
 #include "isomesh/io/volume_reader.h"
 
@@ -171,6 +172,23 @@ bool raw(const std::uint8_t* data, std::size_t size) {
   return read_file("fuzz.raw", as_text(data + kLayoutBytes, size - kLayoutBytes), options);
 }
 
+// Label names: a NRRD header's Segment fields (bytes starting "NRRD"),
+// else a names table.
+bool label_names(const std::uint8_t* data, std::size_t size) {
+  const std::string_view bytes = as_text(data, size);
+  try {
+    if (bytes.substr(0, 4) == "NRRD") {
+      const fs::path p = scratch().write("fuzz.seg.nrrd", bytes);
+      (void)segment_names_from_nrrd(nrrd_key_values(p), p.string());
+    } else {
+      (void)read_label_names(scratch().write("fuzz.txt", bytes));
+    }
+  } catch (const InputError&) {
+    return false;
+  }
+  return true;
+}
+
 const std::vector<Target>& targets() {
   static const std::vector<Target> all = {
       {"nrrd", &nrrd},
@@ -184,6 +202,7 @@ const std::vector<Target>& targets() {
       {"vti", &vti},
       {"vtk_legacy", &vtk_legacy},
       {"raw", &raw},
+      {"label_names", &label_names},
   };
   return all;
 }

@@ -51,6 +51,8 @@ bool vtk_legacy(const std::uint8_t* data, std::size_t size);
 // order (bit 0: big), bytes 2..7 the dims (three little-endian uint16, 0
 // allowed), byte 8 the header bytes to skip; the rest is the file.
 bool raw(const std::uint8_t* data, std::size_t size);
+// Label name tables and 3D Slicer segmentation headers (io/label_names.h).
+bool label_names(const std::uint8_t* data, std::size_t size);
 
 // Every target, in a stable order.
 const std::vector<Target>& targets();
