@@ -187,6 +187,35 @@ TEST(LabelSurfaces, RandomLabelsUnderEverySymmetry) {
     }
 }
 
+// A 3-D checkerboard of labels 1 and 2 inside a frame of background: every
+// voxel of a label meets the others of its label only diagonally. Each
+// label's marching-cubes surface stays closed and manifold (mc's table cuts
+// diagonal corners apart); the interfaces meet at non-manifold edges
+// wherever four faces around a voxel edge alternate.
+TEST(LabelSurfaces, CheckerboardOfLabels) {
+  const SampleVolume v = labels8({9, 8, 7}, [](Index i, Index j, Index k) {
+    if (i == 0 || j == 0 || k == 0 || i == 8 || j == 7 || k == 6) return 0;
+    return (i + j + k) % 2 == 0 ? 1 : 2;
+  });
+  expect_each_label_is_mc(v);
+  const LabeledMesh m = label_surfaces(v);
+  const LabelTriangles index = triangles_by_label(m);
+  ASSERT_EQ(index.labels, (std::vector<Label>{1, 2}));
+  for (std::size_t n = 0; n < 2; ++n) {
+    const MeshMeasures mm = measure_mesh(label_surface(m, index, n));
+    EXPECT_TRUE(mm.closed() && mm.manifold() && mm.oriented()) << "label " << index.labels[n];
+    // Every voxel of the label is a separate octahedron: one sphere each.
+    EXPECT_EQ(mm.euler, 2 * (long long)(voxels_of(v, index.labels[n]))) << "label " << index.labels[n];
+  }
+  InterfaceCounts counts;
+  const LabeledMesh net = label_interfaces(v, {}, {}, &counts);
+  const MeshMeasures all = measure_mesh(net.mesh);
+  EXPECT_GT(all.non_manifold_edges, 0u);
+  EXPECT_EQ(counts.junction_edges, all.non_manifold_edges);
+  for (const LabelFigures& f : label_figures(net, Vec3(4.0)))
+    if (f.label != 0) EXPECT_NEAR(f.volume, double(voxels_of(v, f.label)), 1e-9) << "label " << f.label;
+}
+
 TEST(LabelSurfaces, SelectionBackgroundAndBorder) {
   // Labels 1..3 in slabs along x; label 1 touches the border.
   const SampleVolume v = labels8({12, 6, 6}, [](Index i, Index, Index) { return int(i / 4) + 1; });
