@@ -1,6 +1,7 @@
 cmake_minimum_required(VERSION 3.20)
 # C is enabled because VTK's CMake config asks for MPI's C component.
 project(isomesh VERSION 0.1.0 LANGUAGES C CXX)
+include(GNUInstallDirs)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -99,6 +100,8 @@ foreach(lib isomesh_core isomesh_field isomesh_volume isomesh_mesh isomesh_meshe
     endif()
   endforeach()
 endforeach()
+
+include(cmake/isomesh_install.cmake)
 
 if(ISOMESH_BUILD_TESTS)
   enable_testing()

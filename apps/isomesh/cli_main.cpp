@@ -5,6 +5,7 @@
 
 #include "isomesh/core/error.h"
 #include "isomesh/core/interrupt_cleanup.h"
+#include "isomesh/version.h"
 #include "isomesh/io/library_messages.h"
 #include "isomesh/io/output_file.h"
 
@@ -19,7 +20,7 @@ int run_cli(int argc, char** argv, const std::function<void(CLI::App&)>& add_com
   install_interrupt_cleanup();
   CLI::App app{"isomesh: turns density fields (procedural scenes, scans) into meshes, and measures them."};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "isomesh 0.1.0");
+  app.set_version_flag("--version", "isomesh " ISOMESH_VERSION_STRING);
   // Options of every command, given before or after the command's name.
   app.fallthrough();
   // Flag callbacks run while parsing, before any command runs.

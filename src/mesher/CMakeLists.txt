@@ -31,6 +31,10 @@ add_library(isomesh_mesher
   label_surfaces.cpp
   label_interfaces.cpp
 )
-target_link_libraries(isomesh_mesher PUBLIC isomesh_core isomesh_volume isomesh_mesh PRIVATE isomesh_cell_topology TBB::tbb
+# The cell decisions' objects go into this archive (not linked as a target,
+# which the installed package would then have to carry), CGAL's libraries
+# (GMP, MPFR) with them, its compile options not.
+target_sources(isomesh_mesher PRIVATE $<TARGET_OBJECTS:isomesh_cell_topology>)
+target_link_libraries(isomesh_mesher PUBLIC isomesh_core isomesh_volume isomesh_mesh PRIVATE $<LINK_ONLY:CGAL::CGAL> TBB::tbb
   isomesh_build_options)
 target_include_directories(isomesh_mesher PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,7 +1,7 @@
 # libFuzzer targets, one executable per parser the project writes itself
 # (fuzz_targets.h); built with ISOMESH_BUILD_FUZZERS=ON and clang, together
 # with ISOMESH_SANITIZE=address,undefined (scripts/fuzz.sh does both).
-set(ISOMESH_FUZZ_TARGETS nrrd nhdr scene_json inr_header inrimage dicom metaimage nifti vti vtk_legacy raw)
+set(ISOMESH_FUZZ_TARGETS nrrd nhdr scene_json inr_header inrimage dicom metaimage nifti vti vtk_legacy raw label_names)
 add_custom_target(fuzzers)
 # The targets' code, compiled once for all of them (isomesh_build_options
 # adds the fuzzer's coverage instrumentation); each executable adds only its
