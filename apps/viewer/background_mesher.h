@@ -5,16 +5,19 @@
 // while it works replace each other), and take() hands over a finished result.
 #include "isomesh/mesh/indexed_mesh.h"
 #include "isomesh/mesh/component_filter.h"
+#include "isomesh/mesh/labeled_mesh.h"
 #include "isomesh/mesh/measures.h"
 #include "isomesh/mesher/method.h"
 #include "isomesh/volume/block_range.h"
 #include "isomesh/volume/dense_volume.h"
+#include "isomesh/volume/sample_volume.h"
 
 #include <condition_variable>
 #include <mutex>
 #include <optional>
 #include <string>
 #include <thread>
+#include <vector>
 
 namespace isomesh::viewer {
 
@@ -62,5 +65,37 @@ class BackgroundMesher {
 // Extracts, filters its pieces and measures synchronously (the worker's job); `blocks`, the
 // volume's block ranges if given, let the mesher skip empty space.
 MeshResult mesh_now(const DenseVolume& volume, const MeshRequest& r, const BlockRange* blocks = nullptr);
+
+// Label mode: the surfaces of a label map, one mesh per label, made once
+// (synchronously: nothing is re-meshed while viewing, labels are only shown
+// and hidden).
+struct LabelRequest {
+  std::optional<std::vector<Label>> labels;  // nullopt: every label but the background
+  Label background = 0;
+  // 0: discrete marching cubes per label (isomesh labels' default output);
+  // N > 0: each label's surface taken from the interfaces smoothed N
+  // iterations (isomesh labels --smooth N).
+  int smooth = 0;
+};
+
+struct LabelSurface {
+  Label label = 0;
+  IndexedMesh mesh;  // outward, with vertex normals (area-weighted)
+};
+
+struct LabelMeshes {
+  LabelRequest request;
+  std::vector<LabelSurface> surfaces;  // ascending by label; labels with no triangle left out
+  std::size_t triangles = 0;           // all surfaces together
+  double seconds = 0.0;                // meshing, splitting by label and normals
+};
+
+// Throws InputError for samples that are not integer labels (as label_surfaces does).
+LabelMeshes mesh_labels(const SampleVolume& labels, const LabelRequest& r);
+
+// Sets mesh.normals: per vertex, the area-weighted sum of its triangles'
+// normals (counter-clockwise winding), normalised; a vertex of no triangle,
+// or of triangles that cancel, gets (0, 0, 1).
+void add_vertex_normals(IndexedMesh& mesh);
 
 }  // namespace isomesh::viewer
