@@ -826,6 +826,27 @@ std::string Viewer::overlay_text() const { return impl_->text(); }
 bool Viewer::volume_visible() const { return impl_->volume_on; }
 void Viewer::save_screenshot(const std::filesystem::path& path) { impl_->save(path); }
 void Viewer::render() { impl_->render(); }
+
+void Viewer::send_key(const std::string& keysym, char character) {
+  vtkRenderWindowInteractor* i = impl_->interactor;
+  i->SetKeyEventInformation(0, 0, character, 0, keysym.c_str());
+  i->InvokeEvent(vtkCommand::KeyPressEvent);
+  i->InvokeEvent(vtkCommand::CharEvent);
+  i->InvokeEvent(vtkCommand::KeyReleaseEvent);
+}
+
+void Viewer::send_click(int x, int y, int drag) {
+  if (!impl_->rendered) impl_->render();
+  vtkRenderWindowInteractor* i = impl_->interactor;
+  const int yd = impl_->window->GetSize()[1] - 1 - y;
+  i->SetEventInformation(x, yd);
+  i->InvokeEvent(vtkCommand::LeftButtonPressEvent);
+  if (drag != 0) {
+    i->SetEventInformation(x + drag, yd);
+    i->InvokeEvent(vtkCommand::MouseMoveEvent);
+  }
+  i->InvokeEvent(vtkCommand::LeftButtonReleaseEvent);
+}
 bool Viewer::label_mode() const { return impl_->label_mode(); }
 const std::vector<ShownLabel>& Viewer::labels() const { return impl_->labels; }
 std::size_t Viewer::cursor() const { return impl_->cursor; }

@@ -93,6 +93,14 @@ class Viewer {
   // page, "Home" and "End" to either end. False if the key does nothing here.
   bool press_key(std::string_view keysym);
 
+  // As VTK's interactor delivers them to the window's handlers: a key (its
+  // key symbol, and its character if it has one: "space" and ' ', "Up" and 0),
+  // and a left click at pixel (x, y) (y down, as in a screenshot), the button
+  // released `drag` pixels to the right of where it was pressed (more than 2:
+  // a drag, which turns the camera instead of picking).
+  void send_key(const std::string& keysym, char character = 0);
+  void send_click(int x, int y, int drag = 0);
+
   // Label mode.
   bool label_mode() const;
   const std::vector<ShownLabel>& labels() const;  // ascending by label

@@ -252,6 +252,36 @@ TEST_F(LabelView, PickingAPixelOfALabelSelectsIt) {
   EXPECT_NE(v.pick(green->first, green->second), std::optional<Label>(2));
 }
 
+// The same through VTK's interactor, as the window's events arrive: the
+// keys, a click that picks, a drag that turns the camera and picks nothing.
+TEST_F(LabelView, KeysAndClicksThroughTheInteractor) {
+  const std::filesystem::path input = write_boxes();
+  const SampleVolume map = read_volume_samples(input);
+  Viewer v(map, viewer::mesh_labels(map, {}), names_beside(input), offscreen(480, 360, false));
+  v.send_key("Down");
+  EXPECT_EQ(v.cursor(), 1u);
+  v.send_key("space", ' ');
+  EXPECT_FALSE(v.labels()[1].shown);
+  v.send_key("a", 'a');
+  EXPECT_TRUE(v.labels()[1].shown);
+  v.send_key("Home");
+  EXPECT_EQ(v.cursor(), 0u);
+  const Rgba8Image img = screenshot(v);
+  const auto green = pixel_inside(img, 2, 0, 480);
+  ASSERT_TRUE(green);
+  v.send_click(green->first, green->second, 20);  // a drag: no pick
+  EXPECT_EQ(v.cursor(), 0u);
+  EXPECT_EQ(v.overlay_text().find("picked"), std::string::npos) << v.overlay_text();
+  // The drag turned the camera: find label 2 again.
+  const Rgba8Image turned = screenshot(v);
+  EXPECT_NE(turned.rgba, img.rgba);
+  const auto at = pixel_inside(turned, 2, 0, 480);
+  ASSERT_TRUE(at);
+  v.send_click(at->first, at->second);
+  EXPECT_EQ(v.cursor(), 1u);
+  EXPECT_NE(v.overlay_text().find("picked 2 green_box"), std::string::npos) << v.overlay_text();
+}
+
 // Smoothed (--smooth N): each label's surface from the smoothed interfaces,
 // with isomesh labels --smooth N's counts; a selection shows those labels alone.
 TEST_F(LabelView, SmoothedSurfacesAndASelectionCountAsIsomeshLabels) {
