@@ -397,60 +397,84 @@ TEST_F(LabelView, HelpDescribesLabelMode) {
 
 // The AAL atlas (116 labels, names and colours beside it) opens in label
 // mode by itself, every label listed with its name and isomesh labels' count;
-// its screenshot is not blank. Times printed: opening, and a frame.
+// its screenshot is not blank.
 TEST_F(LabelView, AtlasOpensInLabelModeWith116Labels) {
   ISOMESH_REQUIRE_DATA(atlas, "aal.nii.gz");
   const CliResult r = run("view " + atlas.string() + " --size 800x400 --screenshot " + path("aal.png"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("opening it in label mode"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("116 labels, 1357012 triangles"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("116 labels, 116 shown: 1357012 of 1357012 triangles"), std::string::npos) << r.out;
   const Rgba8Image img = read_png(path("aal.png"));
   EXPECT_GT(distinct_colours(img, 0, 400), 500u);
   EXPECT_GT(distinct_colours(img, 400, 800), 300u);
 
+  const SampleVolume map = read_volume_samples(atlas);
+  const LabelNames names = names_beside(atlas);
+  Viewer v(map, viewer::mesh_labels(map, {}), names, offscreen(800, 400, true));
+  ASSERT_EQ(v.labels().size(), 116u);
+  EXPECT_EQ(v.labels()[0].name, "Precentral_L");
+  EXPECT_EQ(v.labels()[115].label, 116);
+  EXPECT_EQ(v.shown_triangles(), 1357012u);
+  const std::map<int, std::size_t> stats = labels_stats(atlas);
+  ASSERT_EQ(stats.size(), 116u);
+  for (const viewer::ShownLabel& l : v.labels()) EXPECT_EQ(l.triangles, stats.at(l.label)) << l.label;
+  const std::vector<std::string> lines = v.list_lines();
+  EXPECT_NE(lines.front().find("of 116"), std::string::npos) << lines.front();
+  EXPECT_NE(lines[1].find("Precentral_L"), std::string::npos) << lines[1];
+  // The table's colours, but none too dark to see (the lut's black labels take the palette's).
+  EXPECT_EQ(v.labels()[0].color, *names.at(1).color);
+  EXPECT_EQ(*names.at(21).color, (std::array<std::uint8_t, 3>{0, 0, 0}));
+  EXPECT_EQ(v.labels()[20].color, palette_color(21));
+  for (const viewer::ShownLabel& l : v.labels()) EXPECT_GE(std::max({l.color[0], l.color[1], l.color[2]}), 32) << l.label;
+  // Isolating one label leaves its count alone; End reaches the last.
+  v.select_label(2);
+  v.press_key('i');
+  EXPECT_EQ(v.shown_triangles(), v.labels()[1].triangles);
+  v.press_key('a');
+  v.press_key("End");
+  EXPECT_NE(v.list_lines().back().find("Vermis_10"), std::string::npos) << v.list_lines().back();
+}
+
+// Heavy (ctest -L viewer-heavy): the atlas's times, printed, not asserted.
+TEST_F(LabelView, AtlasTimings) {
+  ISOMESH_REQUIRE_DATA(atlas, "aal.nii.gz");
   using clock = std::chrono::steady_clock;
   const auto since = [](clock::time_point t) { return std::chrono::duration<double>(clock::now() - t).count(); };
-  auto t0 = clock::now();
+  const auto t0 = clock::now();
   const SampleVolume map = read_volume_samples(atlas);
   const LabelNames names = names_beside(atlas);
   const double read = since(t0);
   auto t = clock::now();
   LabelMeshes meshes = viewer::mesh_labels(map, {});
   const double meshed = since(t);
-  ViewerOptions o;
-  o.width = 1200;
-  o.height = 600;
-  o.offscreen = true;
   t = clock::now();
-  Viewer v(map, std::move(meshes), names, o);
+  Viewer v(map, std::move(meshes), names, offscreen(1200, 600, true));
   const double built = since(t);
   t = clock::now();
   v.render();
   const double first = since(t);
   std::printf("[ timing ] atlas at 1200x600: read %.2f s, meshed %.2f s, actors built %.2f s, first frame %.2f s: %.2f s in all\n", read,
               meshed, built, first, since(t0));
-  ASSERT_EQ(v.labels().size(), 116u);
-  EXPECT_EQ(v.labels()[0].name, "Precentral_L");
-  EXPECT_EQ(v.labels()[115].label, 116);
-  EXPECT_EQ(v.shown_triangles(), 1357012u);
-  EXPECT_NE(v.list_lines().front().find("of 116"), std::string::npos) << v.list_lines().front();
-  // The table's colours, but none too dark to see (the lut's black labels take the palette's).
-  EXPECT_EQ(v.labels()[0].color, *names.at(1).color);
-  for (const viewer::ShownLabel& l : v.labels()) EXPECT_GE(std::max({l.color[0], l.color[1], l.color[2]}), 32) << l.label;
-  // Isolating one label leaves its count alone.
-  v.select_label(2);
-  v.press_key('i');
-  EXPECT_EQ(v.shown_triangles(), v.labels()[1].triangles);
-  v.press_key('a');
-
-  for (bool volume : {true, false}) {
-    if (v.volume_visible() != volume) v.press_key('v');
+  auto frame = [&] {
     v.render();  // warm
     t = clock::now();
     constexpr int frames = 3;
     for (int f = 0; f < frames; ++f) v.render();
-    std::printf("[ timing ] atlas frame, %s: %.0f ms\n", volume ? "surfaces and volume" : "surfaces alone", 1000.0 * since(t) / frames);
-  }
+    return 1000.0 * since(t) / frames;
+  };
+  std::printf("[ timing ] atlas frame, surfaces and volume: %.0f ms\n", frame());
+  v.press_key('v');
+  std::printf("[ timing ] atlas frame, surfaces alone: %.0f ms\n", frame());
+  v.select_label(1);
+  v.press_key('i');
+  std::printf("[ timing ] atlas frame, one label (%zu triangles): %.0f ms\n", v.shown_triangles(), frame());
+  v.press_key('a');
+  v.press_key('v');
+  v.render();
+  t = clock::now();
+  const std::optional<Label> picked = v.pick(300, 300);
+  std::printf("[ timing ] atlas pick at the surfaces' centre: %.0f ms (label %d)\n", 1000.0 * since(t), picked ? *picked : -1);
 }
 
 }  // namespace
