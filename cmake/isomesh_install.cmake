@@ -37,6 +37,18 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/isomeshConfigVersion.cmak
 install(FILES ${PROJECT_BINARY_DIR}/isomeshConfig.cmake ${PROJECT_BINARY_DIR}/isomeshConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/isomesh COMPONENT development)
 
+# isomesh(1), made from the commands' own --help (cmake/make_man_page.cmake)
+# whenever they are rebuilt, so that page and help agree.
+set(ISOMESH_MAN_PAGE ${PROJECT_BINARY_DIR}/man/isomesh.1)
+add_custom_command(OUTPUT ${ISOMESH_MAN_PAGE}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/man
+  COMMAND ${CMAKE_COMMAND} -DBIN=${PROJECT_BINARY_DIR}/bin -DOUT=${ISOMESH_MAN_PAGE} -DVERSION=${PROJECT_VERSION}
+    -P ${PROJECT_SOURCE_DIR}/cmake/make_man_page.cmake
+  DEPENDS isomesh isomesh-full isomesh-view ${PROJECT_SOURCE_DIR}/cmake/make_man_page.cmake
+  COMMENT "Writing isomesh(1) from the commands' --help")
+add_custom_target(man_page ALL DEPENDS ${ISOMESH_MAN_PAGE})
+install(FILES ${ISOMESH_MAN_PAGE} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COMPONENT commands)
+
 # The three executables, in one folder (they run each other from there).
 install(TARGETS isomesh isomesh-full isomesh-view RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT commands)
 

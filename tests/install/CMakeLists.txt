@@ -10,3 +10,7 @@ foreach(mode package deb)
       -DWORK=${PROJECT_BINARY_DIR}/install-test-${mode} -DMODE=${mode} -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
   set_tests_properties(install.${mode} PROPERTIES LABELS install TIMEOUT 900)
 endforeach()
+
+# The man page agrees with --help.
+add_test(NAME install.man_page COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/man_page_test.cmake)
+set_tests_properties(install.man_page PROPERTIES LABELS install)

@@ -26,7 +26,8 @@ set(expected "isomesh 0.1.0: ${triangles} triangles, euler ${euler}")
 if(MODE STREQUAL "package")
   run(${CMAKE_COMMAND} --install ${BUILD} --prefix ${WORK}/prefix)
   foreach(f include/isomesh/version.h include/isomesh/mesher/label_surfaces.h lib/cmake/isomesh/isomeshConfig.cmake
-            lib/cmake/isomesh/isomeshConfigVersion.cmake lib/libisomesh_mesher.a bin/isomesh bin/isomesh-full bin/isomesh-view)
+            lib/cmake/isomesh/isomeshConfigVersion.cmake lib/libisomesh_mesher.a bin/isomesh bin/isomesh-full bin/isomesh-view
+            share/man/man1/isomesh.1)
     if(NOT EXISTS ${WORK}/prefix/${f})
       message(FATAL_ERROR "the install tree lacks ${f}")
     endif()
