@@ -47,6 +47,8 @@ find_package(CGAL REQUIRED COMPONENTS ImageIO)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(ZLIB REQUIRED)
+# DICOM's compressed transfer syntaxes (libgdcm-dev; src/io/dicom_decompression.cpp).
+find_package(GDCM REQUIRED)
 
 # Our libraries are static (a dependency's config turns shared libraries on).
 set(BUILD_SHARED_LIBS OFF)

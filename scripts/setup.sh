@@ -6,6 +6,8 @@ packages=(
   libopenmesh-dev libvtk9-dev libopenvdb-dev libcgal-dev libglm-dev libtbb-dev
   libboost-iostreams-dev libcli11-dev nlohmann-json3-dev zlib1g-dev
   libgtest-dev libbenchmark-dev
+  # DICOM's compressed transfer syntaxes, and gdcmconv for the test series.
+  libgdcm-dev libgdcm-tools
   # isomesh view and its tests: a virtual X server (xvfb-run needs xauth,
   # only recommended by xvfb) and Mesa's software OpenGL for VTK.
   xvfb xauth libgl1-mesa-dri

@@ -36,6 +36,10 @@ target_link_libraries(isomesh_io PUBLIC isomesh_core isomesh_field isomesh_volum
 target_sources(isomesh_io PRIVATE inrimage_header.cpp inrimage_reader.cpp openvdb_reader.cpp openvdb_writer.cpp reading_child.cpp)
 target_link_libraries(isomesh_io PRIVATE CGAL::CGAL_ImageIO OpenVDB::openvdb)
 
+# Compressed DICOM pixel data through GDCM's codecs (dicom_decompression.h).
+target_sources(isomesh_io PRIVATE dicom_decompression.cpp)
+target_link_libraries(isomesh_io PRIVATE gdcmMSFF)
+
 # Stand-ins for the code above that calls VTK or OpenVDB
 # (isomesh/io/without_libraries.h), for the front end isomesh.
 add_library(isomesh_io_without_libraries OBJECT without_libraries.cpp)

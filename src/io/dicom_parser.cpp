@@ -386,29 +386,44 @@ std::string transfer_syntax_name(const std::string& uid) {
   return uid;
 }
 
-DicomSlice parse_dicom(const std::uint8_t* data, std::size_t size, const std::string& source) {
-  Walker w(data, size, source);
+namespace {
+
+// The magic and the file meta information (explicit VR little endian, group
+// 0002), leaving the walker at the data set: the transfer syntax's UID.
+std::string read_file_meta(Walker& w, const std::uint8_t* data, std::size_t size) {
   if (!has_dicom_magic(data, size))
     w.fail(size < kMagicEnd ? "truncated: " + std::to_string(size) + " bytes, too short for a DICOM file"
                             : std::string("not a DICOM file (no DICM after the 128-byte preamble)"));
-  DicomSlice s;
   w.seek(kMagicEnd);
-
-  // File meta information: explicit VR little endian, group 0002.
   const Encoding meta{true, false};
-  bool have_syntax = false;
+  std::optional<std::string> syntax;
   while (!w.at_end()) {
     if (w.left() >= 4 && (w.peek_tag(meta) >> 16) != 0x0002) break;
     const Element e = w.header(meta);  // fails if cut off
     if (e.length == kUndefinedLength) w.fail("file meta element " + tag_text(e.tag) + " has undefined length");
     w.require_value(e);
-    if (e.tag == kTransferSyntax) {
-      s.transfer_syntax = trimmed(w.text(e));
-      have_syntax = true;
-    }
+    if (e.tag == kTransferSyntax) syntax = trimmed(w.text(e));
     w.skip_value(e);
   }
-  if (!have_syntax) w.fail("the file meta information has no transfer syntax (0002,0010)");
+  if (!syntax) w.fail("the file meta information has no transfer syntax (0002,0010)");
+  return *syntax;
+}
+
+}  // namespace
+
+std::string dicom_transfer_syntax(const std::uint8_t* data, std::size_t size, const std::string& source) {
+  Walker w(data, size, source);
+  return read_file_meta(w, data, size);
+}
+
+bool is_uncompressed_syntax(const std::string& uid) {
+  return uid == kImplicitLittle || uid == kExplicitLittle || uid == kExplicitBig;
+}
+
+DicomSlice parse_dicom(const std::uint8_t* data, std::size_t size, const std::string& source) {
+  Walker w(data, size, source);
+  DicomSlice s;
+  s.transfer_syntax = read_file_meta(w, data, size);
 
   Encoding enc;
   if (s.transfer_syntax == kImplicitLittle) {

@@ -7,7 +7,8 @@
 // Read: the 128-byte preamble and "DICM"; the file meta group (explicit VR
 // little endian); the data set in implicit VR little endian, explicit VR
 // little endian or explicit VR big endian. Other transfer syntaxes (the
-// compressed ones, deflate) are an error that names them.
+// compressed ones, deflate) are an error that names them: the series reader
+// has GDCM decompress such files first.
 //
 // Defensive: every length is checked against the bytes left, sequences and
 // items of undefined length are walked (not searched for delimiters) with a
@@ -74,6 +75,14 @@ struct DicomSlice {
     return pixel_words && bits_allocated == 8 ? n + (n & 1) : n;
   }
 };
+
+// The transfer syntax UID of a Part 10 file's meta information (the same
+// errors as parse_dicom for a file that is not one).
+std::string dicom_transfer_syntax(const std::uint8_t* data, std::size_t size, const std::string& source);
+// Implicit VR little endian, explicit VR little or big endian: what
+// parse_dicom reads. Files in any other (compressed) syntax are decompressed
+// by GDCM first (dicom_decompression.h).
+bool is_uncompressed_syntax(const std::string& uid);
 
 // Parses a Part 10 file held in data[0, size). Stops after the pixel data
 // element. Checks what decoding needs (see decode_dicom_pixels) only when

@@ -2,6 +2,7 @@
 // orders its slices along the slice normal and stacks them into a volume.
 #include "isomesh/io/dicom.h"
 
+#include "dicom_decompression.h"
 #include "dicom_parser.h"
 #include "volume_file.h"
 
@@ -101,14 +102,21 @@ SampleVolume read_dicom_series_samples(const fs::path& folder, VolumeInfo* info)
 
   std::vector<Slice> slices;
   std::size_t not_dicom = 0, no_pixels = 0;
+  std::map<std::string, std::size_t> decompressed;  // transfer syntax -> files GDCM decompressed
   for (const fs::path& file : files) {
-    const auto bytes = read_if_dicom(file);
+    auto bytes = read_if_dicom(file);
     if (!bytes) {
       ++not_dicom;
       continue;
     }
     Slice s;
     s.file = file;
+    // Compressed pixel data: GDCM decompresses the file, the parser reads it as any other.
+    const std::string syntax = detail::dicom_transfer_syntax(bytes->data(), bytes->size(), file.string());
+    if (!detail::is_uncompressed_syntax(syntax)) {
+      *bytes = detail::decompress_dicom(*bytes, file.string());
+      decompressed[syntax] += 1;
+    }
     s.header = detail::parse_dicom(bytes->data(), bytes->size(), file.string());
     if (!s.header.has_pixel_data) {
       ++no_pixels;
@@ -169,6 +177,14 @@ SampleVolume read_dicom_series_samples(const fs::path& folder, VolumeInfo* info)
   }
 
   std::vector<std::string> notes;
+  for (const auto& [uid, files] : decompressed) {
+    const std::string name = detail::transfer_syntax_name(uid);
+    // JPEG baseline and extended, JPEG-LS near-lossless and JPEG 2000 (irreversible) may lose detail.
+    const bool lossy = uid == "1.2.840.10008.1.2.4.50" || uid == "1.2.840.10008.1.2.4.51" || uid == "1.2.840.10008.1.2.4.81" ||
+                       uid == "1.2.840.10008.1.2.4.91";
+    notes.push_back(std::to_string(files) + (files == 1 ? " file" : " files") + " decompressed by GDCM from " + name +
+                    (lossy ? " (a lossy syntax: the samples may differ from the scanner's)" : ""));
+  }
   const fs::path& first_file = slices.front().file;
 
   // In-plane axes and spacing.

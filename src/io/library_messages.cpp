@@ -1,5 +1,7 @@
 #include "isomesh/io/library_messages.h"
 
+#include "dicom_decompression.h"
+
 #include <vtkLogger.h>
 #include <vtkObjectFactory.h>
 #include <vtkOutputWindow.h>
@@ -34,6 +36,7 @@ vtkStandardNewMacro(OneLineWindow);
 }  // namespace
 
 void route_library_messages(bool verbose) {
+  detail::set_dicom_codec_messages(verbose);
   auto window = vtkSmartPointer<OneLineWindow>::New();
   window->verbose = verbose;
   vtkOutputWindow::SetInstance(window);

@@ -1,8 +1,9 @@
-// Stand-ins for the io code that calls VTK or OpenVDB (without_libraries.h).
+// Stand-ins for the io code that calls VTK, OpenVDB or GDCM (without_libraries.h).
 // Linked ahead of isomesh_io, these definitions keep the linker from taking
-// library_formats.o, nifti_vtk_decoding.o, vtp_encoder.o, openvdb_writer.o
-// and library_messages.o out of the archive, and with them every reference
-// to VTK and OpenVDB. Each throws before any work is done or output made.
+// library_formats.o, nifti_vtk_decoding.o, vtp_encoder.o, openvdb_writer.o,
+// dicom_decompression.o and library_messages.o out of the archive, and with
+// them every reference to VTK, OpenVDB and GDCM. Each throws before any work is done or output made.
+#include "dicom_decompression.h"
 #include "mesh_encoders.h"
 #include "volume_formats.h"
 
@@ -22,6 +23,11 @@ void write_openvdb(const std::filesystem::path&, const DenseVolume&, const std::
 }
 
 namespace detail {
+
+std::vector<std::uint8_t> decompress_dicom(const std::vector<std::uint8_t>&, const std::string&) {
+  throw LibraryNeeded{"GDCM, to decompress DICOM files"};
+}
+void set_dicom_codec_messages(bool) {}
 
 SampleVolume read_library_format(const std::filesystem::path&, const std::string& extension, const ReadOptions&, VolumeInfo&) {
   throw LibraryNeeded{(extension == ".vdb" ? "OpenVDB, to read " : "VTK, to read ") + extension + " files"};

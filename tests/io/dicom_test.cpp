@@ -441,13 +441,18 @@ class DicomFileErrors : public Dicom {
 
 TEST_F(DicomFileErrors, UnsupportedEncodings) {
   TestSlice s = plain();
+  // Compressed syntaxes go to GDCM (dicom_compressed_test.cpp decodes real
+  // ones); pixel data that is not encapsulated under one is an error, and so
+  // is a syntax neither uncompressed nor GDCM's.
   s.transfer_syntax_override = "1.2.840.10008.1.2.4.50";
   expect_file_error("jpeg", test::encode_slice(s),
-                    "unsupported transfer syntax JPEG Baseline (Process 1) (1.2.840.10008.1.2.4.50)");
+                    "the compressed pixel data has no sequence delimiter (cut short, or not encapsulated; transfer syntax JPEG "
+                    "Baseline (Process 1) (1.2.840.10008.1.2.4.50))");
   s.transfer_syntax_override = "1.2.840.10008.1.2.5";
-  expect_file_error("rle", test::encode_slice(s), "unsupported transfer syntax RLE Lossless");
+  expect_file_error("rle", test::encode_slice(s), "the compressed pixel data has no sequence delimiter");
   s.transfer_syntax_override = "1.9.9.9";
-  expect_file_error("unknown", test::encode_slice(s), "unsupported transfer syntax '1.9.9.9'");
+  expect_file_error("unknown", test::encode_slice(s),
+                    "unsupported transfer syntax '1.9.9.9' (neither uncompressed nor one GDCM decodes)");
   // Encapsulated pixel data (undefined length) under an uncompressed syntax.
   test::DicomEncoder d(true, false);
   d.us(0x0028, 0x0010, 1);

@@ -1,6 +1,7 @@
 #pragma once
 // DICOM series: a folder of single-slice DICOM Part 10 files read as one
-// volume (own parser; PS3.3 image plane module for the geometry).
+// volume (own parser, GDCM for compressed pixel data; PS3.3 image plane
+// module for the geometry).
 //
 // Files that are not DICOM (no "DICM" after the preamble) and DICOM files
 // without pixel data (DICOMDIR, reports) are skipped and counted in the
@@ -24,8 +25,12 @@
 // comes from SpacingBetweenSlices or SliceThickness (else 1 mm).
 //
 // Transfer syntaxes: implicit VR little endian, explicit VR little and big
-// endian; compressed ones are an error naming them. Every failure throws
-// InputError with one line "<folder or file>: <problem>".
+// endian are read by the project's own parser; every compressed one GDCM
+// decodes (JPEG baseline, extended and lossless, JPEG-LS, JPEG 2000, RLE) is
+// first decompressed by GDCM, then read the same way, with a note saying so
+// (and whether the syntax is lossy). Every failure throws InputError with
+// one line "<folder or file>: <problem>", GDCM's and its codecs' own
+// messages held back.
 #include "isomesh/io/volume_reader.h"
 #include "isomesh/volume/dense_volume.h"
 
