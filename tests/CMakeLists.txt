@@ -30,3 +30,11 @@ add_subdirectory(topology)
 add_subdirectory(render)
 add_subdirectory(viewer)
 add_subdirectory(install)
+
+# The docs' figures that do not depend on the machine, against fresh runs of
+# the command (scripts/doc_figures.py; docs/checked_figures.tsv lists them).
+find_program(ISOMESH_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(ISOMESH_SYSTEM_PYTHON)
+  add_test(NAME docs.figures COMMAND ${ISOMESH_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/doc_figures.py --build ${PROJECT_BINARY_DIR})
+  set_tests_properties(docs.figures PROPERTIES LABELS docs)
+endif()
