@@ -174,11 +174,13 @@ void run_labels(const LabelsArgs& args) {
   t = std::chrono::steady_clock::now();
   std::vector<std::string> written;
   if (args.split) {
+    // Every file checked before the first is written: a folder that cannot take them all gets none.
+    for (const Label l : index.labels)
+      if (!(interfaces && l == args.background)) check_output(split_name(args.output, l, name_of(names, l)));
     for (std::size_t n = 0; n < index.labels.size(); ++n) {
       const Label l = index.labels[n];
       if (interfaces && l == args.background) continue;  // the background's "surface" is every other label's
       const std::filesystem::path path = split_name(args.output, l, name_of(names, l));
-      check_output(path);
       MeshWriteOptions one = wopt;
       one.comments = {comments[n]};
       write_mesh(path, label_surface(mesh, index, n), one);
