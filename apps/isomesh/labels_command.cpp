@@ -315,14 +315,14 @@ void add_labels_command(CLI::App& app) {
   cmd->add_option("-o,--output", args->output, "Output mesh file (.ply, .vtp, .obj; .stl and .off with --split)")->required()->check(non_empty());
   cmd->add_option("--labels", args->labels, "Labels to mesh: all (but the background), or a list and ranges: 3,7,10-20")
       ->capture_default_str();
-  cmd->add_option("--background", args->background, "The label that is not meshed (empty space)")->capture_default_str();
+  cmd->add_option("--background", args->background, "The label that is not meshed (empty space)")->check(non_empty())->capture_default_str();
   cmd->add_flag("--multi-material", args->multi_material, "Write the interfaces between labels, each once, tagged with both labels");
   cmd->add_option("--smooth", args->smooth, "Smoothing iterations of the interface mesh (each vertex kept in its cell; 0: none)")
       ->check(whole_in(0, 10000))
       ->capture_default_str();
   cmd->add_flag("--split", args->split, "One file per label: OUT_{label}_{name}.ext");
   cmd->add_option("--names", args->names, "Label names (and colours): lines 'VALUE NAME [R G B]'")->check(non_empty());
-  cmd->add_option("--format", args->format, "Mesh format when the output's name does not say it: " + mesh_format_list());
+  cmd->add_option("--format", args->format, "Mesh format when the output's name does not say it: " + mesh_format_list())->check(non_empty());
   cmd->add_option("--stats", args->stats, "Also write the printed figures, and the table per label, as JSON")->check(non_empty());
   cmd->add_option("--threads", args->threads, "Worker threads (0: all cores)")->check(whole_in(0, 4096))->capture_default_str();
   add_volume_options(*cmd, args->volume);

@@ -176,7 +176,20 @@ std::vector<Table> tables() {
                {"--iso", kReal},
                {"--method", {"", "nope"}},
                {"--size", {"", "0x8", "nanx8"}},
-               {"--screenshot", kText}})},
+               {"--screenshot", kText},
+               {"--labels", {"5-3", "x", "1,,2"}},
+               {"--background", {"x", "1.5"}},
+               {"--smooth", {"10001", "-1"}}})},
+      // labels: its own options are judged before the input is read.
+      {{"labels", "labels sphere -o @/x.ply"},
+       {{"input", {""}, "input"},
+        {"--labels", {"", "5-3", "x", "1,,2", "1-", "-", "1-99999999"}},
+        {"--background", {"", "x", "1.5", "99999999999"}},
+        {"--smooth", with(kCount, {"10001"})},
+        {"--threads", with(kCount, {"100000"})},
+        {"--names", kText},
+        {"--stats", kText},
+        {"--format", {"", "nope"}}}},
   };
 }
 
@@ -223,7 +236,7 @@ TEST_P(EveryOption, RefusesHostileValuesInOneLine) {
   std::cout << cases << " hostile values refused\n";
 }
 
-INSTANTIATE_TEST_SUITE_P(Commands, EveryOption, ::testing::Values("extract", "render", "compare", "sweep", "bench", "info", "view"),
+INSTANTIATE_TEST_SUITE_P(Commands, EveryOption, ::testing::Values("extract", "render", "compare", "sweep", "bench", "info", "view", "labels"),
                          [](const ::testing::TestParamInfo<std::string>& p) { return p.param; });
 
 // The cases of issue 13, each by its own command line.
