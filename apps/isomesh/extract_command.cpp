@@ -353,7 +353,7 @@ void add_extract_command(CLI::App& app) {
                   "goes to stderr)")
       ->required()
       ->check(non_empty());
-  cmd->add_option("--format", args->format, "Mesh format when the output's name does not say it: " + mesh_format_list());
+  cmd->add_option("--format", args->format, "Mesh format when the output's name does not say it: " + mesh_format_list())->check(non_empty());
   cmd->add_option("--stats", args->stats, "Also write the printed figures as JSON to this file")->check(non_empty());
   add_non_finite_options(*cmd, args->non_finite);
   cmd->add_flag("--refine", args->refine,

@@ -101,6 +101,7 @@ std::vector<Table> tables() {
                {"--stats", kText},
                {"--smooth", with(kCount, {"10001"})},
                {"--max-error", with(kReal, {"-1", "1e7"})},
+               {"--format", {"", "nope"}},
                {"--save-volume", kText}})},
       {{"render", "render sphere -r 8 --size 8x8 -o @/x.png"},
        concat(grid_and_volume(true, 2),
