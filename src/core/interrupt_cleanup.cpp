@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <array>
+#include <cerrno>
 #include <atomic>
 #include <climits>
 #include <cstring>
@@ -12,7 +13,8 @@
 namespace isomesh {
 namespace {
 
-// A slot is free (0), being filled (1), or holds a path to remove (2).
+// A slot is free (0), being filled (1), holds a path to remove (2), or one
+// about to be renamed into place (3: removed if still there, else finished).
 struct PathSlot {
   std::atomic<int> state{0};
   bool folder = false;
@@ -60,16 +62,18 @@ extern "C" void on_interrupt(int sig) {
   }
   for (auto& c : child_slots)
     if (const pid_t pid = c.load(); pid > 0) ::kill(pid, SIGKILL);
+  int renamed = 0;  // caught between rename and note_output_finished
   for (int pass = 0; pass < 2; ++pass)
-    for (PathSlot& s : path_slots)
-      if (s.state.load(std::memory_order_acquire) == 2 && s.folder == (pass == 1)) {
-        if (s.folder) ::rmdir(s.path);
-        else ::unlink(s.path);
-      }
+    for (PathSlot& s : path_slots) {
+      const int state = s.state.load(std::memory_order_acquire);
+      if (state < 2 || s.folder != (pass == 1)) continue;
+      if (s.folder) ::rmdir(s.path);
+      else if (::unlink(s.path) != 0 && errno == ENOENT && state == 3) ++renamed;
+    }
   say("isomesh: interrupted by ");
   say(signal_name(sig));
-  say(finished_outputs.load() > 0 ? "; outputs finished before it are kept, the rest not written\n"
-                                  : "; nothing written\n");
+  say(finished_outputs.load() + renamed > 0 ? "; outputs finished before it are kept, the rest not written\n"
+                                            : "; nothing written\n");
   ::_exit(128 + sig);
 }
 
@@ -104,6 +108,10 @@ CleanupOnInterrupt::CleanupOnInterrupt(const std::filesystem::path& path, Kind k
 }
 
 CleanupOnInterrupt::~CleanupOnInterrupt() { release(); }
+
+void CleanupOnInterrupt::renaming() {
+  if (slot_ >= 0) path_slots[std::size_t(slot_)].state.store(3, std::memory_order_release);
+}
 
 void CleanupOnInterrupt::release() {
   if (slot_ >= 0) path_slots[std::size_t(slot_)].state.store(0, std::memory_order_release);

@@ -303,6 +303,7 @@ void OutputFile::commit() {
     if (!input.empty())
       throw OutputError(output_name(target_) + ": is the same file as the input " + input + "; refusing to overwrite it");
   }
+  if (cleanup_) cleanup_->renaming();
   if (::rename(temp_.c_str(), final_.c_str()) != 0) fail("cannot rename the written file into place", errno);
   committed_ = true;
   if (cleanup_) cleanup_->release();

@@ -25,6 +25,9 @@ class CleanupOnInterrupt {
   CleanupOnInterrupt(const CleanupOnInterrupt&) = delete;
   CleanupOnInterrupt& operator=(const CleanupOnInterrupt&) = delete;
   void release();  // no longer remove it (the output was renamed into place)
+  // The file is about to be renamed into place: an interrupt that then finds
+  // it gone counts it as finished (its line says outputs were kept).
+  void renaming();
 
  private:
   int slot_ = -1;
