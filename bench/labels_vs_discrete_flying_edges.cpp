@@ -14,6 +14,8 @@
 #include "vtk_discrete_peer.h"
 #include "vtk_peer.h"
 
+#include "ratio_reporter.h"
+
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -96,27 +98,12 @@ BENCHMARK(BM_isomesh_interfaces_smooth20)->Apply(kArgs);
 BENCHMARK(BM_vtk_discrete_flying_edges)->Apply(kArgs);
 BENCHMARK(BM_vtk_discrete_marching_cubes)->Apply(kArgs);
 
-// Keeps each run's real time (the median with repetitions) for the ratios.
-class RatioReporter : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    ConsoleReporter::ReportRuns(runs);
-    for (const Run& r : runs) {
-      if (r.error_occurred) continue;
-      if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "median")
-        times[r.run_name.str()] = r.GetAdjustedRealTime();
-      else if (r.run_type == Run::RT_Iteration && !times.count(r.run_name.str()))
-        times[r.run_name.str()] = r.GetAdjustedRealTime();
-    }
-  }
-  std::map<std::string, double> times;
-};
 
 }  // namespace
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
-  RatioReporter reporter;
+  bench::RatioReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   std::printf("\nthreads  vtkDFE ms  vtkDMC ms  labels ms  /DFE   interfaces ms  /DFE   smoothed(20) ms  /DFE\n");
   for (int t : {1, 2}) {

@@ -22,6 +22,8 @@
 #include "isomesh/volume/voxelizer.h"
 #include "vtk_peer.h"
 
+#include "ratio_reporter.h"
+
 #include <benchmark/benchmark.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -119,24 +121,6 @@ BENCHMARK(BM_isomesh_mc)->Apply(kArgs);
 BENCHMARK(BM_isomesh_mc33)->Apply(kArgs);
 BENCHMARK(BM_vtk_flying_edges)->Apply(kArgs);
 
-// Keeps each run's real time so the ratios can be printed at the end.
-class RatioReporter : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    ConsoleReporter::ReportRuns(runs);
-    // The median when repetitions are asked for, else the single run.
-    for (const Run& r : runs) {
-      if (r.error_occurred) continue;
-      if (r.run_type == Run::RT_Aggregate && r.aggregate_name == "median")
-        times[r.run_name.str()] = r.GetAdjustedRealTime();
-      else if (r.run_type == Run::RT_Iteration && !times.count(r.run_name.str()))
-        times[r.run_name.str()] = r.GetAdjustedRealTime();
-      if (const auto t = r.counters.find("tris"); t != r.counters.end() && (r.run_type == Run::RT_Iteration || r.aggregate_name == "median"))
-        triangles[r.run_name.str()] = double(t->second);
-    }
-  }
-  std::map<std::string, double> times, triangles;
-};
 
 }  // namespace
 
@@ -148,7 +132,7 @@ int main(int argc, char** argv) {
   // iteration, fresh mappings as a one-shot command sees them.
   mallopt(M_MMAP_THRESHOLD, 1 << 20);
   benchmark::Initialize(&argc, argv);
-  RatioReporter reporter;
+  bench::RatioReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   std::printf("\n%-12s %-8s %10s %10s %10s %10s %7s %8s %9s %s\n", "volume", "threads", "floor ms", "mc ms", "mc33 ms", "vtkFE ms",
               "FE/mc", "mc33/mc", "mc/floor", "triangles mc = FE");

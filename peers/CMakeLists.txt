@@ -12,7 +12,7 @@ set_target_properties(isomesh_peers PROPERTIES CXX_STANDARD 17)
 # vtkSMPTools.h (the thread count is vtk_peer.h's set_vtk_threads).
 add_library(isomesh_peers_discrete STATIC vtk_discrete_peer.cpp)
 target_include_directories(isomesh_peers_discrete PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(isomesh_peers_discrete PUBLIC isomesh_volume isomesh_mesh
+target_link_libraries(isomesh_peers_discrete PUBLIC isomesh_volume isomesh_mesh isomesh_io
   PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersGeneral isomesh_build_options)
 
 # OpenVDB's volumeToMesh (C++20 is fine here).

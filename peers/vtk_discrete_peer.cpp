@@ -1,5 +1,7 @@
 #include "vtk_discrete_peer.h"
 
+#include "isomesh/io/vtk_polydata.h"
+
 #include <vtkAOSDataArrayTemplate.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -168,28 +170,16 @@ DiscreteResult VtkDiscreteSurfaces::run(const std::vector<std::int32_t>& labels)
 }
 
 IndexedMesh VtkDiscreteSurfaces::mesh() const {
-  IndexedMesh m;
-  if (!impl_->output) return m;
+  if (!impl_->output) return {};
+  // io's conversion back from VTK (triangles only), then into the world.
+  IndexedMesh m = indexed_from_polydata(*impl_->output);
   const GridGeometry& g = impl_->geometry;
-  vtkPoints* pts = impl_->output->GetPoints();
-  const vtkIdType np = pts ? pts->GetNumberOfPoints() : 0;
-  m.positions.resize(std::size_t(np));
-  for (vtkIdType p = 0; p < np; ++p) {
-    double x[3];
-    pts->GetPoint(p, x);
-    m.positions[std::size_t(p)] = Vec3f(g.world(x[0], x[1], x[2]));
-  }
+  for (Vec3f& p : m.positions) p = Vec3f(g.world(p.x, p.y, p.z));
   // VTK's triangles face out of their label in index space (as ours do); a
   // mirrored grid turns that inward in the world, so the winding is flipped
   // there to keep them outward.
-  const bool mirrored = glm::determinant(g.axes) < 0.0;
-  vtkCellArray* polys = impl_->output->GetPolys();
-  m.triangles.reserve(std::size_t(polys->GetNumberOfCells()));
-  vtkIdType n = 0;
-  const vtkIdType* ids = nullptr;
-  for (polys->InitTraversal(); polys->GetNextCell(n, ids);)
-    m.triangles.push_back(mirrored ? Triangle{VertexId(ids[0]), VertexId(ids[2]), VertexId(ids[1])}
-                                   : Triangle{VertexId(ids[0]), VertexId(ids[1]), VertexId(ids[2])});
+  if (glm::determinant(g.axes) < 0.0)
+    for (Triangle& t : m.triangles) std::swap(t[1], t[2]);
   return m;
 }
 

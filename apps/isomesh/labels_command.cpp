@@ -146,9 +146,7 @@ void run_labels(const LabelsArgs& args) {
 
   t = std::chrono::steady_clock::now();
   LabelTriangles index = triangles_by_label(mesh);
-  const Box3 box = grid.bounds();
-  const Vec3 centre = box.empty() ? Vec3(0.0) : 0.5 * (box.lo + box.hi);
-  const std::vector<LabelFigures> figures = label_figures(mesh, centre);
+  // Each label's surface measured once: its triangles, area and volume too.
   std::vector<MeshMeasures> shapes(index.labels.size());  // per label of `index`
   tbb::parallel_for(std::size_t(0), index.labels.size(), [&](std::size_t n) {
     // The background's surface in the interfaces is every other label's: not in the table.
@@ -257,23 +255,22 @@ void run_labels(const LabelsArgs& args) {
   for (std::size_t n = 0; n < index.labels.size(); ++n) {
     const Label l = index.labels[n];
     if (interfaces && l == args.background) continue;
-    const LabelFigures& f = figures[n];
     const MeshMeasures& s = shapes[n];
     const double vv = double(voxels[l]) * voxel_volume;
     // Without a boundary the enclosed volume is defined, manifold or not
     // (the interfaces' label surfaces touch themselves along edges where a
     // label's voxels meet diagonally).
     const bool closed = s.boundary_edges == 0;
-    const double ratio = vv > 0.0 ? f.volume / vv : 0.0;
-    rows.push_back({{"label", l}, {"name", name_of(names, l)}, {"voxels", voxels[l]}, {"voxel_volume", vv}, {"triangles", f.triangles},
-                    {"area", f.area}, {"volume", closed ? nlohmann::json(f.volume) : nlohmann::json(nullptr)},
-                    {"signed_volume", f.volume}, {"volume_ratio", closed ? nlohmann::json(ratio) : nlohmann::json(nullptr)},
+    const double ratio = vv > 0.0 ? s.volume / vv : 0.0;
+    rows.push_back({{"label", l}, {"name", name_of(names, l)}, {"voxels", voxels[l]}, {"voxel_volume", vv}, {"triangles", s.triangles},
+                    {"area", s.area}, {"volume", closed ? nlohmann::json(s.volume) : nlohmann::json(nullptr)},
+                    {"signed_volume", s.volume}, {"volume_ratio", closed ? nlohmann::json(ratio) : nlohmann::json(nullptr)},
                     {"closed", closed}, {"boundary_edges", s.boundary_edges}, {"non_manifold_edges", s.non_manifold_edges}, {"manifold", s.manifold()}, {"euler", s.euler}, {"components", s.components}});
     std::string name = name_of(names, l);
     if (name.size() > 23) name = name.substr(0, 22) + "~";
     table << std::setw(7) << l << "  " << std::left << std::setw(24) << (name.empty() ? "-" : name) << std::right << std::setw(10)
-          << voxels[l] << "  " << std::setw(12) << format_number(vv) << std::setw(10) << f.triangles << "  " << std::setw(12)
-          << format_number(f.area) << "  " << std::setw(12) << (closed ? format_number(f.volume) : "open") << std::setw(8)
+          << voxels[l] << "  " << std::setw(12) << format_number(vv) << std::setw(10) << s.triangles << "  " << std::setw(12)
+          << format_number(s.area) << "  " << std::setw(12) << (closed ? format_number(s.volume) : "open") << std::setw(8)
           << (closed ? format_number(ratio, 4) : "-") << "  " << std::setw(6) << (closed ? "yes" : "no") << std::setw(9)
           << (s.manifold() ? "yes" : "no") << std::setw(6) << s.euler << "\n";
   }

@@ -247,7 +247,14 @@ std::vector<LabelCount> label_counts(const SampleVolume& volume) {
       for (std::size_t n = 0; n < stored.size(); ++n)
         if (stored[n] != 0) counts[s.label_table[n]] += stored[n];
     } else {
-      for (std::size_t n = 0; n < volume.size(); ++n) ++counts[Label(s.data[n])];
+      // Runs of one label counted at once: a map lookup per run, not per sample.
+      const std::size_t size = volume.size();
+      for (std::size_t n = 0; n < size;) {
+        std::size_t end = n + 1;
+        while (end < size && s.data[end] == s.data[n]) ++end;
+        counts[Label(s.data[n])] += end - n;
+        n = end;
+      }
     }
   });
   std::vector<LabelCount> out;
