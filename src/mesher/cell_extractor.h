@@ -23,6 +23,7 @@
 #include "isomesh/mesher/inside_mask.h"
 #include "isomesh/mesher/marching_cubes.h"
 #include "isomesh/volume/array_view.h"
+#include "layer_progress.h"
 #include "vertex_placement.h"
 
 #include <tbb/blocked_range.h>
@@ -207,13 +208,6 @@ class CellExtractor {
     return edges;
   }
 
-  // One more z-layer through a pass; the two passes are half the work each.
-  void layer_done() {
-    if (!options_.progress) return;
-    const std::size_t done = layers_done_.fetch_add(1, std::memory_order_relaxed) + 1;
-    options_.progress(double(done) / double(2 * nz_));
-  }
-
   void count(Index k0, Index k1) {
     std::int8_t edges[3 * kMaxCellTriangles];
     CellExtras extras;
@@ -246,7 +240,7 @@ class CellExtractor {
         }
         rows_[row_index(j, k)] = rc;
       }
-      layer_done();
+      layers_.layer_done();
     }
   }
 
@@ -410,7 +404,7 @@ class CellExtractor {
           }
         }
       }
-      layer_done();
+      layers_.layer_done();
     }
   }
 
@@ -431,7 +425,7 @@ class CellExtractor {
   std::vector<std::vector<std::uint8_t>> cell_cache_;  // per z-layer, see store_cell
   std::vector<std::uint64_t, BulkAllocator<std::uint64_t>> vertex_base_, triangle_base_;  // all written by run()
   IndexedMesh* out_ = nullptr;
-  std::atomic<std::size_t> layers_done_{0};
+  LayerProgress layers_{options_.progress, nz_};
 };
 
 

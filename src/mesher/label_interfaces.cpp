@@ -11,6 +11,7 @@
 #include "isomesh/mesher/label_surfaces.h"
 
 #include "label_samples.h"
+#include "layer_progress.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -125,12 +126,6 @@ class InterfaceNet {
     return distinct;
   }
 
-  void layer_done() {
-    if (!progress_) return;
-    const std::size_t done = layers_done_.fetch_add(1, std::memory_order_relaxed) + 1;
-    progress_(double(done) / double(2 * nz_));
-  }
-
   // Calls f(axis, i, material at i, material past it) for every edge of
   // sample row (j, k) that gets a quad.
   template <typename F>
@@ -164,7 +159,7 @@ class InterfaceNet {
         }
         counts_[row_index(j, k)] = rc;
       }
-      layer_done();
+      layers_.layer_done();
     }
   }
 
@@ -221,7 +216,7 @@ class InterfaceNet {
         });
       }
       std::swap(lower, upper);
-      layer_done();
+      layers_.layer_done();
     }
   }
 
@@ -234,7 +229,7 @@ class InterfaceNet {
   RowStarts starts_;
   LabeledMesh* out_ = nullptr;
   std::uint8_t* materials_ = nullptr;
-  std::atomic<std::size_t> layers_done_{0};
+  LayerProgress layers_{progress_, nz_};
 };
 
 // Triangles 2q and 2q + 1 are quad q = (a, b, c, d) split along a-c.

@@ -11,6 +11,7 @@
 
 #include "isomesh/mesher/mc_table.h"
 #include "label_samples.h"
+#include "layer_progress.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -93,12 +94,6 @@ class LabelMarcher {
     return mixed;
   }
 
-  void layer_done() {
-    if (!progress_) return;
-    const std::size_t done = layers_done_.fetch_add(1, std::memory_order_relaxed) + 1;
-    progress_(double(done) / double(2 * nz_));
-  }
-
   void count(Index k0, Index k1) {
     const auto& table = mc::case_table();
     T c[8];
@@ -125,7 +120,7 @@ class LabelMarcher {
         }
         counts_[row_index(j, k)] = rc;
       }
-      layer_done();
+      layers_.layer_done();
     }
   }
 
@@ -211,7 +206,7 @@ class LabelMarcher {
         }
       }
       std::swap(lower, upper);
-      layer_done();
+      layers_.layer_done();
     }
   }
 
@@ -223,7 +218,7 @@ class LabelMarcher {
   std::vector<RowCount> counts_;
   RowStarts starts_;
   LabeledMesh* out_ = nullptr;
-  std::atomic<std::size_t> layers_done_{0};
+  LayerProgress layers_{progress_, nz_};
 };
 
 }  // namespace
