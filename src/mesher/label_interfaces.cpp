@@ -80,8 +80,8 @@ class InterfaceNet {
         std::plus<>());
   }
 
-  // Also gives each vertex's count of materials (`materials`, for smoothing).
-  LabeledMesh run(std::vector<std::uint8_t>& materials) {
+  // With `materials` (smoothing needs them), also each vertex's count of materials.
+  LabeledMesh run(std::vector<std::uint8_t>* materials) {
     LabeledMesh out;
     if (nx_ < 2 || ny_ < 2 || nz_ < 2) return out;
     flat_ = uniform_rows(s_, [this](T a, T b) { return s_.material(a) == s_.material(b); });
@@ -93,9 +93,9 @@ class InterfaceNet {
     out.mesh.triangles.resize(2 * quads);
     out.inside.resize(2 * quads);
     out.outside.resize(2 * quads);
-    materials.assign(vertices, 0);
+    if (materials) materials->assign(vertices, 0);
     out_ = &out;
-    materials_ = materials.data();
+    materials_ = materials ? materials->data() : nullptr;
     tbb::parallel_for(tbb::blocked_range<Index>(0, nz_), [&](const tbb::blocked_range<Index>& r) { fill(r.begin(), r.end()); });
     return out;
   }
@@ -178,7 +178,7 @@ class InterfaceNet {
         ids[std::size_t(j * (nx_ - 1) + i)] = next;
         if (emit) {
           out_->mesh.positions[next] = Vec3f(g_.world(double(i) + 0.5, double(j) + 0.5, double(k) + 0.5));
-          materials_[next] = std::uint8_t(distinct);
+          if (materials_) materials_[next] = std::uint8_t(distinct);
         }
         ++next;
       }
@@ -328,7 +328,7 @@ LabeledMesh label_interfaces(const SampleVolume& volume, const LabelOptions& opt
     using T = std::remove_cv_t<std::remove_pointer_t<decltype(reader.samples)>>;
     const detail::LabelSamples<T> samples = detail::label_samples(volume, reader, options);
     detail::InterfaceNet<T> builder(samples, volume.geometry(), options.progress);
-    LabeledMesh mesh = builder.run(materials);
+    LabeledMesh mesh = builder.run(interface.smoothing_iterations > 0 ? &materials : nullptr);
     if (counts) counts->junction_edges = builder.junction_edges();
     return mesh;
   });
