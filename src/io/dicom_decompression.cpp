@@ -13,6 +13,17 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#if defined(__SANITIZE_ADDRESS__)
+#define ISOMESH_LEAK_CHECKED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define ISOMESH_LEAK_CHECKED 1
+#endif
+#endif
+#ifdef ISOMESH_LEAK_CHECKED
+#include <sanitizer/lsan_interface.h>
+#endif
+
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
@@ -60,6 +71,26 @@ class QuietStandardStreams {
   int saved_[2] = {-1, -1};
 };
 
+// GDCM 3.0 leaks when a codec fails on damaged data:
+// ImageChangeTransferSyntax::Change returns early without freeing the pixel
+// buffer it made, the PVRG fallback for lossless JPEG never frees the names
+// tempnam gives it, and the JPEG codec's memory manager is not destroyed on an
+// error. Under LeakSanitizer, allocations made on this thread while GDCM
+// decodes are not reported (the leaks are GDCM's and are freed at exit; the
+// glibc frames of tempnam stop the fast unwinder before any frame a
+// suppression could name). Everything of ours in that scope is RAII-owned.
+class ThirdPartyLeaksIgnored {
+ public:
+#ifdef ISOMESH_LEAK_CHECKED
+  ThirdPartyLeaksIgnored() { __lsan_disable(); }
+  ~ThirdPartyLeaksIgnored() { __lsan_enable(); }
+#else
+  ThirdPartyLeaksIgnored() = default;
+#endif
+  ThirdPartyLeaksIgnored(const ThirdPartyLeaksIgnored&) = delete;
+  ThirdPartyLeaksIgnored& operator=(const ThirdPartyLeaksIgnored&) = delete;
+};
+
 // Encapsulated pixel data ends with a sequence delimitation item; GDCM
 // decodes a file cut short inside its fragments as if it were whole.
 bool has_sequence_delimiter(const std::vector<std::uint8_t>& bytes) {
@@ -87,6 +118,7 @@ std::vector<std::uint8_t> decompress_dicom(const std::vector<std::uint8_t>& byte
     throw InputError(source + ": the compressed pixel data has no sequence delimiter (cut short, or not encapsulated; transfer syntax " +
                      syntax + ")");
   QuietStandardStreams quiet;
+  ThirdPartyLeaksIgnored gdcm_leaks;
   std::istringstream in(std::string(bytes.begin(), bytes.end()));
   gdcm::ImageReader reader;
   reader.SetStream(in);
