@@ -3,6 +3,8 @@ add_library(isomesh_io
   world_frame.cpp
   nrrd_writer.cpp
   dicom_parser.cpp
+  dicom_frames.cpp
+  dicom_deflate.cpp
   dicom_reader.cpp
   mesh_writer.cpp
   output_file.cpp

@@ -4,9 +4,7 @@
 
 #include "isomesh/core/error.h"
 
-#include <gdcmImageChangeTransferSyntax.h>
 #include <gdcmImageReader.h>
-#include <gdcmImageWriter.h>
 #include <gdcmTrace.h>
 #include <gdcmTransferSyntax.h>
 
@@ -71,9 +69,7 @@ class QuietStandardStreams {
   int saved_[2] = {-1, -1};
 };
 
-// GDCM 3.0 leaks when a codec fails on damaged data:
-// ImageChangeTransferSyntax::Change returns early without freeing the pixel
-// buffer it made, the PVRG fallback for lossless JPEG never frees the names
+// GDCM 3.0 leaks when a codec fails on damaged data: the PVRG fallback for lossless JPEG never frees the names
 // tempnam gives it, and the JPEG codec's memory manager is not destroyed on an
 // error. Under LeakSanitizer, allocations made on this thread while GDCM
 // decodes are not reported (the leaks are GDCM's and are freed at exit; the
@@ -102,39 +98,41 @@ bool has_sequence_delimiter(const std::vector<std::uint8_t>& bytes) {
 
 void set_dicom_codec_messages(bool shown) { codec_messages = shown; }
 
-std::vector<std::uint8_t> decompress_dicom(const std::vector<std::uint8_t>& bytes, const std::string& source) {
+std::vector<std::uint8_t> decode_encapsulated_pixels(const std::vector<std::uint8_t>& bytes, const DicomSlice& header,
+                                                     const std::string& source) {
   // GDCM's own messages would go to stderr: the failures are told below, in one line.
   gdcm::Trace::SetWarning(false);
   gdcm::Trace::SetError(false);
   gdcm::Trace::SetDebug(false);
-  const std::string uid = dicom_transfer_syntax(bytes.data(), bytes.size(), source);
+  const std::string& uid = header.transfer_syntax;
   const std::string syntax = transfer_syntax_name(uid) + (transfer_syntax_name(uid) == uid ? "" : " (" + uid + ")");
   if (gdcm::TransferSyntax::GetTSType(uid.c_str()) == gdcm::TransferSyntax::TS_END)
     throw InputError(source + ": unsupported transfer syntax " + (syntax == uid ? "'" + uid + "'" : syntax) +
                      " (neither uncompressed nor one GDCM decodes)");
-  // Deflate compresses the whole data set, not the pixel data alone.
-  const bool deflated = uid == "1.2.840.10008.1.2.1.99";
-  if (!deflated && !has_sequence_delimiter(bytes))
+  if (!has_sequence_delimiter(bytes))
     throw InputError(source + ": the compressed pixel data has no sequence delimiter (cut short, or not encapsulated; transfer syntax " +
                      syntax + ")");
   QuietStandardStreams quiet;
-  ThirdPartyLeaksIgnored gdcm_leaks;
+  [[maybe_unused]] ThirdPartyLeaksIgnored gdcm_leaks;
   std::istringstream in(std::string(bytes.begin(), bytes.end()));
   gdcm::ImageReader reader;
   reader.SetStream(in);
   if (!reader.Read()) throw InputError(source + ": GDCM could not read this " + syntax + " file");
-  gdcm::ImageChangeTransferSyntax change;
-  change.SetTransferSyntax(gdcm::TransferSyntax::ExplicitVRLittleEndian);
-  change.SetInput(reader.GetImage());
-  if (!change.Change()) throw InputError(source + ": GDCM could not decompress its pixel data (transfer syntax " + syntax + ")");
-  gdcm::ImageWriter writer;
-  writer.SetImage(change.GetOutput());
-  writer.SetFile(reader.GetFile());
-  std::ostringstream out;
-  writer.SetStream(out);
-  if (!writer.Write()) throw InputError(source + ": GDCM could not rewrite the decompressed file (transfer syntax " + syntax + ")");
-  const std::string decoded = out.str();
-  return std::vector<std::uint8_t>(decoded.begin(), decoded.end());
+  const gdcm::Image& image = reader.GetImage();
+  // The samples must be laid out as the header (read by isomesh's parser) says.
+  const gdcm::PixelFormat& format = image.GetPixelFormat();
+  if (format.GetBitsAllocated() != header.bits_allocated || format.GetSamplesPerPixel() != header.samples_per_pixel)
+    throw InputError(source + ": GDCM decodes " + std::to_string(format.GetBitsAllocated()) + "-bit samples where the header has " +
+                     std::to_string(header.bits_allocated) + " (transfer syntax " + syntax + ")");
+  std::vector<std::uint8_t> pixels(image.GetBufferLength());
+  if (pixels.size() != header.all_frame_bytes())
+    throw InputError(source + ": GDCM decodes " + std::to_string(pixels.size()) + " bytes of pixel data where the header's " +
+                     std::to_string(header.number_of_frames) + " frames of " + std::to_string(header.rows) + " x " +
+                     std::to_string(header.columns) + " samples need " + std::to_string(header.all_frame_bytes()) +
+                     " (transfer syntax " + syntax + ")");
+  if (!image.GetBuffer(reinterpret_cast<char*>(pixels.data())))
+    throw InputError(source + ": GDCM could not decompress its pixel data (transfer syntax " + syntax + ")");
+  return pixels;
 }
 
 }  // namespace isomesh::detail

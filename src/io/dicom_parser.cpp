@@ -24,6 +24,9 @@ constexpr std::uint32_t kUndefinedLength = 0xFFFFFFFFu;
 // Sequences nest a few levels in real files; the bound keeps the walk's
 // recursion (one level per nested sequence) safe on hostile input.
 constexpr int kMaxSequenceDepth = 32;
+// Frames of one file read at most (enhanced CT and MR hold hundreds to a few
+// thousand; the bound keeps frames x frame bytes far from overflow).
+constexpr std::int64_t kMaxFrames = std::int64_t(1) << 20;
 
 constexpr std::uint32_t tag(std::uint16_t group, std::uint16_t element) {
   return (std::uint32_t(group) << 16) | element;
@@ -37,6 +40,13 @@ constexpr std::uint32_t kPixelData = tag(0x7FE0, 0x0010);
 const char kImplicitLittle[] = "1.2.840.10008.1.2";
 const char kExplicitLittle[] = "1.2.840.10008.1.2.1";
 const char kExplicitBig[] = "1.2.840.10008.1.2.2";
+const char kDeflated[] = "1.2.840.10008.1.2.1.99";
+
+// JPEG (all processes), JPEG-LS, JPEG 2000, MPEG and RLE: encapsulated
+// pixel data in an explicit VR little-endian data set (PS3.5 A.4).
+bool is_encapsulated(const std::string& uid) {
+  return uid.rfind("1.2.840.10008.1.2.4.", 0) == 0 || uid == "1.2.840.10008.1.2.5";
+}
 
 std::string tag_text(std::uint32_t t) {
   char buf[16];
@@ -183,6 +193,56 @@ class Walker {
     skip_sequence(inner, depth + 1, e);
   }
 
+  // Walks the items of a sequence whose header the cursor has just passed
+  // (sequence and items of defined or undefined length), calling begin() at
+  // each item and element(e, encoding, depth) for each element of the
+  // item's data set with the cursor at e's value; element() moves past it.
+  template <class Begin, class OnElement>
+  void walk_sequence(Encoding enc, int depth, const Element& seq, Begin&& begin, OnElement&& element) {
+    if (depth > kMaxSequenceDepth)
+      fail("sequences nested more than " + std::to_string(kMaxSequenceDepth) + " deep at byte " + std::to_string(seq.offset));
+    if (enc.explicit_vr && !(seq.vr_is("SQ") || seq.vr_is("UN")))
+      fail("element " + tag_text(seq.tag) + " at byte " + std::to_string(seq.offset) + " has VR " + std::string(seq.vr, 2) +
+           ", not a sequence (SQ)");
+    const Encoding inner = (enc.explicit_vr && seq.vr_is("UN")) ? Encoding{false, false} : enc;
+    const bool defined = seq.length != kUndefinedLength;
+    if (defined) require_value(seq);
+    const std::size_t end = defined ? seq.value + seq.length : size_;
+    auto overrun = [&](const char* what, std::size_t start) {
+      fail(std::string(what) + " at byte " + std::to_string(start) + " runs past the end of sequence " + tag_text(seq.tag));
+    };
+    while (true) {
+      if (defined && pos_ >= end) {
+        if (pos_ > end) overrun("an element", seq.offset);
+        return;
+      }
+      if (at_end()) fail("truncated: sequence " + tag_text(seq.tag) + " has no end before the end of the file");
+      const Element item = header(inner);
+      if (!defined && item.tag == kSequenceDelimitation) return;
+      if (item.tag != kItem)
+        fail("sequence " + tag_text(seq.tag) + " holds element " + tag_text(item.tag) + " at byte " +
+             std::to_string(item.offset) + " where an item was expected");
+      const bool item_defined = item.length != kUndefinedLength;
+      if (item_defined) {
+        require_value(item);
+        if (item.value + item.length > end) overrun("an item", item.offset);
+      }
+      const std::size_t item_end = item_defined ? item.value + item.length : end;
+      begin();
+      while (true) {
+        if (item_defined && pos_ >= item_end) {
+          if (pos_ > item_end) overrun("an element of the item", item.offset);
+          break;
+        }
+        if (at_end()) fail("truncated: item at byte " + std::to_string(item.offset) + " has no end before the end of the file");
+        const Element e = header(inner);
+        if (!item_defined && e.tag == kItemDelimitation) break;
+        if ((e.tag >> 16) == 0xFFFE) fail("misplaced item tag " + tag_text(e.tag) + " at byte " + std::to_string(e.offset));
+        element(e, inner, depth + 1);
+      }
+    }
+  }
+
   std::string_view text(const Element& e) const {
     return std::string_view(reinterpret_cast<const char*>(data_ + e.value), e.length);
   }
@@ -277,6 +337,75 @@ std::uint16_t binary_u16(const Walker& w, const Element& e, Encoding enc, const 
   return w.u16(e.value, enc.big_endian);
 }
 
+// Every decimal of a multi-valued DS (at most one per two bytes of value).
+std::vector<double> decimal_list(const Walker& w, const Element& e, const char* name) {
+  const std::string_view s = w.text(e);
+  std::vector<double> out;
+  if (blank(s)) return out;
+  for (std::size_t start = 0;;) {
+    const std::size_t stop = s.find('\\', start);
+    const auto v = to_double(s.substr(start, stop == std::string_view::npos ? std::string_view::npos : stop - start));
+    if (!v) w.fail(std::string(name) + " " + tag_text(e.tag) + " is " + shown(s) + ", not numbers");
+    out.push_back(*v);
+    if (stop == std::string_view::npos) return out;
+    start = stop + 1;
+  }
+}
+
+constexpr std::uint32_t kSharedGroups = tag(0x5200, 0x9229);
+constexpr std::uint32_t kPerFrameGroups = tag(0x5200, 0x9230);
+
+// The functional group sequences whose values isomesh takes.
+bool is_taken_group(std::uint32_t t) {
+  return t == tag(0x0020, 0x9113) || t == tag(0x0020, 0x9116) || t == tag(0x0028, 0x9110) || t == tag(0x0028, 0x9145);
+}
+
+// An element inside a taken functional group's item.
+void take_group_value(Walker& w, const Element& e, Encoding enc, int depth, DicomFrameGroups& g) {
+  if (e.length == kUndefinedLength) return w.skip_element_value(enc, depth, e);
+  w.require_value(e);
+  switch (e.tag) {
+    case tag(0x0020, 0x0032): g.position = decimals<3>(w, e, "ImagePositionPatient"); break;
+    case tag(0x0020, 0x0037): g.orientation = decimals<6>(w, e, "ImageOrientationPatient"); break;
+    case tag(0x0028, 0x0030): g.pixel_spacing = decimals<2>(w, e, "PixelSpacing"); break;
+    case tag(0x0018, 0x0050): g.slice_thickness = decimal(w, e, "SliceThickness"); break;
+    case tag(0x0018, 0x0088): g.spacing_between_slices = decimal(w, e, "SpacingBetweenSlices"); break;
+    case tag(0x0028, 0x1052): g.rescale_intercept = decimal(w, e, "RescaleIntercept"); break;
+    case tag(0x0028, 0x1053): g.rescale_slope = decimal(w, e, "RescaleSlope"); break;
+    default: break;
+  }
+  w.skip_value(e);
+}
+
+// One item of a functional groups sequence: the taken groups are walked,
+// every other element skipped.
+void take_groups_element(Walker& w, const Element& e, Encoding enc, int depth, DicomFrameGroups& g) {
+  if (!is_taken_group(e.tag)) return w.skip_element_value(enc, depth, e);
+  w.walk_sequence(enc, depth, e, [] {}, [&](const Element& v, Encoding inner, int d) { take_group_value(w, v, inner, d, g); });
+}
+
+// (5200,9229) or (5200,9230), whose header the cursor has just passed.
+void take_functional_groups(Walker& w, const Element& seq, Encoding enc, DicomSlice& s) {
+  const bool per_frame = seq.tag == kPerFrameGroups;
+  DicomFrameGroups* current = &s.shared_groups;
+  std::size_t items = 0;
+  w.walk_sequence(
+      enc, 1, seq,
+      [&] {
+        ++items;
+        if (!per_frame) {
+          if (items > 1) w.fail("SharedFunctionalGroupsSequence (5200,9229) holds more than one item");
+          return;
+        }
+        // NumberOfFrames (0028,0008) precedes the groups: it bounds the items kept.
+        if (items > std::size_t(s.number_of_frames))
+          w.fail("PerFrameFunctionalGroupsSequence (5200,9230) holds more items than the " +
+                 std::to_string(s.number_of_frames) + " frames NumberOfFrames (0028,0008) gives");
+        current = &s.per_frame_groups.emplace_back();
+      },
+      [&](const Element& e, Encoding inner, int depth) { take_groups_element(w, e, inner, depth, *current); });
+}
+
 // Records the value of an element the slice needs (the caller has checked
 // that the value lies in the buffer).
 void take(const Walker& w, const Element& e, Encoding enc, DicomSlice& s) {
@@ -295,6 +424,8 @@ void take(const Walker& w, const Element& e, Encoding enc, DicomSlice& s) {
     case tag(0x0028, 0x0008): {
       const auto frames = integer_string(w, e, "NumberOfFrames");
       if (frames) s.number_of_frames = *frames;
+      if (s.number_of_frames < 1)
+        w.fail("number of frames is " + std::to_string(s.number_of_frames) + " (NumberOfFrames (0028,0008) must be positive)");
       break;
     }
     case tag(0x0028, 0x0010): s.rows = binary_u16(w, e, enc, "Rows"); break;
@@ -309,6 +440,8 @@ void take(const Walker& w, const Element& e, Encoding enc, DicomSlice& s) {
     case tag(0x0028, 0x0103): s.pixel_representation = binary_u16(w, e, enc, "PixelRepresentation"); break;
     case tag(0x0028, 0x1052): s.rescale_intercept = decimal(w, e, "RescaleIntercept"); break;
     case tag(0x0028, 0x1053): s.rescale_slope = decimal(w, e, "RescaleSlope"); break;
+    case tag(0x3004, 0x000C): s.grid_frame_offsets = decimal_list(w, e, "GridFrameOffsetVector"); break;
+    case tag(0x3004, 0x000E): s.dose_grid_scaling = decimal(w, e, "DoseGridScaling"); break;
     default: break;
   }
 }
@@ -320,9 +453,6 @@ void check_image(const Walker& w, DicomSlice& s) {
            "; only single-sample (grey-scale) images are supported");
   if (s.photometric == "PALETTE COLOR" || s.photometric.rfind("RGB", 0) == 0 || s.photometric.rfind("YBR", 0) == 0)
     w.fail("photometric interpretation " + s.photometric + " is not supported (grey-scale MONOCHROME1/2 only)");
-  if (s.number_of_frames != 1)
-    w.fail("number of frames is " + std::to_string(s.number_of_frames) +
-           "; multi-frame files are not supported (one slice per file)");
   if (s.rows == 0 || s.columns == 0)
     w.fail("image size " + std::to_string(s.rows) + " rows x " + std::to_string(s.columns) +
            " columns (Rows (0028,0010) and Columns (0028,0011) must be positive)");
@@ -341,17 +471,38 @@ void check_image(const Walker& w, DicomSlice& s) {
   s.high_bit = std::uint16_t(high);
   if (s.pixel_representation > 1)
     w.fail("pixel representation is " + std::to_string(s.pixel_representation) + " (0 unsigned or 1 signed)");
-  // Exactly one frame (values have even lengths: an odd frame has a pad
-  // byte): more bytes mean Rows, Columns or BitsAllocated are wrong, and
-  // decoding would shear the image.
-  const std::size_t needed = s.pixel_bytes_needed();
-  require_exact_size(s.pixel_length, needed + (needed & 1), w.source(),
-                     "pixel data holds " + std::to_string(s.pixel_length) + " bytes; " + std::to_string(s.rows) + " x " +
-                         std::to_string(s.columns) + " samples of " + std::to_string(s.bits_allocated) + " bits need " +
-                         std::to_string(needed) + (needed & 1 ? " and a pad byte" : ""));
+  if (s.number_of_frames > kMaxFrames)
+    w.fail("number of frames is " + std::to_string(s.number_of_frames) + ", more than the " + std::to_string(kMaxFrames) +
+           " read");
+  // Encapsulated samples are checked once decoded.
+  if (!s.pixel_encapsulated) check_pixel_length(s, w.source());
+  if (!s.per_frame_groups.empty() && s.per_frame_groups.size() != std::size_t(s.number_of_frames))
+    w.fail("PerFrameFunctionalGroupsSequence (5200,9230) holds " + std::to_string(s.per_frame_groups.size()) +
+           " items for " + std::to_string(s.number_of_frames) + " frames");
+  if (!s.grid_frame_offsets.empty() && s.grid_frame_offsets.size() != std::size_t(s.number_of_frames))
+    w.fail("GridFrameOffsetVector (3004,000C) holds " + std::to_string(s.grid_frame_offsets.size()) + " offsets for " +
+           std::to_string(s.number_of_frames) + " frames");
 }
 
 }  // namespace
+
+void check_pixel_length(const DicomSlice& s, const std::string& source) {
+  // Exactly the frames (values have even lengths: an odd total has a pad
+  // byte): more bytes mean Rows, Columns, BitsAllocated or NumberOfFrames
+  // are wrong, and decoding would shear the image.
+  const std::string frames_text =
+      s.number_of_frames == 1 ? std::string() : std::to_string(s.number_of_frames) + " frames of ";
+  if (std::uint64_t(s.number_of_frames) > s.pixel_length / s.frame_bytes() + 1)
+    throw InputError(source + ": " + "pixel data holds " + std::to_string(s.pixel_length) + " bytes, too few for " + frames_text +
+           std::to_string(s.rows) + " x " + std::to_string(s.columns) + " samples of " + std::to_string(s.bits_allocated) +
+           " bits");
+  const std::size_t needed = s.pixel_bytes_needed();
+  require_exact_size(s.pixel_length, needed + (needed & 1), source,
+                     "pixel data holds " + std::to_string(s.pixel_length) + " bytes; " + frames_text +
+                         std::to_string(s.rows) + " x " + std::to_string(s.columns) + " samples of " +
+                         std::to_string(s.bits_allocated) + " bits need " + std::to_string(needed) +
+                         (needed & 1 ? " and a pad byte" : ""));
+}
 
 bool has_dicom_magic(const std::uint8_t* data, std::size_t size) {
   return size >= kMagicEnd && std::memcmp(data + kPreamble, "DICM", 4) == 0;
@@ -416,6 +567,12 @@ std::string dicom_transfer_syntax(const std::uint8_t* data, std::size_t size, co
   return read_file_meta(w, data, size);
 }
 
+std::size_t dicom_data_set_offset(const std::uint8_t* data, std::size_t size, const std::string& source) {
+  Walker w(data, size, source);
+  (void)read_file_meta(w, data, size);
+  return w.pos();
+}
+
 bool is_uncompressed_syntax(const std::string& uid) {
   return uid == kImplicitLittle || uid == kExplicitLittle || uid == kExplicitBig;
 }
@@ -432,11 +589,16 @@ DicomSlice parse_dicom(const std::uint8_t* data, std::size_t size, const std::st
     enc = {true, false};
   } else if (s.transfer_syntax == kExplicitBig) {
     enc = {true, true};
+  } else if (s.transfer_syntax == kDeflated || is_encapsulated(s.transfer_syntax)) {
+    // Deflated: the caller has inflated the data set (dicom_deflate.h).
+    enc = {true, false};
   } else {
     const std::string name = transfer_syntax_name(s.transfer_syntax);
     w.fail("unsupported transfer syntax " + (name == s.transfer_syntax ? shown(name) : name + " (" + s.transfer_syntax + ")") +
-           "; only uncompressed implicit VR little endian, explicit VR little endian and explicit VR big endian are read");
+           "; only the uncompressed syntaxes (implicit VR little endian, explicit VR little and big endian), deflate and "
+           "the encapsulated (compressed) ones are read");
   }
+  const bool encapsulated = is_encapsulated(s.transfer_syntax);
   s.explicit_vr = enc.explicit_vr;
   s.big_endian = enc.big_endian;
 
@@ -445,7 +607,19 @@ DicomSlice parse_dicom(const std::uint8_t* data, std::size_t size, const std::st
     const Element e = w.header(enc);
     if ((e.tag >> 16) == 0xFFFE)
       w.fail("item tag " + tag_text(e.tag) + " at byte " + std::to_string(e.offset) + " outside a sequence");
+    if (e.tag == kSharedGroups || e.tag == kPerFrameGroups) {
+      take_functional_groups(w, e, enc, s);
+      continue;
+    }
     if (e.length == kUndefinedLength) {
+      if (e.tag == kPixelData && encapsulated) {
+        // Fragments for GDCM to decode (dicom_decompression.h).
+        s.has_pixel_data = true;
+        s.pixel_encapsulated = true;
+        s.pixel_offset = e.value;
+        s.pixel_length = 0;
+        break;
+      }
       if (e.tag == kPixelData)
         w.fail("pixel data is encapsulated (compressed) although the transfer syntax " +
                transfer_syntax_name(s.transfer_syntax) + " is uncompressed");
@@ -453,6 +627,9 @@ DicomSlice parse_dicom(const std::uint8_t* data, std::size_t size, const std::st
       continue;
     }
     w.require_value(e);
+    if (e.tag == kPixelData && encapsulated)
+      w.fail("pixel data is not encapsulated although the transfer syntax " + transfer_syntax_name(s.transfer_syntax) +
+             " is a compressed one");
     if (e.tag == kPixelData) {
       s.has_pixel_data = true;
       s.pixel_offset = e.value;

@@ -3,6 +3,8 @@
 #include "isomesh/io/dicom.h"
 
 #include "dicom_decompression.h"
+#include "dicom_deflate.h"
+#include "dicom_frames.h"
 #include "dicom_parser.h"
 #include "volume_file.h"
 
@@ -17,6 +19,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -37,6 +40,8 @@ constexpr double kPixelSpacingTolerance = 1e-3;
 
 using detail::fail;
 
+const char kDeflatedSyntax[] = "1.2.840.10008.1.2.1.99";
+
 std::string number(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6g", v);
@@ -45,9 +50,13 @@ std::string number(double v) {
 
 struct Slice {
   fs::path file;
+  std::int64_t frame = -1;           // 1-based frame of a multi-frame file, or -1
   detail::DicomSlice header;
-  std::vector<std::uint8_t> pixels;  // the pixel data value (header offsets rebased to 0)
+  std::vector<std::uint8_t> pixels;  // the frame's samples (header offsets rebased to 0)
   double distance = 0.0;             // position along the slice normal
+
+  // How messages name the slice: "b.dcm", or "enhanced.dcm frame 7".
+  std::string name() const { return file.filename().string() + (frame > 0 ? " frame " + std::to_string(frame) : ""); }
 };
 
 // Reads a whole file; empty optional if it is not a DICOM Part 10 file.
@@ -69,6 +78,17 @@ std::optional<std::vector<std::uint8_t>> read_if_dicom(const fs::path& file) {
 
 std::string sample_type_name(const detail::DicomSlice& h) {
   return std::string(h.pixel_representation == 1 ? "int" : "uint") + std::to_string(h.bits_allocated);
+}
+
+std::size_t file_count(const std::vector<const Slice*>& slices) {
+  std::set<fs::path> files;
+  for (const Slice* s : slices) files.insert(s->file);
+  return files.size();
+}
+
+// Fails naming the slice's file, and its frame in a multi-frame file.
+[[noreturn]] void fail_at(const Slice& s, const std::string& problem) {
+  fail(s.file, (s.frame > 0 ? "frame " + std::to_string(s.frame) + ": " : std::string()) + problem);
 }
 
 Vec3 vec(const std::array<double, 6>& o, int first) { return Vec3(o[first], o[first + 1], o[first + 2]); }
@@ -101,7 +121,8 @@ SampleVolume read_dicom_series_samples(const fs::path& folder, VolumeInfo* info)
   std::sort(files.begin(), files.end());
 
   std::vector<Slice> slices;
-  std::size_t not_dicom = 0, no_pixels = 0;
+  std::size_t not_dicom = 0, no_pixels = 0, multi_frame_files = 0;
+  std::set<std::string> frame_notes;
   std::map<std::string, std::size_t> decompressed;  // transfer syntax -> files GDCM decompressed
   for (const fs::path& file : files) {
     auto bytes = read_if_dicom(file);
@@ -109,24 +130,40 @@ SampleVolume read_dicom_series_samples(const fs::path& folder, VolumeInfo* info)
       ++not_dicom;
       continue;
     }
-    Slice s;
-    s.file = file;
-    // Compressed pixel data: GDCM decompresses the file, the parser reads it as any other.
+    // A deflated data set is inflated first; encapsulated pixel data is
+    // decoded by GDCM. The tags are the parser's in every syntax.
     const std::string syntax = detail::dicom_transfer_syntax(bytes->data(), bytes->size(), file.string());
-    if (!detail::is_uncompressed_syntax(syntax)) {
-      *bytes = detail::decompress_dicom(*bytes, file.string());
-      decompressed[syntax] += 1;
-    }
-    s.header = detail::parse_dicom(bytes->data(), bytes->size(), file.string());
-    if (!s.header.has_pixel_data) {
+    if (syntax == kDeflatedSyntax) *bytes = detail::inflate_dicom_data_set(*bytes, file.string());
+    detail::DicomSlice header = detail::parse_dicom(bytes->data(), bytes->size(), file.string());
+    if (!header.has_pixel_data) {
       ++no_pixels;
       continue;
     }
-    const auto first = bytes->begin() + std::ptrdiff_t(s.header.pixel_offset);
-    s.pixels.assign(first, first + std::ptrdiff_t(s.header.pixel_bytes_needed()));
-    s.header.pixel_offset = 0;
-    s.header.pixel_length = s.pixels.size();
-    slices.push_back(std::move(s));
+    if (header.pixel_encapsulated) {
+      *bytes = detail::decode_encapsulated_pixels(*bytes, header, file.string());
+      header.pixel_encapsulated = false;
+      header.pixel_offset = 0;
+      header.pixel_length = bytes->size();
+      detail::check_pixel_length(header, file.string());
+    }
+    if (!detail::is_uncompressed_syntax(syntax)) decompressed[syntax] += 1;
+    // Each frame of a multi-frame file is a slice of its own.
+    detail::DicomFrames frames = detail::split_dicom_frames(std::move(header), bytes->data(), bytes->size());
+    if (frames.frames.size() > 1) {
+      ++multi_frame_files;
+      frame_notes.insert(detail::frame_positions_note(frames.positions));
+    }
+    for (std::size_t k = 0; k < frames.frames.size(); ++k) {
+      Slice s;
+      s.file = file;
+      s.frame = frames.frames.size() > 1 ? std::int64_t(k) + 1 : -1;
+      s.header = std::move(frames.frames[k]);
+      const auto first = bytes->begin() + std::ptrdiff_t(s.header.pixel_offset);
+      s.pixels.assign(first, first + std::ptrdiff_t(s.header.pixel_bytes_needed()));
+      s.header.pixel_offset = 0;
+      s.header.pixel_length = s.pixels.size();
+      slices.push_back(std::move(s));
+    }
   }
   if (slices.empty())
     fail(folder, "no DICOM images among its " + std::to_string(files.size()) + " files (" + std::to_string(not_dicom) +
@@ -144,7 +181,7 @@ SampleVolume read_dicom_series_samples(const fs::path& folder, VolumeInfo* info)
         break;
       }
       list += (list.empty() ? "" : ", ") + (uid.empty() ? std::string("(no SeriesInstanceUID)") : uid) + " (" +
-              std::to_string(members.size()) + " files, e.g. " + members.front()->file.filename().string() + ")";
+              std::to_string(file_count(members)) + " files, e.g. " + members.front()->name() + ")";
     }
     fail(folder, std::to_string(series.size()) + " series in one folder: " + list + "; put each series in its own folder");
   }
@@ -154,35 +191,35 @@ SampleVolume read_dicom_series_samples(const fs::path& folder, VolumeInfo* info)
   for (const Slice& s : slices) {
     const detail::DicomSlice& h = s.header;
     if (h.rows != h0.rows || h.columns != h0.columns)
-      fail(s.file, std::to_string(h.columns) + " x " + std::to_string(h.rows) + " pixels (columns x rows), but " +
-                       slices.front().file.filename().string() + " has " + std::to_string(h0.columns) + " x " +
+      fail_at(s, std::to_string(h.columns) + " x " + std::to_string(h.rows) + " pixels (columns x rows), but " +
+                       slices.front().name() + " has " + std::to_string(h0.columns) + " x " +
                        std::to_string(h0.rows));
     if (h.orientation.has_value() != h0.orientation.has_value())
-      fail(s.file, "ImageOrientationPatient (0020,0037) present in some slices only");
+      fail_at(s, "ImageOrientationPatient (0020,0037) present in some slices only");
     if (h.orientation)
       for (std::size_t c = 0; c < 6; ++c)
         if (std::abs((*h.orientation)[c] - (*h0.orientation)[c]) > kOrientationTolerance)
-          fail(s.file, "slice orientation differs from " + slices.front().file.filename().string() +
+          fail_at(s, "slice orientation differs from " + slices.front().name() +
                            "'s (ImageOrientationPatient (0020,0037))");
     if (h.pixel_spacing.has_value() != h0.pixel_spacing.has_value())
-      fail(s.file, "PixelSpacing (0028,0030) present in some slices only");
+      fail_at(s, "PixelSpacing (0028,0030) present in some slices only");
     if (h.pixel_spacing)
       for (std::size_t c = 0; c < 2; ++c)
         if (std::abs((*h.pixel_spacing)[c] - (*h0.pixel_spacing)[c]) > kPixelSpacingTolerance * (*h0.pixel_spacing)[c])
-          fail(s.file, "pixel spacing differs from " + slices.front().file.filename().string() + "'s");
+          fail_at(s, "pixel spacing differs from " + slices.front().name() + "'s");
     if (h.position.has_value() != h0.position.has_value())
-      fail(s.file, h.position ? "has an ImagePositionPatient (0020,0032) while " +
-                                    slices.front().file.filename().string() + " has none"
+      fail_at(s, h.position ? "has an ImagePositionPatient (0020,0032) while " +
+                                    slices.front().name() + " has none"
                               : "has no ImagePositionPatient (0020,0032) while other slices have one");
   }
 
   std::vector<std::string> notes;
-  for (const auto& [uid, files] : decompressed) {
+  for (const auto& [uid, count] : decompressed) {
     const std::string name = detail::transfer_syntax_name(uid);
     // JPEG baseline and extended, JPEG-LS near-lossless and JPEG 2000 (irreversible) may lose detail.
     const bool lossy = uid == "1.2.840.10008.1.2.4.50" || uid == "1.2.840.10008.1.2.4.51" || uid == "1.2.840.10008.1.2.4.81" ||
                        uid == "1.2.840.10008.1.2.4.91";
-    notes.push_back(std::to_string(files) + (files == 1 ? " file" : " files") + " decompressed by GDCM from " + name +
+    notes.push_back(std::to_string(count) + (count == 1 ? " file" : " files") + (uid == kDeflatedSyntax ? " inflated from " : " decompressed by GDCM from ") + name +
                     (lossy ? " (a lossy syntax: the samples may differ from the scanner's)" : ""));
   }
   const fs::path& first_file = slices.front().file;
@@ -229,7 +266,7 @@ SampleVolume read_dicom_series_samples(const fs::path& folder, VolumeInfo* info)
   } else {
     for (const Slice& s : slices)
       if (!s.header.instance_number)
-        fail(s.file, "has neither ImagePositionPatient (0020,0032) nor InstanceNumber (0020,0013): cannot order the slices");
+        fail_at(s, "has neither ImagePositionPatient (0020,0032) nor InstanceNumber (0020,0013): cannot order the slices");
     std::stable_sort(slices.begin(), slices.end(), [&](const Slice& a, const Slice& b) {
       return *a.header.instance_number != *b.header.instance_number
                  ? *a.header.instance_number < *b.header.instance_number
@@ -237,7 +274,7 @@ SampleVolume read_dicom_series_samples(const fs::path& folder, VolumeInfo* info)
     });
     for (std::size_t k = 1; k < slices.size(); ++k)
       if (*slices[k].header.instance_number == *slices[k - 1].header.instance_number)
-        fail(slices[k].file, "same InstanceNumber as " + slices[k - 1].file.filename().string() +
+        fail_at(slices[k], "same InstanceNumber as " + slices[k - 1].name() +
                                  " and no ImagePositionPatient: cannot order the slices");
     notes.push_back("no ImagePositionPatient: slices ordered by InstanceNumber");
   }
@@ -254,7 +291,7 @@ SampleVolume read_dicom_series_samples(const fs::path& folder, VolumeInfo* info)
     const double extent = slices.back().distance - slices.front().distance;
     auto gap = [&](std::size_t k) { return slices[k].distance - slices[k - 1].distance; };
     auto pair = [&](std::size_t k) {
-      return slices[k - 1].file.filename().string() + " and " + slices[k].file.filename().string();
+      return slices[k - 1].name() + " and " + slices[k].name();
     };
     double smallest = std::numeric_limits<double>::infinity();
     for (std::size_t k = 1; k < n; ++k) {
@@ -294,7 +331,7 @@ SampleVolume read_dicom_series_samples(const fs::path& folder, VolumeInfo* info)
       const Vec3 d = pos(slices[k]) - p0;
       const Vec3 sideways = d - glm::dot(d, normal) * normal;
       if (glm::length(sideways) > allowed)
-        fail(slices[k].file, "slice is shifted " + number(glm::length(sideways)) +
+        fail_at(slices[k], "slice is shifted " + number(glm::length(sideways)) +
                                  " mm sideways from the first slice's normal (gantry tilt or sheared series); not a regular grid");
     }
   }
@@ -337,7 +374,7 @@ SampleVolume read_dicom_series_samples(const fs::path& folder, VolumeInfo* info)
     out.rescale_intercept = h0.rescale_intercept.value_or(0.0);
     bool varied_type = false, varied_rescale = false;
     for (const Slice& s : slices) {
-      out.files.push_back(s.file);
+      if (out.files.empty() || out.files.back() != s.file) out.files.push_back(s.file);
       varied_type |= sample_type_name(s.header) != out.sample_type;
       varied_rescale |= s.header.rescale_slope.value_or(1.0) != out.rescale_slope ||
                         s.header.rescale_intercept.value_or(0.0) != out.rescale_intercept;
@@ -345,6 +382,10 @@ SampleVolume read_dicom_series_samples(const fs::path& folder, VolumeInfo* info)
     if (varied_type) notes.push_back("sample type varies between slices (first: " + out.sample_type + ")");
     if (varied_rescale) notes.push_back("rescale slope or intercept varies between slices (each slice's own applied)");
     if (h0.photometric == "MONOCHROME1") notes.push_back("MONOCHROME1: low values display bright; values kept as stored");
+    if (multi_frame_files)
+      notes.push_back(std::to_string(slices.size()) + " slices from " + std::to_string(multi_frame_files) +
+                      (multi_frame_files == 1 ? " multi-frame file" : " multi-frame files"));
+    for (const std::string& note : frame_notes) notes.push_back(note);
     if (not_dicom) notes.push_back(std::to_string(not_dicom) + " non-DICOM files skipped");
     if (no_pixels) notes.push_back(std::to_string(no_pixels) + " DICOM files without pixel data skipped");
     out.notes = std::move(notes);

@@ -24,7 +24,7 @@ void write_openvdb(const std::filesystem::path&, const DenseVolume&, const std::
 
 namespace detail {
 
-std::vector<std::uint8_t> decompress_dicom(const std::vector<std::uint8_t>&, const std::string&) {
+std::vector<std::uint8_t> decode_encapsulated_pixels(const std::vector<std::uint8_t>&, const DicomSlice&, const std::string&) {
   throw LibraryNeeded{"GDCM, to decompress DICOM files"};
 }
 void set_dicom_codec_messages(bool) {}

@@ -480,7 +480,7 @@ TEST_F(BadFiles, EveryReaderExitsWithCode2AndOneLineAndWritesNothing) {
   add("DICOM", "unknown type", "dicom-bits", "bits allocated is 12; only 8, 16 or 32 are supported", "", "dicom-bits/s0");
   add("DICOM", "zero dims", "dicom-rows", "must be positive", "", "dicom-rows/s0");
   add("DICOM", "wrong endian tag", "dicom-syntax", "unsupported transfer syntax '1.9.9.9'", "", "dicom-syntax/s0");
-  add("DICOM", "corrupt compressed data", "dicom-deflate", "GDCM could not read this Deflated Explicit VR Little Endian", "",
+  add("DICOM", "corrupt compressed data", "dicom-deflate", "the deflated data set cannot be inflated", "",
       "dicom-deflate/s0");
   isomesh::test::TestSlice fewer_rows = dicom_slice(0);
   fewer_rows.rows = 2;  // the pixel data still holds 3 rows

@@ -3,12 +3,14 @@
 // bit layouts, the three transfer syntaxes, sequences skipped, fallbacks, and
 // one error per kind of bad input; the parser on every prefix of a file and
 // on corrupted bytes.
+#include "dicom_frames.h"
 #include "dicom_parser.h"
 #include "dicom_test_writer.h"
 #include "isomesh/core/error.h"
 #include "isomesh/io/dicom.h"
 
 #include <gtest/gtest.h>
+#include <zlib.h>
 
 #include <unistd.h>
 
@@ -110,7 +112,8 @@ fs::path write_oblique_series(const fs::path& dir, const std::string& syntax, bo
   return dir;
 }
 
-void expect_oblique_volume(const DenseVolume& v, const VolumeInfo& info, const fs::path& dir) {
+// `files`: what info.files must list (default: the five files of write_oblique_series in slice order).
+void expect_oblique_volume(const DenseVolume& v, const VolumeInfo& info, const fs::path& dir, std::vector<fs::path> files = {}) {
   const GridGeometry& g = v.geometry();
   ASSERT_EQ(g.dims, (Index3{4, 3, 5}));
   EXPECT_DOUBLE_EQ(g.spacing.x, kColumnSpacing);
@@ -132,8 +135,8 @@ void expect_oblique_volume(const DenseVolume& v, const VolumeInfo& info, const f
                           double(j) * kRowSpacing * kCol;
         EXPECT_LT(glm::length(g.world(double(i), double(j), double(k)) - want), 1e-12);
       }
-  const std::vector<fs::path> order = {dir / "c.dcm", dir / "e.dcm", dir / "a.dcm", dir / "d.dcm", dir / "b.dcm"};
-  EXPECT_EQ(info.files, order);
+  if (files.empty()) files = {dir / "c.dcm", dir / "e.dcm", dir / "a.dcm", dir / "d.dcm", dir / "b.dcm"};
+  EXPECT_EQ(info.files, files);
   EXPECT_EQ(info.format, "DICOM");
   EXPECT_EQ(info.modality, "MR");
   EXPECT_FALSE(info.hounsfield);
@@ -305,6 +308,217 @@ TEST_F(Dicom, EightBitOwInBigEndianIsWordSwapped) {
   EXPECT_EQ(got, (std::vector<float>{10, 20, 30}));
 }
 
+// ---- multi-frame files -----------------------------------------------------------
+
+std::vector<TestSlice> oblique_frames(const std::string& syntax = test::kExplicitLittleUid) {
+  std::vector<TestSlice> frames;
+  for (Index k = 0; k < 5; ++k) frames.push_back(oblique_slice(k, syntax));
+  return frames;
+}
+
+std::string notes_text(const VolumeInfo& info) {
+  std::string all;
+  for (const std::string& n : info.notes) all += n + "\n";
+  return all;
+}
+
+TEST_F(Dicom, EnhancedMultiFrameInAnyOrderIsTheSeries) {
+  // One enhanced file holding the five oblique slices stored out of order:
+  // orientation and pixel spacing from the shared functional groups, each
+  // frame's position from its own, a decoy position in Frame Content.
+  for (const char* syntax : {test::kImplicitLittleUid, test::kExplicitLittleUid, test::kExplicitBigUid})
+    for (bool defined : {false, true}) {
+      SCOPED_TRACE(std::string(syntax) + (defined ? " defined lengths" : " undefined lengths"));
+      const fs::path dir = folder(std::string("mf") + syntax + (defined ? "d" : "u"));
+      test::MultiFrameOptions o;
+      o.defined_lengths = defined;
+      o.order = {3, 0, 4, 1, 2};
+      write(dir / "enhanced.dcm", test::encode_multi_frame(oblique_frames(syntax), o));
+      VolumeInfo info;
+      const DenseVolume v = read_dicom_series(dir, &info);
+      expect_oblique_volume(v, info, dir, {dir / "enhanced.dcm"});
+      EXPECT_NE(notes_text(info).find("5 slices from 1 multi-frame file"), std::string::npos) << notes_text(info);
+      EXPECT_NE(notes_text(info).find("frame positions from the per-frame functional groups"), std::string::npos);
+    }
+}
+
+TEST_F(Dicom, MultiFrameFilesAndSingleFramesMakeOneSeries) {
+  // Frames 0-2 in one enhanced file, slices 3 and 4 as files of their own.
+  const fs::path dir = folder("mixed");
+  std::vector<TestSlice> frames = oblique_frames();
+  frames.resize(3);
+  write(dir / "c.dcm", test::encode_multi_frame(frames));
+  write(dir / "a.dcm", test::encode_slice(oblique_slice(3)));
+  write(dir / "b.dcm", test::encode_slice(oblique_slice(4)));
+  VolumeInfo info;
+  expect_oblique_volume(read_dicom_series(dir, &info), info, dir, {dir / "c.dcm", dir / "a.dcm", dir / "b.dcm"});
+}
+
+TEST_F(Dicom, PerFrameRescale) {
+  // Equal rescaling in every frame's group: kept as stored, rescaled by the
+  // value table; one frame's differs: floats, each frame its own.
+  std::vector<TestSlice> frames = oblique_frames();
+  for (TestSlice& f : frames) f.rescale_slope = 0.5, f.rescale_intercept = -10.0;
+  const fs::path same = folder("rescale_same");
+  write(same / "f.dcm", test::encode_multi_frame(frames));
+  const SampleVolume kept = read_dicom_series_samples(same);
+  ASSERT_EQ(kept.type(), StoredType::uint16);
+  EXPECT_EQ(kept.value(3, 2, 4), float(0.5 * double(stored(3, 2, 4)) - 10.0));
+  frames[2].rescale_intercept = 100.0;
+  const fs::path mixed = folder("rescale_mixed");
+  write(mixed / "f.dcm", test::encode_multi_frame(frames));
+  const SampleVolume floats = read_dicom_series_samples(mixed);
+  ASSERT_TRUE(floats.is_float());
+  EXPECT_EQ(floats.value(1, 1, 2), float(0.5 * double(stored(1, 1, 2)) + 100.0));
+  EXPECT_EQ(floats.value(1, 1, 3), float(0.5 * double(stored(1, 1, 3)) - 10.0));
+}
+
+TEST_F(Dicom, RtDoseFramesFromGridFrameOffsets) {
+  // RT dose: 32-bit doses, the first frame's position and GridFrameOffsetVector
+  // along the normal, DoseGridScaling as the slope.
+  std::vector<TestSlice> frames = oblique_frames();
+  for (TestSlice& f : frames) f.bits_allocated = 32, f.bits_stored = 32, f.high_bit = 31;
+  for (bool defined : {false, true}) {
+    test::MultiFrameOptions o;
+    o.geometry = test::FrameGeometry::grid_offsets;
+    o.dose_grid_scaling = 0.25;
+    o.defined_lengths = defined;
+    const fs::path dir = folder(defined ? "dose_d" : "dose_u");
+    write(dir / "dose.dcm", test::encode_multi_frame(frames, o));
+    VolumeInfo info;
+    const DenseVolume v = read_dicom_series(dir, &info);
+    ASSERT_EQ(v.geometry().dims, (Index3{4, 3, 5}));
+    EXPECT_NEAR(v.geometry().spacing.z, kSliceStep, 1e-12);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(v.geometry().origin[c], kFirst[c], 1e-12);
+    EXPECT_EQ(v.at(2, 1, 3), float(0.25 * double(stored(2, 1, 3))));
+    EXPECT_NE(notes_text(info).find("GridFrameOffsetVector (3004,000C)"), std::string::npos) << notes_text(info);
+  }
+  // Offsets that run backwards (frames stored from the far end) order the same.
+  test::MultiFrameOptions o;
+  o.geometry = test::FrameGeometry::grid_offsets;
+  o.order = {4, 3, 2, 1, 0};
+  const fs::path dir = folder("dose_back");
+  write(dir / "dose.dcm", test::encode_multi_frame(frames, o));
+  const DenseVolume v = read_dicom_series(dir);
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(v.geometry().origin[c], kFirst[c], 1e-12);
+  EXPECT_EQ(v.at(1, 2, 0), float(stored(1, 2, 0)));
+}
+
+TEST_F(Dicom, MultiFrameWithoutPerFramePositions) {
+  // One ImagePositionPatient and SpacingBetweenSlices: frames stacked along the normal.
+  std::vector<TestSlice> frames = oblique_frames();
+  frames[0].spacing_between_slices = kSliceStep;
+  test::MultiFrameOptions o;
+  o.geometry = test::FrameGeometry::stacked;
+  const fs::path dir = folder("stacked");
+  write(dir / "f.dcm", test::encode_multi_frame(frames, o));
+  VolumeInfo info;
+  expect_oblique_volume(read_dicom_series(dir, &info), info, dir, {dir / "f.dcm"});
+  EXPECT_NE(notes_text(info).find("frames stacked from ImagePositionPatient"), std::string::npos) << notes_text(info);
+  // No position at all: frames in stored order, 1 mm apart, axis-aligned.
+  for (TestSlice& f : frames) f.position.reset(), f.orientation.reset();
+  frames[0].spacing_between_slices.reset();
+  const fs::path bare = folder("bare");
+  write(bare / "f.dcm", test::encode_multi_frame(frames, o));
+  VolumeInfo bare_info;
+  const DenseVolume v = read_dicom_series(bare, &bare_info);
+  EXPECT_TRUE(v.geometry().axis_aligned());
+  EXPECT_EQ(v.geometry().spacing.z, 1.0);
+  for (Index k = 0; k < 5; ++k) EXPECT_EQ(v.at(3, 1, k), float(stored(3, 1, k)));
+  EXPECT_NE(notes_text(bare_info).find("no positions: frames ordered as stored"), std::string::npos) << notes_text(bare_info);
+}
+
+TEST_F(Dicom, MultiFrameErrorsNameTheFrame) {
+  auto expect_file = [&](const std::string& name, const Bytes& bytes, const std::string& problem) {
+    const fs::path dir = folder(name);
+    write(dir / "f.dcm", bytes);
+    expect_error(dir, dir / "f.dcm", problem);
+  };
+  auto expect_folder = [&](const std::string& name, const Bytes& bytes, const std::string& problem) {
+    const fs::path dir = folder(name);
+    write(dir / "f.dcm", bytes);
+    expect_error(dir, dir, problem);
+  };
+  std::vector<TestSlice> frames = oblique_frames();
+  {
+    test::MultiFrameOptions o;
+    o.number_of_frames = 4;
+    expect_file("fewer", test::encode_multi_frame(frames, o),
+                "PerFrameFunctionalGroupsSequence (5200,9230) holds more items than the 4 frames");
+    o.number_of_frames = 6;
+    expect_file("more", test::encode_multi_frame(frames, o), "pixel data holds 120 bytes; 6 frames of 3 x 4 samples of 16 bits need 144");
+    o.number_of_frames = 0;
+    expect_file("none", test::encode_multi_frame(frames, o), "number of frames is 0");
+    o.number_of_frames.reset();
+    o.drop_last_per_frame = 1;
+    expect_file("items", test::encode_multi_frame(frames, o), "PerFrameFunctionalGroupsSequence (5200,9230) holds 4 items for 5 frames");
+  }
+  {  // a frame left out: named with its neighbours
+    std::vector<TestSlice> gap = frames;
+    gap.erase(gap.begin() + 2);
+    expect_folder("gap", test::encode_multi_frame(gap), "missing slice: a gap of 5 mm between f.dcm frame 2 and f.dcm frame 3");
+  }
+  {  // two frames at one place (two phases of a stack)
+    std::vector<TestSlice> twice = frames;
+    twice[3].position = twice[1].position;
+    expect_folder("twice", test::encode_multi_frame(twice), "mm along the normal): f.dcm frame 2 and f.dcm frame 4");
+  }
+  {  // GridFrameOffsetVector one short
+    test::MultiFrameOptions o;
+    o.geometry = test::FrameGeometry::grid_offsets;
+    o.drop_last_per_frame = 1;
+    expect_file("offsets", test::encode_multi_frame(frames, o), "GridFrameOffsetVector (3004,000C) holds 4 offsets for 5 frames");
+  }
+}
+
+// ---- deflate -----------------------------------------------------------------------
+
+// The file with its data set deflated (raw deflate, RFC 1951) under
+// Deflated Explicit VR Little Endian.
+Bytes deflated(const Bytes& file) {
+  const std::size_t start = detail::dicom_data_set_offset(file.data(), file.size(), "x.dcm");
+  z_stream z{};
+  EXPECT_EQ(deflateInit2(&z, 9, Z_DEFLATED, -MAX_WBITS, 8, Z_DEFAULT_STRATEGY), Z_OK);
+  Bytes out(deflateBound(&z, uLong(file.size() - start)));
+  z.next_in = const_cast<Bytef*>(file.data() + start);
+  z.avail_in = uInt(file.size() - start);
+  z.next_out = out.data();
+  z.avail_out = uInt(out.size());
+  EXPECT_EQ(deflate(&z, Z_FINISH), Z_STREAM_END);
+  out.resize(out.size() - z.avail_out);
+  deflateEnd(&z);
+  return test::part10_file("1.2.840.10008.1.2.1.99", out);
+}
+
+TEST_F(Dicom, DeflatedFilesAreInflated) {
+  const fs::path dir = folder("deflated");
+  const char* names[5] = {"c.dcm", "e.dcm", "a.dcm", "d.dcm", "b.dcm"};
+  for (Index k = 0; k < 5; ++k) {
+    TestSlice s = oblique_slice(k);
+    s.with_sequences = true;
+    write(dir / names[k], deflated(test::encode_slice(s)));
+  }
+  VolumeInfo info;
+  expect_oblique_volume(read_dicom_series(dir, &info), info, dir);
+  EXPECT_NE(notes_text(info).find("5 files inflated from Deflated Explicit VR Little Endian"), std::string::npos)
+      << notes_text(info);
+  // A multi-frame file deflated.
+  const fs::path multi = folder("deflated_multi");
+  write(multi / "f.dcm", deflated(test::encode_multi_frame(oblique_frames())));
+  VolumeInfo multi_info;
+  expect_oblique_volume(read_dicom_series(multi, &multi_info), multi_info, multi, {multi / "f.dcm"});
+  // Cut short, and damaged: one line naming the file.
+  const Bytes whole = deflated(test::encode_slice(oblique_slice(0)));
+  const fs::path cut = folder("deflated_cut");
+  write(cut / "f.dcm", Bytes(whole.begin(), whole.end() - 20));
+  expect_error(cut, cut / "f.dcm", "the deflated data set cannot be inflated");
+  Bytes bad = whole;
+  for (std::size_t n = bad.size() - 40; n < bad.size() - 30; ++n) bad[n] = 0xFF;
+  const fs::path damaged = folder("deflated_bad");
+  write(damaged / "f.dcm", bad);
+  expect_error(damaged, damaged / "f.dcm", "");
+}
+
 // ---- fallbacks -------------------------------------------------------------------
 
 TEST_F(Dicom, WithoutPositionsOrdersByInstanceNumber) {
@@ -446,13 +660,23 @@ TEST_F(DicomFileErrors, UnsupportedEncodings) {
   // is a syntax neither uncompressed nor GDCM's.
   s.transfer_syntax_override = "1.2.840.10008.1.2.4.50";
   expect_file_error("jpeg", test::encode_slice(s),
-                    "the compressed pixel data has no sequence delimiter (cut short, or not encapsulated; transfer syntax JPEG "
-                    "Baseline (Process 1) (1.2.840.10008.1.2.4.50))");
+                    "pixel data is not encapsulated although the transfer syntax JPEG Baseline (Process 1) is a compressed one");
   s.transfer_syntax_override = "1.2.840.10008.1.2.5";
-  expect_file_error("rle", test::encode_slice(s), "the compressed pixel data has no sequence delimiter");
+  expect_file_error("rle", test::encode_slice(s), "pixel data is not encapsulated although the transfer syntax RLE Lossless");
   s.transfer_syntax_override = "1.9.9.9";
-  expect_file_error("unknown", test::encode_slice(s),
-                    "unsupported transfer syntax '1.9.9.9' (neither uncompressed nor one GDCM decodes)");
+  expect_file_error("unknown", test::encode_slice(s), "unsupported transfer syntax '1.9.9.9'; only the uncompressed syntaxes");
+  {  // an encapsulated syntax that GDCM does not decode
+    test::DicomEncoder d(true, false);
+    d.us(0x0028, 0x0010, 1);
+    d.us(0x0028, 0x0011, 1);
+    d.us(0x0028, 0x0100, 8);
+    d.begin_sequence(0x7FE0, 0x0010, "OB");
+    d.item(Bytes{});
+    d.item(Bytes{1, 2});
+    d.end_sequence();
+    expect_file_error("unknown_jpeg", test::part10_file("1.2.840.10008.1.2.4.999", d.bytes),
+                      "unsupported transfer syntax '1.2.840.10008.1.2.4.999' (neither uncompressed nor one GDCM decodes)");
+  }
   // Encapsulated pixel data (undefined length) under an uncompressed syntax.
   test::DicomEncoder d(true, false);
   d.us(0x0028, 0x0010, 1);
@@ -555,13 +779,27 @@ TEST(DicomParser, PrefixesAndCorruptions) {
     TestSlice s = oblique_slice(2, syntax);
     s.with_sequences = true;
     files.push_back(test::encode_slice(s));
+    // Enhanced (both length styles) and RT dose multi-frame files.
+    for (bool defined : {false, true}) {
+      test::MultiFrameOptions o;
+      o.defined_lengths = defined;
+      o.order = {1, 0, 2};
+      std::vector<TestSlice> frames = oblique_frames(syntax);
+      frames.resize(3);
+      files.push_back(test::encode_multi_frame(frames, o));
+      o.geometry = test::FrameGeometry::grid_offsets;
+      files.push_back(test::encode_multi_frame(frames, o));
+    }
   }
-  auto attempt = [](const Bytes& bytes) {
+  auto attempt = [](Bytes bytes) {
     try {
       const detail::DicomSlice h = detail::parse_dicom(bytes.data(), bytes.size(), "f.dcm");
       if (h.has_pixel_data) {
+        const detail::DicomFrames frames = detail::split_dicom_frames(h, bytes.data(), bytes.size());
+        EXPECT_EQ(frames.frames.size(), std::size_t(h.number_of_frames));
         std::vector<float> out(std::size_t(h.rows) * h.columns);
-        detail::decode_dicom_pixels(h, bytes.data(), bytes.size(), out.data(), "f.dcm");
+        for (const detail::DicomSlice& frame : frames.frames)
+          detail::decode_dicom_pixels(frame, bytes.data(), bytes.size(), out.data(), "f.dcm");
       }
       return true;
     } catch (const InputError& e) {

@@ -7,6 +7,7 @@
 #include "isomesh/io/nrrd.h"
 #include "isomesh/io/volume_reader.h"
 
+#include "dicom_frames.h"
 #include "dicom_parser.h"
 
 #include <cstdlib>
@@ -121,11 +122,15 @@ bool inrimage(const std::uint8_t* data, std::size_t size) {
 bool dicom(const std::uint8_t* data, std::size_t size) {
   try {
     const detail::DicomSlice slice = detail::parse_dicom(data, size, "fuzz.dcm");
-    // parse_dicom has checked that the pixel data holds the frame, so the
-    // output is bounded by the input's size.
-    if (slice.pixel_length > 0) {
+    // parse_dicom has checked that the pixel data holds the frames, so the
+    // output is bounded by the input's size. Encapsulated pixel data is
+    // GDCM's to decode (not fuzzed here: a third-party codec).
+    if (slice.has_pixel_data && !slice.pixel_encapsulated) {
+      std::vector<std::uint8_t> bytes(data, data + size);
+      const detail::DicomFrames frames = detail::split_dicom_frames(slice, bytes.data(), bytes.size());
       std::vector<float> out(std::size_t(slice.rows) * slice.columns);
-      detail::decode_dicom_pixels(slice, data, size, out.data(), "fuzz.dcm");
+      for (const detail::DicomSlice& frame : frames.frames)
+        detail::decode_dicom_pixels(frame, bytes.data(), bytes.size(), out.data(), "fuzz.dcm");
     }
   } catch (const InputError&) {
     return false;
