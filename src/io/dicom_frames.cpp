@@ -63,8 +63,10 @@ DicomFrames split_dicom_frames(DicomSlice file, std::uint8_t* data, std::size_t 
   base.number_of_frames = 1;
   apply(base, file.shared_groups);
 
-  bool per_frame_positions = !file.per_frame_groups.empty();
-  for (const DicomFrameGroups& g : file.per_frame_groups) per_frame_positions = per_frame_positions && g.position.has_value();
+  // Positions in some frames' groups only: those frames keep theirs and the
+  // reader's checks name a frame without one.
+  bool per_frame_positions = false;
+  for (const DicomFrameGroups& g : file.per_frame_groups) per_frame_positions = per_frame_positions || g.position.has_value();
   out.positions = count == 1                         ? FramePositions::single_frame
                   : per_frame_positions              ? FramePositions::per_frame
                   : !base.position                   ? FramePositions::frame_order

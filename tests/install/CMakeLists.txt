@@ -4,7 +4,7 @@
 if(ISOMESH_SANITIZE OR ISOMESH_BUILD_FUZZERS)
   return()
 endif()
-foreach(mode package deb)
+foreach(mode package examples deb)
   add_test(NAME install.${mode}
     COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}
       -DWORK=${PROJECT_BINARY_DIR}/install-test-${mode} -DMODE=${mode} -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)

@@ -1,7 +1,9 @@
-# cmake -DBUILD=<build dir> -DSOURCE=<this folder> -DWORK=<scratch> -DMODE=package|deb -P install_test.cmake
+# cmake -DBUILD=<build dir> -DSOURCE=<this folder> -DWORK=<scratch> -DMODE=package|examples|deb -P install_test.cmake
 #   package: cmake --install into WORK/prefix, then build and run a consumer
 #            project against it (find_package(isomesh)); its sphere must have
 #            the triangle count and Euler characteristic the command prints.
+#   examples: build examples/ against WORK/prefix and check what each
+#            prints against the command on the same input.
 #   deb:     cpack -G DEB, unpack the .deb with dpkg-deb -x, run its isomesh
 #            --version and an extract, and check its Depends names Debian's
 #            runtime packages.
@@ -51,6 +53,57 @@ if(MODE STREQUAL "package")
   if(NOT out MATCHES "^isomesh 0.1.0")
     message(FATAL_ERROR "the installed isomesh --version printed '${out}'")
   endif()
+elseif(MODE STREQUAL "examples")
+  # examples/ built against a fresh install, each checked against the command.
+  run(${CMAKE_COMMAND} --install ${BUILD} --prefix ${WORK}/prefix)
+  run(${CMAKE_COMMAND} -S ${SOURCE}/../../examples -B ${WORK}/examples -G Ninja -DCMAKE_BUILD_TYPE=Release
+      -DCMAKE_PREFIX_PATH=${WORK}/prefix)
+  run(${CMAKE_COMMAND} --build ${WORK}/examples)
+  # scan_to_mesh: a volume file (the sphere's samples saved as OpenVDB) at iso 0.
+  run(${BUILD}/bin/isomesh extract sphere -r 48 -o ${WORK}/sphere.ply --save-volume ${WORK}/sphere.vdb -q)
+  run(${BUILD}/bin/isomesh extract ${WORK}/sphere.vdb --iso 0 --method mc33 -o ${WORK}/cli_scan.ply --stats ${WORK}/scan.json -q)
+  file(READ ${WORK}/scan.json stats)
+  string(JSON triangles GET "${stats}" triangles)
+  string(JSON euler GET "${stats}" euler)
+  run(${WORK}/examples/scan_to_mesh ${WORK}/sphere.vdb 0 ${WORK}/example_scan.ply)
+  if(NOT out MATCHES "^${triangles} triangles, euler ${euler}, area ")
+    message(FATAL_ERROR "scan_to_mesh printed '${out}'; the command: ${triangles} triangles, euler ${euler}")
+  endif()
+  # segmentation_to_surfaces: its label map through `isomesh labels`, label by label.
+  run(${WORK}/examples/segmentation_to_surfaces ${WORK}/map.nrrd ${WORK}/example_labels.ply)
+  set(printed "${out}")
+  run(${BUILD}/bin/isomesh labels ${WORK}/map.nrrd -o ${WORK}/cli_labels.ply --stats ${WORK}/labels.json -q)
+  file(READ ${WORK}/labels.json stats)
+  string(JSON count LENGTH "${stats}" labels)
+  if(NOT count EQUAL 3)
+    message(FATAL_ERROR "isomesh labels found ${count} labels in the example's map, not 3")
+  endif()
+  set(expected_labels "")
+  math(EXPR last "${count} - 1")
+  foreach(i RANGE ${last})
+    string(JSON label GET "${stats}" labels ${i} label)
+    string(JSON t GET "${stats}" labels ${i} triangles)
+    string(JSON closed GET "${stats}" labels ${i} closed)
+    string(JSON e GET "${stats}" labels ${i} euler)
+    if(closed)
+      set(closed closed)
+    else()
+      set(closed open)
+    endif()
+    string(APPEND expected_labels "label ${label}: ${t} triangles, ${closed}, euler ${e}\n")
+  endforeach()
+  # Every label lies inside the map: closed surfaces (the shell's two spheres: Euler characteristic 4).
+  if(NOT printed MATCHES "label 1: [0-9]+ triangles, closed, euler 2\nlabel 2: [0-9]+ triangles, closed, euler 2\nlabel 3: [0-9]+ triangles, closed, euler 4\n")
+    message(FATAL_ERROR "segmentation_to_surfaces printed\n${printed}")
+  endif()
+  if(NOT printed STREQUAL expected_labels)
+    message(FATAL_ERROR "segmentation_to_surfaces printed\n${printed}the command's table says\n${expected_labels}")
+  endif()
+  # procedural_density: the bitten, bumpy sphere is closed with Euler characteristic 2.
+  run(${WORK}/examples/procedural_density 64 ${WORK}/example_density.obj)
+  if(NOT out MATCHES "^[0-9]+ triangles, closed, euler 2\n$")
+    message(FATAL_ERROR "procedural_density printed '${out}'")
+  endif()
 elseif(MODE STREQUAL "deb")
   run(cpack -G DEB --config ${BUILD}/CPackConfig.cmake -B ${WORK}/deb)
   file(GLOB debs ${WORK}/deb/*.deb)
@@ -87,6 +140,6 @@ elseif(MODE STREQUAL "deb")
     message(FATAL_ERROR "the packaged command gave ${deb_triangles} triangles, the build ${triangles}")
   endif()
 else()
-  message(FATAL_ERROR "MODE is package or deb, not '${MODE}'")
+  message(FATAL_ERROR "MODE is package, examples or deb, not '${MODE}'")
 endif()
 file(REMOVE_RECURSE ${WORK})

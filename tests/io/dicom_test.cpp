@@ -463,6 +463,12 @@ TEST_F(Dicom, MultiFrameErrorsNameTheFrame) {
     twice[3].position = twice[1].position;
     expect_folder("twice", test::encode_multi_frame(twice), "mm along the normal): f.dcm frame 2 and f.dcm frame 4");
   }
+  {  // one frame without a Plane Position
+    std::vector<TestSlice> partial = frames;
+    partial[2].position.reset();
+    expect_file("partial", test::encode_multi_frame(partial),
+                "frame 3: has no ImagePositionPatient (0020,0032) while other slices have one");
+  }
   {  // GridFrameOffsetVector one short
     test::MultiFrameOptions o;
     o.geometry = test::FrameGeometry::grid_offsets;
