@@ -27,6 +27,7 @@ add_library(isomesh_mesher
   marching_cubes_33.cpp
   resolution_search.cpp
   sparse_marching_cubes.cpp
+  slab_mesher.cpp
   label_samples.cpp
   label_surfaces.cpp
   label_interfaces.cpp

@@ -24,6 +24,7 @@
 #include "isomesh/mesher/marching_cubes.h"
 #include "isomesh/volume/array_view.h"
 #include "layer_progress.h"
+#include "row_counts.h"
 #include "vertex_placement.h"
 
 #include <tbb/blocked_range.h>
@@ -59,11 +60,6 @@ using mask_ops::next_sample;
 using mask_ops::rank;
 using mask_ops::valid_below;
 
-// Per x-row of samples (j, k): the vertices its x-, y- and z-edges own and the
-// triangles of the cells in cell row (j, k).
-struct RowCounts {
-  std::uint32_t x = 0, y = 0, z = 0, interior = 0, triangles = 0;
-};
 
 // Crossing masks of one sample row, with running counts per word for ranks.
 struct EdgeLine {
@@ -108,6 +104,9 @@ class CellExtractor {
     if (options.selection && options.selection->cells() != Index3{nx_ - 1, ny_ - 1, nz_ - 1})
       throw std::invalid_argument("marching cubes: the cell selection is not of this volume's cells");
   }
+
+  // Per row, what run() emitted (row_counts.h).
+  const auto& rows() const { return rows_; }
 
   IndexedMesh run() {
     IndexedMesh mesh;
@@ -437,10 +436,12 @@ namespace isomesh::detail {
 // (the same mesh as over their float copy: both read the same values).
 template <typename Cells>
 IndexedMesh extract_cells(const DenseVolume& volume, double iso, const MarchingCubesOptions& options, const Cells& cells,
-                          const VertexFrame& frame = {}) {
-  return CellExtractor<Cells, SampleReader<float>>(volume.geometry(), {volume.data(), nullptr}, InsideMask(volume, iso, options.blocks),
-                                                   iso, options, cells, frame)
-      .run();
+                          const VertexFrame& frame = {}, std::vector<RowCounts>* rows = nullptr) {
+  CellExtractor<Cells, SampleReader<float>> extractor(volume.geometry(), {volume.data(), nullptr},
+                                                      InsideMask(volume, iso, options.blocks), iso, options, cells, frame);
+  IndexedMesh mesh = extractor.run();
+  if (rows) rows->assign(extractor.rows().begin(), extractor.rows().end());
+  return mesh;
 }
 
 template <typename Cells>

@@ -23,8 +23,8 @@ IndexedMesh marching_cubes(const DenseVolume& volume, double iso, const Marching
 }
 
 IndexedMesh detail::marching_cubes_in_frame(const DenseVolume& part, double iso, const MarchingCubesOptions& options,
-                                            const VertexFrame& frame) {
-  return detail::extract_cells(part, iso, options, TableCells{}, frame);
+                                            const VertexFrame& frame, std::vector<RowCounts>* rows) {
+  return detail::extract_cells(part, iso, options, TableCells{}, frame, rows);
 }
 
 IndexedMesh marching_cubes(const SampleVolume& volume, double iso, const MarchingCubesOptions& options) {

@@ -477,8 +477,9 @@ IndexedMesh marching_cubes_33(const DenseVolume& volume, double iso, const March
 }
 
 IndexedMesh detail::marching_cubes_33_in_frame(const DenseVolume& part, double iso, const MarchingCubesOptions& options,
-                                               const VertexFrame& frame) {
-  return detail::extract_cells(part, iso, options, cells_for(frame.geometry ? *frame.geometry : part.geometry(), options), frame);
+                                               const VertexFrame& frame, std::vector<RowCounts>* rows) {
+  return detail::extract_cells(part, iso, options, cells_for(frame.geometry ? *frame.geometry : part.geometry(), options), frame,
+                               rows);
 }
 
 IndexedMesh marching_cubes_33(const SampleVolume& volume, double iso, const MarchingCubesOptions& options) {

@@ -1,5 +1,5 @@
 isomesh_add_test(test_mesher mesher
-  SOURCES mc_table_test.cpp marching_cubes_test.cpp stored_type_test.cpp block_skip_test.cpp resolution_search_test.cpp mc_accuracy_test.cpp mc33_test.cpp orientation_test.cpp array_view_test.cpp
+  SOURCES mc_table_test.cpp marching_cubes_test.cpp stored_type_test.cpp block_skip_test.cpp resolution_search_test.cpp mc_accuracy_test.cpp mc33_test.cpp orientation_test.cpp array_view_test.cpp slab_mesher_test.cpp
   LIBS isomesh_mesher isomesh_field isomesh_peers isomesh_test_cgal VTK::CommonDataModel)
 
 # Label maps: discrete marching cubes per label and the interface mesh; VTK's
