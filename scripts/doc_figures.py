@@ -5,16 +5,20 @@ areas, volumes, topology), checked against fresh runs of the command.
     scripts/doc_figures.py [--build build]            check (the test docs.figures runs this)
     scripts/doc_figures.py [--build build] --write    rewrite docs/checked_figures.tsv's values from fresh runs
 
-Each row of docs/checked_figures.tsv names a doc file, the arguments of an
+Each row of docs/checked_figures.tsv names a doc file (a path under docs/, such
+as commands/extract.md, or README.md for the front page), the arguments of an
 `isomesh` run ({tmp} is a scratch folder; `--stats {tmp}/stats.json -q` is
-added), a key of its --stats JSON, and the figure as that doc writes it. The
-check fails where a run's figure differs from the row (at the precision the
-doc writes it), or where the doc does not hold the row's text: after a change
-that moves a figure, run --write, then edit the docs it names.
+added; `cache/data/` is $ISOMESH_DATA_DIR when that is set, as in
+scripts/fetch_data.sh), a key of its --stats JSON, and the figure as that doc
+writes it. The check fails where a run's figure differs from the row (at the
+precision the doc writes it), where the doc does not exist, or where it does
+not hold the row's text: after a change that moves a figure, run --write, then
+edit the docs it names.
 """
 
 import argparse
 import json
+import os
 import re
 import subprocess
 import sys
@@ -23,6 +27,21 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
 TABLE = REPO / "docs" / "checked_figures.tsv"
+DATA = os.environ.get("ISOMESH_DATA_DIR", "")
+
+
+def doc_path(doc):
+    """The file a row's first column names: README.md at the top, else a path under docs/ (subfolders too)."""
+    return REPO / doc if doc == "README.md" else REPO / "docs" / Path(doc)
+
+
+def command_argv(command, tmp):
+    """A row's isomesh arguments, with its scratch folder and data folder filled in."""
+    argv = command.replace("{tmp}", tmp).split()
+    if DATA:
+        argv = [DATA.rstrip("/") + a[len("cache/data"):] if a == "cache/data" or a.startswith("cache/data/") else a
+                for a in argv]
+    return argv
 
 
 def number_text(text):
@@ -64,7 +83,7 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         for doc, command, key, text in rows:
             if command not in runs:
-                argv = [str(args.build / "bin" / "isomesh"), *command.replace("{tmp}", tmp).split(),
+                argv = [str(args.build / "bin" / "isomesh"), *command_argv(command, tmp),
                         "--stats", f"{tmp}/stats.json", "-q"]
                 r = subprocess.run(argv, cwd=REPO, capture_output=True, text=True)
                 if r.returncode != 0:
@@ -73,7 +92,10 @@ def main():
             value = runs[command][key]
             if not same(value, text):
                 failures.append(f"{doc}: isomesh {command}: {key} is {value}, the doc says {text}")
-            if text not in (REPO / "docs" / doc if doc != "README.md" else REPO / doc).read_text():
+            path = doc_path(doc)
+            if not path.is_file():
+                failures.append(f"{doc}: no such doc ({path.relative_to(REPO)}; isomesh {command}: {key})")
+            elif text not in path.read_text():
                 failures.append(f"{doc} does not hold '{text}' (isomesh {command}: {key})")
             out_rows.append((doc, command, key, written(value, text)))
     if args.write:
