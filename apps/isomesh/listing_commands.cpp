@@ -13,7 +13,7 @@ namespace isomesh::cli {
 void add_scenes_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("scenes", command_description("scenes"));
   cmd->footer("Each name is an INPUT for extract, sweep, info, render, view and compare; --iso defaults to the\n"
-              "threshold shown. Scene files (.json) describe others (docs/manual.md, Scene files).");
+              "threshold shown. Scene files (.json) describe others (docs/inputs.md, Scene files).");
   cmd->callback([] {
     const std::vector<std::string> names = builtin_scene_names();
     std::size_t width = 0;
