@@ -2,7 +2,7 @@
 # three executables link (forwarding.h): isomesh, the front end; isomesh-full,
 # every command but view; isomesh-view (apps/viewer). Linked --as-needed, each
 # loads only the shared libraries it calls.
-add_library(isomesh_cli STATIC cli_main.cpp extract_command.cpp sweep_command.cpp info_command.cpp render_command.cpp chart.cpp report.cpp
+add_library(isomesh_cli STATIC cli_main.cpp extract_command.cpp streamed_extraction.cpp memory_size.cpp sweep_command.cpp info_command.cpp render_command.cpp chart.cpp report.cpp
   non_finite_options.cpp grid_options.cpp volume_options.cpp bench_command.cpp bench_methods.cpp bench_raymarch.cpp peak_memory.cpp
   compare_command.cpp image_size_option.cpp threshold_choice.cpp resolution_goal.cpp sparse_input.cpp option_checks.cpp progress.cpp
   forwarding.cpp component_options.cpp listing_commands.cpp vector_options.cpp patient_frame.cpp camera_options.cpp compare_picture.cpp

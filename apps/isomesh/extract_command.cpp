@@ -3,6 +3,13 @@
 //                 [--vertex-rule separated|raw] [--nan-as outside|inside] [--inf-as sign|outside|inside]
 #include "extract_command.h"
 
+#include "memory_size.h"
+#include "streamed_extraction.h"
+#include "isomesh/io/slab_reader.h"
+#include "isomesh/io/streamed_mesh_writer.h"
+
+#include <sys/resource.h>
+
 #include "command_summaries.h"
 
 #include "non_finite_options.h"
@@ -78,6 +85,8 @@ struct ExtractArgs {
   std::string save_volume;     // also write the meshed volume as .vdb
   ComponentArgs components;
   bool sparse = false;         // scenes: voxelize and mesh only the band around iso
+  std::string memory_limit;    // stream the volume in slabs within this many bytes ("2G")
+  Index slab_height = 0;       // cell layers per streamed slab (0: from the memory limit)
 };
 
 // The input file's bytes (0 for scenes and folders), for the reading rate.
@@ -92,6 +101,138 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 std::string yes_no(bool b) { return b ? "yes" : "no"; }
+
+// ---- streamed: --memory-limit, or a volume too big for the memory free ------
+
+struct StreamPlan {
+  std::unique_ptr<SlabReader> reader;
+  VolumeInfo info;
+  std::uint64_t limit = 0;
+  bool automatic = false;
+};
+
+// What the in-core run would hold at least: the samples as floats or as
+// stored, the inside mask, and a mesh of about one triangle per 20 samples.
+std::uint64_t in_core_estimate(const GridGeometry& g) { return g.sample_count() * 6; }
+
+// The options a streamed run cannot honour (each needs the whole volume or
+// the whole mesh), named for the message; empty if none.
+std::string stream_conflicts(const ExtractArgs& args, MeshFormat format) {
+  std::vector<std::string> c;
+  if (!args.iso) c.push_back("no --iso (the default threshold is computed from the whole volume)");
+  if (args.sparse) c.push_back("--sparse");
+  if (args.goal.requested()) c.push_back("--tolerance/--max-triangles");
+  if (!args.volume.roi.empty()) c.push_back("--roi");
+  if (args.volume.downsample != 1) c.push_back("--downsample");
+  if (!args.save_volume.empty()) c.push_back("--save-volume");
+  if (args.components.filter().active()) c.push_back("--keep-largest/--min-component");
+  if (args.refine) c.push_back("--refine");
+  if (args.smooth > 0) c.push_back("--smooth");
+  if (args.max_error != "0" && parse_error_bound(args.max_error)->value > 0.0) c.push_back("--max-error");
+  if (!args.non_finite.nan_as.empty() || !args.non_finite.inf_as.empty()) c.push_back("--nan-as/--inf-as");
+  if (!StreamedMeshWriter::can_stream(format)) c.push_back("a " + std::filesystem::path(args.output).extension().string() + " output (PLY only: its counts are written last)");
+  if (written_in_place(args.output)) c.push_back("an output that is a device, a pipe or standard output");
+  std::string out;
+  for (const std::string& x : c) out += (out.empty() ? "" : ", ") + x;
+  return out;
+}
+
+std::optional<StreamPlan> stream_plan(const ExtractArgs& args, MeshFormat format) {
+  const bool asked = !args.memory_limit.empty() || args.slab_height > 0;
+  StreamPlan plan;
+  if (!args.memory_limit.empty()) {
+    const auto limit = parse_memory_size(args.memory_limit);
+    if (!limit) throw InputError("--memory-limit: '" + args.memory_limit + "' is not a size (e.g. 2G, 512M, 1000000)");
+    plan.limit = *limit;
+  }
+  const bool file = args.volume.raw_dims.empty() ? is_volume_path(args.input) && !std::filesystem::is_directory(args.input)
+                                                 : true;
+  if (!file) {
+    if (asked) throw InputError("--memory-limit: " + args.input + " is not a volume file (scenes and DICOM folders are made whole)");
+    return std::nullopt;
+  }
+  plan.reader = SlabReader::open(args.input, args.volume.read_options(), &plan.info);
+  if (!plan.reader) {
+    if (asked)
+      throw InputError("--memory-limit: " + args.input + " cannot be read in slabs (raw and NRRD files can; " +
+                       volume_file_extension(args.input) + " files are read whole)");
+    return std::nullopt;
+  }
+  const GridGeometry& g = plan.reader->geometry();
+  if (!asked) {
+    const auto free = available_memory();
+    if (!free || in_core_estimate(g) < *free) return std::nullopt;
+    plan.limit = *free / 2;
+    plan.automatic = true;
+  }
+  const std::string conflicts = stream_conflicts(args, format);
+  if (!conflicts.empty()) {
+    if (!plan.automatic) throw InputError("--memory-limit: a streamed mesh cannot have " + conflicts);
+    std::cerr << "isomesh extract: warning: the volume (" << memory_size_text(in_core_estimate(g))
+              << " in memory) may not fit in the " << memory_size_text(*available_memory())
+              << " free; it is read whole, since streaming it (--memory-limit) cannot have " << conflicts << "\n";
+    return std::nullopt;
+  }
+  if (plan.limit == 0) plan.limit = *available_memory() / 2;
+  return plan;
+}
+
+void run_streamed_extract(const ExtractArgs& args, StreamPlan& plan, MeshMethod method, MeshFormat format) {
+  ThreadLimit limit(args.grid.threads);
+  ProgressLine progress("extract", args.quiet);
+  const GridGeometry g = plan.reader->geometry();
+  const Index height = args.slab_height > 0 ? args.slab_height : slab_height_for(g, 4, plan.limit);
+  const double iso = *args.iso;
+  MeshOptions mopt = args.grid.mesh_options();
+  mopt.progress = {};
+  MeshWriteOptions wopt;
+  wopt.ascii = args.ascii;
+  wopt.format = format;
+  const StreamedFigures f = extract_streamed(*plan.reader, args.input, iso, method, mopt, height, args.output, format, wopt,
+                                             progress.phase("meshing slabs", 1.0, ""));
+  progress.done();
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const std::uint64_t peak = std::uint64_t(usage.ru_maxrss) * 1024;
+
+  Report r;
+  r.add("input", args.input, args.input + " (volume file, read in slabs)");
+  add_grid(r, g);
+  add_volume_file(r, plan.info);
+  r.add("method", args.method);
+  r.add("iso", iso, format_number(iso, 9));
+  r.add("vertex_rule", {{"raw", args.grid.raw()}, {"min_edge_fraction", mopt.min_edge_fraction}},
+        args.grid.raw() ? "raw (--vertex-rule raw)" : "vertices kept " + format_number(mopt.min_edge_fraction) + " of an edge from samples");
+  r.add("streamed",
+        {{"memory_limit", plan.limit}, {"automatic", plan.automatic}, {"slab_height", f.slab_height}, {"slabs", f.slabs},
+         {"bytes_read", f.bytes_read}, {"peak_resident_bytes", peak}},
+        std::string(plan.automatic ? "automatically (the volume would not fit in the memory free): " : "") + std::to_string(f.slabs) +
+            " slabs of " + std::to_string(f.slab_height) + " cell layers within " + memory_size_text(plan.limit) + ", " +
+            memory_size_text(f.bytes_read) + " read, peak resident " + memory_size_text(peak));
+  r.add("vertices", f.vertices);
+  r.add("triangles", f.triangles);
+  r.add("seconds", {{"read", f.read_seconds}, {"mesh", f.mesh_seconds}, {"write", f.write_seconds}},
+        "read " + format_number(f.read_seconds, 3) + ", mesh " + format_number(f.mesh_seconds, 3) + ", write " +
+            format_number(f.write_seconds, 3));
+  const std::string unit = plan.info.frame.empty() || plan.info.frame == "index" ? "" : "mm";
+  r.add("area", f.area, format_number(f.area, 8) + (unit.empty() ? "" : " " + unit + "²"));
+  const std::string volume_text = format_number(f.volume, 8) + (unit.empty() ? "" : " " + unit + "³");
+  if (f.closed())
+    r.add("volume", f.volume, volume_text);
+  else
+    r.add("volume", nullptr,
+          "not defined: the mesh is open (" + std::to_string(f.boundary_edges) +
+              (f.boundary_edges == 1 ? " boundary edge" : " boundary edges") + "); its triangles' signed volume is " + volume_text);
+  r.add_json("signed_volume", f.volume);
+  r.add("components", nullptr, "not counted: they need the whole mesh, and this one was streamed");
+  r.add("euler", f.euler);
+  r.add("boundary_edges", f.boundary_edges);
+  r.add("non_manifold_edges", f.non_manifold_edges);
+  r.add("closed", f.closed(), yes_no(f.closed()));
+  r.add("output", args.output);
+  if (!args.quiet) r.print(summary_stream({args.output, args.stats}));
+  if (!args.stats.empty()) r.save(args.stats);
+}
 
 void run_extract(const ExtractArgs& args) {
   // Check everything that can be checked before the long work starts.
@@ -116,6 +257,7 @@ void run_extract(const ExtractArgs& args) {
   if (args.iso && !std::isfinite(*args.iso)) throw InputError("--iso: the threshold must be a finite number");
   check_distinct_outputs({{"-o", args.output}, {"--stats", args.stats}, {"--save-volume", args.save_volume}});
   const MeshMethod method = mesh_method_from_name(args.method);
+  if (std::optional<StreamPlan> plan = stream_plan(args, *format)) return run_streamed_extract(args, *plan, method, *format);
   ThreadLimit limit(args.grid.threads);
   ProgressLine progress("extract", args.quiet);
 
@@ -377,6 +519,14 @@ void add_extract_command(CLI::App& app) {
                 "Scenes only: voxelize only the blocks of 8^3 samples where the surface can be (proven from the field's "
                 "bounds, its Lipschitz bound or the block's samples) into an OpenVDB grid and mesh those; the same mesh as "
                 "without it, in another vertex order. With --save-volume, saves the sparse grid");
+  cmd->add_option("--memory-limit", args->memory_limit,
+                  "Read a raw or NRRD volume in slabs and write the mesh as it is made, within this much memory (2G, 512M); "
+                  "the same output as without it. Chosen by itself when the volume would not fit in the memory free. Needs "
+                  "--iso and a .ply output")
+      ->check(non_empty());
+  cmd->add_option("--slab-height", args->slab_height,
+                  "With --memory-limit (or alone): cell layers per slab (default: as many as the limit allows)")
+      ->check(whole_in(1, 1 << 30));
   cmd->add_flag("--ascii", args->ascii, "Write text PLY/STL instead of binary");
   cmd->add_flag("--quiet,-q", args->quiet, "Do not print the summary");
   cmd->callback([args] { run_extract(*args); });

@@ -7,6 +7,8 @@ add_library(isomesh_io
   dicom_deflate.cpp
   dicom_reader.cpp
   mesh_writer.cpp
+  streamed_mesh_writer.cpp
+  slab_reader.cpp
   output_file.cpp
   library_messages.cpp
   mesh_encoders.cpp

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -100,6 +101,11 @@ void refuse_face_properties(const MeshEncoding& e, const char* format) {
   if (e.face_properties && !e.face_properties->empty())
     throw InputError(std::string(format) + " cannot hold per-face labels: write .ply, .vtp or .obj, or one file per label");
 }
+// Pieces of a mesh carry no per-face values (the streamed writer has none).
+void refuse_face_properties_streamed(const MeshEncoding& e) {
+  if (e.face_properties && !e.face_properties->empty())
+    throw std::logic_error("encode_ply_faces: pieces of a mesh carry no face properties");
+}
 template <typename T>
 void put3(std::string& s, const T& v) {
   put(s, v.x);
@@ -140,58 +146,87 @@ Vec3f face_normal(const IndexedMesh& mesh, const Triangle& t) {
 
 }  // namespace
 
-void encode_ply(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e) {
-  Tally tally{e.progress, mesh.positions.size() + mesh.triangles.size()};
-  check_index_range(mesh, "PLY");
-  const bool normals = has_normals(mesh, e);
+std::string ply_header(std::size_t vertices, std::size_t triangles, bool normals, const MeshEncoding& e) {
   std::string h = "ply\nformat ";
   h += e.ascii ? "ascii 1.0\n" : "binary_little_endian 1.0\n";
-  h += "comment isomesh\n" + comment_lines(e, "comment ") + "element vertex " + std::to_string(mesh.positions.size()) + "\n";
+  h += "comment isomesh\n" + comment_lines(e, "comment ") + "element vertex " + std::to_string(vertices) + "\n";
   for (const char* axis : {"x", "y", "z"}) h += std::string("property float ") + axis + "\n";
   if (normals)
     for (const char* axis : {"nx", "ny", "nz"}) h += std::string("property float ") + axis + "\n";
-  h += "element face " + std::to_string(mesh.triangles.size()) + "\nproperty list uchar int vertex_indices\n";
-  const std::vector<FaceProperty>& faces = face_properties(e);
-  for (const FaceProperty& f : faces) h += "property int " + f.name + "\n";
+  h += "element face " + std::to_string(triangles) + "\nproperty list uchar int vertex_indices\n";
+  for (const FaceProperty& f : face_properties(e)) h += "property int " + f.name + "\n";
   h += "end_header\n";
-  sink.write(h);
-  encode_chunks(sink, mesh.positions.size(), tally, [&](std::size_t b, std::size_t end, std::string& s) {
+  return h;
+}
+
+namespace {
+
+void ply_vertices(ByteSink& sink, const Vec3f* positions, const Vec3f* normals, std::size_t count, bool ascii, Tally& tally) {
+  encode_chunks(sink, count, tally, [&](std::size_t b, std::size_t end, std::string& s) {
     for (std::size_t v = b; v < end; ++v) {
-      const Vec3f& p = mesh.positions[v];
-      if (e.ascii) {
+      const Vec3f& p = positions[v];
+      if (ascii) {
         put3(s, p);
         if (normals) {
           s += ' ';
-          put3(s, mesh.normals[v]);
+          put3(s, normals[v]);
         }
         s += '\n';
       } else {
         for (int a = 0; a < 3; ++a) put_binary(s, p[a]);
         if (normals)
-          for (int a = 0; a < 3; ++a) put_binary(s, mesh.normals[v][a]);
+          for (int a = 0; a < 3; ++a) put_binary(s, normals[v][a]);
       }
     }
-  }, e.ascii ? 0 : (normals ? 24 : 12));
-  encode_chunks(sink, mesh.triangles.size(), tally, [&](std::size_t b, std::size_t end, std::string& s) {
+  }, ascii ? 0 : (normals ? 24 : 12));
+}
+
+// `first`: the index of triangles[0] in the whole mesh (for the face properties).
+void ply_faces(ByteSink& sink, const Triangle* triangles, std::size_t count, std::size_t first, const MeshEncoding& e, Tally& tally) {
+  const std::vector<FaceProperty>& faces = face_properties(e);
+  encode_chunks(sink, count, tally, [&](std::size_t b, std::size_t end, std::string& s) {
     for (std::size_t f = b; f < end; ++f) {
-      const Triangle& t = mesh.triangles[f];
+      const Triangle& t = triangles[f];
       if (e.ascii) {
         put_face(s, t);
         if (!faces.empty()) {
           s.pop_back();  // the line goes on with the face's properties
           for (const FaceProperty& p : faces) {
             s += ' ';
-            put_int(s, p.values[f]);
+            put_int(s, p.values[first + f]);
           }
           s += '\n';
         }
       } else {
         put_binary(s, std::uint8_t(3));
         for (VertexId v : t) put_binary(s, std::int32_t(v));
-        for (const FaceProperty& p : faces) put_binary(s, p.values[f]);
+        for (const FaceProperty& p : faces) put_binary(s, p.values[first + f]);
       }
     }
   }, e.ascii ? 0 : 13 + 4 * faces.size());
+}
+
+}  // namespace
+
+void encode_ply_vertices(ByteSink& sink, const Vec3f* positions, const Vec3f* normals, std::size_t count, bool ascii) {
+  const ProgressCallback none;
+  Tally tally{none, count};
+  ply_vertices(sink, positions, normals, count, ascii, tally);
+}
+
+void encode_ply_faces(ByteSink& sink, const Triangle* triangles, std::size_t count, const MeshEncoding& e) {
+  refuse_face_properties_streamed(e);
+  Tally tally{e.progress, count};
+  ply_faces(sink, triangles, count, 0, e, tally);
+}
+
+void encode_ply(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e) {
+  Tally tally{e.progress, mesh.positions.size() + mesh.triangles.size()};
+  check_index_range(mesh, "PLY");
+  const bool normals = has_normals(mesh, e);
+  sink.write(ply_header(mesh.positions.size(), mesh.triangles.size(), normals, e));
+  ply_vertices(sink, mesh.positions.data(), normals ? mesh.normals.data() : nullptr, mesh.positions.size(), e.ascii, tally);
+  ply_faces(sink, mesh.triangles.data(), mesh.triangles.size(), 0, e, tally);
 }
 
 void encode_stl(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e) {

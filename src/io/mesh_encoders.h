@@ -20,6 +20,11 @@ struct MeshEncoding {
 };
 
 void encode_ply(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e);
+// encode_ply's parts, for a mesh written in pieces (streamed_mesh_writer.cpp):
+// the header for the final counts, then vertices and faces as they come.
+std::string ply_header(std::size_t vertices, std::size_t triangles, bool normals, const MeshEncoding& e);
+void encode_ply_vertices(ByteSink& sink, const Vec3f* positions, const Vec3f* normals, std::size_t count, bool ascii);
+void encode_ply_faces(ByteSink& sink, const Triangle* triangles, std::size_t count, const MeshEncoding& e);
 void encode_stl(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e);
 void encode_obj(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e);
 void encode_off(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e);

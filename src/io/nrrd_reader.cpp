@@ -6,6 +6,7 @@
 
 #include "sample_decoding.h"
 #include "volume_file.h"
+#include "volume_formats.h"
 
 #include "header_checks.h"
 #include "index_axes.h"
@@ -887,6 +888,56 @@ SampleVolume read_nrrd_samples(std::istream& in, const fs::path& source, NrrdInf
   }
   if (info) *info = std::move(layout.info);
   return volume;
+}
+
+std::optional<detail::SamplePlace> detail::nrrd_sample_place(const fs::path& path, VolumeInfo& info) {
+  std::ifstream in = open_regular_file(path, path, "");
+  const Header header = read_header(in, path);
+  Layout L = interpret(header, path);
+  std::optional<RawSampleType> type;
+  switch (L.type.scalar) {
+    case Scalar::int8: type = RawSampleType::int8; break;
+    case Scalar::uint8: type = RawSampleType::uint8; break;
+    case Scalar::int16: type = RawSampleType::int16; break;
+    case Scalar::uint16: type = RawSampleType::uint16; break;
+    case Scalar::int32: type = RawSampleType::int32; break;
+    case Scalar::uint32: type = RawSampleType::uint32; break;
+    case Scalar::float32: type = RawSampleType::float32; break;
+    case Scalar::float64: type = RawSampleType::float64; break;
+    case Scalar::int64:
+    case Scalar::uint64: break;
+  }
+  if (!type || L.line_skip > 0) return std::nullopt;
+  SamplePlace place;
+  place.type = *type;
+  place.swap = L.swap;
+  place.gzip = L.gzip;
+  place.geometry = L.geometry;
+  const std::string where = L.data_file.empty() ? "" : "data file " + L.data_file.string() + ": ";
+  std::uint64_t start = 0;  // where the data begins in its file
+  if (L.data_file.empty()) {
+    const std::streampos here = in.tellg();
+    if (here == std::streampos(-1)) return std::nullopt;
+    start = std::uint64_t(here);
+    place.file = path;
+  } else {
+    place.file = L.data_file;
+  }
+  const std::uint64_t size = detail::regular_file_size(place.file, path, where);
+  if (size < start) fail(path, where + truncated(L.bytes, 0));
+  const std::uint64_t remaining = size - start;
+  if (!L.gzip) {
+    const std::uint64_t skip = L.byte_skip == -1 ? (remaining >= L.bytes ? remaining - L.bytes : 0) : std::uint64_t(L.byte_skip);
+    if (skip > remaining) fail(path, where + "byte skip " + std::to_string(skip) + " runs past the end of the data (" +
+                                         std::to_string(remaining) + " bytes)");
+    if (remaining - skip < L.bytes) fail(path, where + truncated(L.bytes, remaining - skip));
+    place.offset = start + skip;
+  } else {
+    place.offset = start;
+    place.skip_inflated = std::uint64_t(L.byte_skip);
+  }
+  describe_nrrd(L.info, path, info);
+  return place;
 }
 
 SampleVolume read_nrrd_samples(const fs::path& path, NrrdInfo* info, const ProgressCallback& progress) {

@@ -30,7 +30,7 @@ std::optional<RawSampleType> raw_sample_type_from_name(std::string_view name) {
 
 namespace detail {
 namespace fs = std::filesystem;
-SampleVolume read_raw(const fs::path& path, const RawLayout& layout, VolumeInfo& info, const ProgressCallback& progress) {
+SamplePlace raw_sample_place(const fs::path& path, const RawLayout& layout, VolumeInfo& info) {
   info = {};
   info.format = "raw";
   info.sample_type = to_string(layout.type);
@@ -66,18 +66,25 @@ SampleVolume read_raw(const fs::path& path, const RawLayout& layout, VolumeInfo&
                                          : std::to_string(file_size - expected) + " bytes too many"));
   }
 
-  GridGeometry g;
-  g.dims = layout.dims;
-  g.spacing = layout.spacing;
-  g.origin = layout.origin;
-  SampleVolume volume = allocate_samples(g, layout.type, 1.0, 0.0, path);
-
-  const bool swap = size > 1 && (layout.byte_order == ByteOrder::big) != (std::endian::native == std::endian::big);
-  read_samples(path, layout.header_bytes, layout.type, swap, samples, 1.0, 0.0, volume, &progress);
+  SamplePlace place;
+  place.file = path;
+  place.offset = layout.header_bytes;
+  place.type = layout.type;
+  place.swap = size > 1 && (layout.byte_order == ByteOrder::big) != (std::endian::native == std::endian::big);
+  place.geometry.dims = layout.dims;
+  place.geometry.spacing = layout.spacing;
+  place.geometry.origin = layout.origin;
   info.notes.push_back("layout as given: " + std::to_string(layout.dims[0]) + " x " + std::to_string(layout.dims[1]) +
                        " x " + std::to_string(layout.dims[2]) + " " + to_string(layout.type) + ", " +
                        (size == 1 ? std::string("one byte") : layout.byte_order == ByteOrder::big ? "big-endian" : "little-endian") +
                        ", header " + std::to_string(layout.header_bytes) + " bytes");
+  return place;
+}
+
+SampleVolume read_raw(const fs::path& path, const RawLayout& layout, VolumeInfo& info, const ProgressCallback& progress) {
+  const SamplePlace place = raw_sample_place(path, layout, info);
+  SampleVolume volume = allocate_samples(place.geometry, layout.type, 1.0, 0.0, path);
+  read_samples(path, place.offset, layout.type, place.swap, volume.size(), 1.0, 0.0, volume, &progress);
   return volume;
 }
 

@@ -7,10 +7,12 @@
 // What VTK or OpenVDB decode sits in two files of its own (library_formats.cpp,
 // nifti_vtk_decoding.cpp), which the front end `isomesh` replaces at link time
 // (without_libraries.cpp) so that it starts without loading either library.
+#include "isomesh/io/nrrd.h"
 #include "isomesh/io/volume_reader.h"
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,6 +32,28 @@ DenseVolume decode_nifti_with_vtk(const std::filesystem::path& path, const GridG
 // their extension (library_formats.cpp).
 SampleVolume read_library_format(const std::filesystem::path& path, const std::string& extension, const ReadOptions& options,
                                  VolumeInfo& info);
+// Where a volume file's samples lie, for reading them z-layer by z-layer
+// (slab_reader.cpp): the file, the offset of the first sample (of the
+// compressed stream, for gzip), the bytes to skip once inflated, the sample
+// type, byte order and scaling, and the geometry in the file's own frame.
+struct SamplePlace {
+  std::filesystem::path file;
+  std::uint64_t offset = 0;
+  bool gzip = false;                  // a gzip or zlib stream from `offset`
+  std::uint64_t skip_inflated = 0;    // bytes before the samples, once inflated
+  RawSampleType type = RawSampleType::uint8;
+  bool swap = false;
+  double slope = 1.0, intercept = 0.0;
+  GridGeometry geometry;
+};
+// NRRD (.nrrd, .nhdr): nullopt for layouts read only whole (line skips, and
+// 64-bit integer samples, which no kept or raw type holds). `info` as
+// read_nrrd_volume fills it (describe_nrrd).
+std::optional<SamplePlace> nrrd_sample_place(const std::filesystem::path& path, VolumeInfo& info);
+void describe_nrrd(const NrrdInfo& nrrd, const std::filesystem::path& path, VolumeInfo& info);
+
+// Raw files: the layout given, checked against the file's size.
+SamplePlace raw_sample_place(const std::filesystem::path& path, const RawLayout& layout, VolumeInfo& info);
 SampleVolume read_raw(const std::filesystem::path& path, const RawLayout& layout, VolumeInfo& info,
                       const ProgressCallback& progress = {});  // .raw .bin
 

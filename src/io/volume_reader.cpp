@@ -19,9 +19,14 @@ namespace fs = std::filesystem;
 namespace detail {
 
 SampleVolume read_nrrd_volume(const fs::path& path, VolumeInfo& info, const ProgressCallback& progress) {
-  info = {};
   NrrdInfo nrrd;
   SampleVolume volume = read_nrrd_samples(path, &nrrd, progress);
+  describe_nrrd(nrrd, path, info);
+  return volume;
+}
+
+void describe_nrrd(const NrrdInfo& nrrd, const fs::path& path, VolumeInfo& info) {
+  info = {};
   info.format = "NRRD";
   // teem's names, as this project writes them.
   info.sample_type = nrrd.type == "float" ? "float32" : nrrd.type == "double" ? "float64" : nrrd.type;
@@ -32,7 +37,6 @@ SampleVolume read_nrrd_volume(const fs::path& path, VolumeInfo& info, const Prog
   if (nrrd.orientation_dropped) {
     info.notes.push_back("space directions are not orthogonal (sheared): orientation dropped; world positions differ from the file's");
   }
-  return volume;
 }
 
 }  // namespace detail

@@ -1,0 +1,41 @@
+#pragma once
+// extract --memory-limit: a volume file meshed slab by slab (SlabReader ->
+// SlabMesher -> StreamedMeshWriter), so that neither the volume nor its mesh
+// is held whole. The output is the in-core command's, byte for byte. Figures
+// that need the whole mesh at once are counted on the fly where a slab's
+// neighbours suffice (edges, boundary and non-manifold edges, so Euler
+// characteristic, closed); components are not counted.
+#include "isomesh/io/mesh_writer.h"
+#include "isomesh/io/slab_reader.h"
+#include "isomesh/mesher/method.h"
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+
+namespace isomesh {
+
+struct StreamedFigures {
+  std::uint64_t vertices = 0, triangles = 0, edges = 0;
+  std::uint64_t boundary_edges = 0, non_manifold_edges = 0;
+  long long euler = 0;
+  double area = 0.0, volume = 0.0;  // volume about the vertices' box centre, as measure_mesh
+  Index slab_height = 0, slabs = 0;
+  std::uint64_t bytes_read = 0;
+  double read_seconds = 0.0, mesh_seconds = 0.0, write_seconds = 0.0;
+  bool closed() const { return boundary_edges == 0 && non_manifold_edges == 0; }
+};
+
+// Cell layers per slab that keep one slab's samples, their copies and its
+// mesh within `memory_limit` bytes (at least 1).
+Index slab_height_for(const GridGeometry& grid, std::size_t sample_bytes, std::uint64_t memory_limit);
+
+// Meshes every slab of `reader` (at `slab_height` cell layers) into `output`.
+// `progress` hears the fraction of layers done. A non-finite sample is an
+// InputError naming `source` and the sample; nothing is written then.
+StreamedFigures extract_streamed(SlabReader& reader, const std::string& source, double iso, MeshMethod method,
+                                 const MeshOptions& options, Index slab_height, const std::filesystem::path& output,
+                                 MeshFormat format, const MeshWriteOptions& write, const std::function<void(double)>& progress = {});
+
+}  // namespace isomesh
