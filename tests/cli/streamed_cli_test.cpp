@@ -1,0 +1,168 @@
+// `isomesh extract --memory-limit` / `--slab-height`: the volume read in
+// slabs and the mesh written as it is made give the very bytes of the
+// in-core run, for raw files (8-bit, 16-bit big-endian, float32) and NRRD
+// files (raw and gzip data, attached and detached, an oblique LPS frame), mc
+// and mc33, slab heights 1 to 100, 1 and 2 threads, binary and text PLY; the
+// figures counted on the fly equal the whole mesh's; options it cannot
+// honour, inputs it cannot stream and damaged data are one-line errors that
+// leave no file.
+#include "cli_runner.h"
+
+#include <nlohmann/json.hpp>
+#include <zlib.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace {
+
+using Result = isomesh::test::CliResult;
+using isomesh::test::expect_bad_input;
+
+constexpr int kNx = 23, kNy = 19, kNz = 26;
+
+// A noisy ball: value 0..250 falling off from off-centre, with random ties.
+double ball(int i, int j, int k, std::mt19937& rng) {
+  const double r = std::sqrt(std::pow(i - 11.3, 2) + std::pow(j - 9.1, 2) + std::pow(k - 12.7, 2));
+  return std::clamp(230.0 - 18.0 * r + double(rng() % 30), 0.0, 250.0);
+}
+
+template <typename T>
+std::string samples(bool big_endian) {
+  std::mt19937 rng(5);
+  std::string out;
+  for (int k = 0; k < kNz; ++k)
+    for (int j = 0; j < kNy; ++j)
+      for (int i = 0; i < kNx; ++i) {
+        const T v = T(std::is_floating_point_v<T> ? ball(i, j, k, rng) / 100.0 : std::round(ball(i, j, k, rng)));
+        char b[sizeof(T)];
+        std::memcpy(b, &v, sizeof(T));
+        if (big_endian) std::reverse(b, b + sizeof(T));
+        out.append(b, sizeof(T));
+      }
+  return out;
+}
+
+std::string gzipped(const std::string& data) {
+  z_stream z{};
+  EXPECT_EQ(deflateInit2(&z, 6, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY), Z_OK);
+  std::string out(deflateBound(&z, uLong(data.size())) + 64, '\0');
+  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(data.data()));
+  z.avail_in = uInt(data.size());
+  z.next_out = reinterpret_cast<Bytef*>(out.data());
+  z.avail_out = uInt(out.size());
+  EXPECT_EQ(deflate(&z, Z_FINISH), Z_STREAM_END);
+  out.resize(out.size() - z.avail_out);
+  deflateEnd(&z);
+  return out;
+}
+
+class StreamedCli : public isomesh::test::CliTest {
+ protected:
+  void put(const std::string& name, const std::string& bytes) const {
+    std::ofstream(path(name), std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
+  }
+  // The inputs: a name, the arguments that read it, a threshold.
+  struct Input {
+    std::string args;
+    double iso;
+  };
+  std::vector<Input> inputs() const {
+    const std::string dims = " --raw-dims " + std::to_string(kNx) + "," + std::to_string(kNy) + "," + std::to_string(kNz);
+    put("u8.raw", samples<std::uint8_t>(false));
+    put("i16be.raw", samples<std::int16_t>(true));
+    put("f32.raw", samples<float>(false));
+    const std::string sizes = "sizes: " + std::to_string(kNx) + " " + std::to_string(kNy) + " " + std::to_string(kNz) + "\n";
+    // An oblique LPS frame: space directions that rotate and scale the axes.
+    const std::string oblique = "space: left-posterior-superior\n"
+                                "space directions: (0.6,0.6,0) (-0.7,0.7,0.1) (0,-0.1,1.3)\nspace origin: (-10.5,20.25,30)\n";
+    put("u16.nrrd", "NRRD0004\ntype: uint16\ndimension: 3\n" + sizes + oblique + "encoding: raw\nendian: little\n\n" +
+                        samples<std::uint16_t>(false));
+    put("f32gz.nrrd", "NRRD0004\ntype: float\ndimension: 3\n" + sizes + "spacings: 0.5 0.75 1.25\nencoding: gzip\n\n" +
+                          gzipped(samples<float>(false)));
+    put("detached.raw", std::string(100, 'x') + samples<std::int16_t>(true));
+    put("detached.nhdr", "NRRD0004\ntype: short\ndimension: 3\n" + sizes + oblique +
+                             "encoding: raw\nendian: big\nbyte skip: -1\ndata file: detached.raw\n\n");
+    return {{path("u8.raw") + dims + " --raw-type uint8", 120.0},
+            {path("i16be.raw") + dims + " --raw-type int16 --raw-endian big", 97.0},
+            {path("f32.raw") + dims + " --raw-type float32", 1.2},
+            {path("u16.nrrd"), 140.0},
+            {path("f32gz.nrrd"), 0.8},
+            {path("detached.nhdr"), 100.0}};
+  }
+};
+
+nlohmann::json stats(const std::string& file) {
+  std::ifstream f(file);
+  return nlohmann::json::parse(f);
+}
+
+TEST_F(StreamedCli, SlabsGiveTheInCoreBytes) {
+  for (const Input& in : inputs())
+    for (const std::string method : {"mc", "mc33"}) {
+      SCOPED_TRACE(in.args + " " + method);
+      const std::string common = "extract " + in.args + " --iso " + std::to_string(in.iso) + " --method " + method + " -q";
+      const Result whole = run(common + " -o " + path("whole.ply") + " --stats " + path("whole.json"));
+      ASSERT_EQ(whole.exit_code, 0) << whole.err;
+      const std::string expected = slurp(path("whole.ply"));
+      const nlohmann::json w = stats(path("whole.json"));
+      ASSERT_GT(w["triangles"].get<std::size_t>(), 100u);
+      for (const std::string slabs : {"--slab-height 1", "--slab-height 2", "--slab-height 7", "--slab-height 100",
+                                      "--memory-limit 200K --threads 1", "--memory-limit 1G --threads 2"}) {
+        SCOPED_TRACE(slabs);
+        const Result r = run(common + " " + slabs + " -o " + path("slabs.ply") + " --stats " + path("slabs.json"));
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+        EXPECT_EQ(slurp(path("slabs.ply")), expected);
+        const nlohmann::json s = stats(path("slabs.json"));
+        for (const char* key : {"vertices", "triangles", "euler", "boundary_edges", "non_manifold_edges", "closed"})
+          EXPECT_EQ(s[key], w[key]) << key;
+        EXPECT_NEAR(s["area"].get<double>(), w["area"].get<double>(), 1e-9 * w["area"].get<double>());
+        EXPECT_NEAR(s["signed_volume"].get<double>(), w["signed_volume"].get<double>(),
+                    1e-9 * std::abs(w["signed_volume"].get<double>()) + 1e-9);
+        EXPECT_GE(s["streamed"]["slabs"].get<int>(), 1);
+      }
+    }
+}
+
+TEST_F(StreamedCli, TextPlyAndTheReport) {
+  const Input in = inputs()[3];  // u16.nrrd, oblique LPS: written in RAS
+  const std::string common = "extract " + in.args + " --iso 140 --ascii";
+  ASSERT_EQ(run(common + " -q -o " + path("whole.ply")).exit_code, 0);
+  const Result r = run(common + " --slab-height 3 -o " + path("slabs.ply"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(slurp(path("slabs.ply")), slurp(path("whole.ply")));
+  EXPECT_NE(r.out.find("read in slabs"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("9 slabs of 3 cell layers"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("components          not counted"), std::string::npos) << r.out;
+}
+
+TEST_F(StreamedCli, WhatItCannotDoIsOneLineAndNoFile) {
+  const std::vector<Input> in = inputs();
+  const std::size_t files = file_count();
+  const std::string u8 = "extract " + in[0].args;
+  expect_bad_input(run(u8 + " --memory-limit 1M -o " + path("x.ply")), "a streamed mesh cannot have no --iso");
+  expect_bad_input(run(u8 + " --iso 100 --memory-limit 1M -o " + path("x.stl")), "a .stl output (PLY only");
+  expect_bad_input(run(u8 + " --iso 100 --memory-limit 1M --smooth 3 -o " + path("x.ply")), "cannot have --smooth");
+  expect_bad_input(run(u8 + " --iso 100 --memory-limit 2X -o " + path("x.ply")), "--memory-limit: '2X' is not a size");
+  expect_bad_input(run("extract sphere --iso 0 --memory-limit 1M -o " + path("x.ply")), "is not a volume file");
+  // NaN among float samples: refused, as the in-core run refuses it without --nan-as.
+  std::string f32 = samples<float>(false);
+  const float nan = std::nanf("");
+  std::memcpy(f32.data() + 4 * (kNx * kNy * 20 + 5), &nan, 4);
+  put("nan.raw", f32);
+  const std::string dims = " --raw-dims " + std::to_string(kNx) + "," + std::to_string(kNy) + "," + std::to_string(kNz);
+  expect_bad_input(run("extract " + path("nan.raw") + dims + " --raw-type float32 --iso 1 --slab-height 4 -o " + path("x.ply")),
+                   "a non-finite sample (nan) at (5, 0, 20)");
+  // gzip data cut short: the slab that needs it fails.
+  const std::string whole = slurp(path("f32gz.nrrd"));
+  put("cut.nrrd", whole.substr(0, whole.size() * 2 / 3));
+  expect_bad_input(run("extract " + path("cut.nrrd") + " --iso 0.8 --slab-height 4 -o " + path("x.ply")), "cut.nrrd: ");
+  EXPECT_EQ(file_count(), files + 2);  // nan.raw and cut.nrrd; no output, no temporaries
+}
+
+}  // namespace
