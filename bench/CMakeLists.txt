@@ -30,6 +30,10 @@ target_link_libraries(bench_sparse PRIVATE isomesh_mesher isomesh_volume isomesh
 add_executable(bench_make_volumes make_volumes.cpp)
 target_link_libraries(bench_make_volumes PRIVATE isomesh_io isomesh_volume isomesh_field isomesh_core TBB::tbb isomesh_build_options)
 target_compile_definitions(bench_make_volumes PRIVATE ISOMESH_DATA_DIR="${ISOMESH_DATA_DIR}")
+# The large input of the streaming benchmark (bench/streaming.sh), written layer by layer.
+add_executable(bench_make_large_volume make_large_volume.cpp)
+target_link_libraries(bench_make_large_volume PRIVATE isomesh_io isomesh_volume isomesh_field isomesh_core TBB::tbb isomesh_build_options)
+target_compile_definitions(bench_make_large_volume PRIVATE ISOMESH_DATA_DIR="${ISOMESH_DATA_DIR}")
 
 # Label maps against VTK's discrete flying edges and marching cubes (the AAL
 # atlas of the data cache).

@@ -181,14 +181,17 @@ void run_streamed_extract(const ExtractArgs& args, StreamPlan& plan, MeshMethod 
   ThreadLimit limit(args.grid.threads);
   ProgressLine progress("extract", args.quiet);
   const GridGeometry g = plan.reader->geometry();
-  const Index height = args.slab_height > 0 ? args.slab_height : slab_height_for(g, 4, plan.limit);
+  SlabPlan slabs;
+  slabs.height = args.slab_height;
+  slabs.memory_limit = plan.limit;
+  slabs.sample_bytes = plan.reader->sample_bytes();
   const double iso = *args.iso;
   MeshOptions mopt = args.grid.mesh_options();
   mopt.progress = {};
   MeshWriteOptions wopt;
   wopt.ascii = args.ascii;
   wopt.format = format;
-  const StreamedFigures f = extract_streamed(*plan.reader, args.input, iso, method, mopt, height, args.output, format, wopt,
+  const StreamedFigures f = extract_streamed(*plan.reader, args.input, iso, method, mopt, slabs, args.output, format, wopt,
                                              progress.phase("meshing slabs", 1.0, ""));
   progress.done();
   rusage usage{};
@@ -207,7 +210,7 @@ void run_streamed_extract(const ExtractArgs& args, StreamPlan& plan, MeshMethod 
         {{"memory_limit", plan.limit}, {"automatic", plan.automatic}, {"slab_height", f.slab_height}, {"slabs", f.slabs},
          {"bytes_read", f.bytes_read}, {"peak_resident_bytes", peak}},
         std::string(plan.automatic ? "automatically (the volume would not fit in the memory free): " : "") + std::to_string(f.slabs) +
-            " slabs of " + std::to_string(f.slab_height) + " cell layers within " + memory_size_text(plan.limit) + ", " +
+            " slabs of " + (args.slab_height > 0 ? "" : "up to ") + std::to_string(f.slab_height) + " cell layers within " + memory_size_text(plan.limit) + ", " +
             memory_size_text(f.bytes_read) + " read, peak resident " + memory_size_text(peak));
   r.add("vertices", f.vertices);
   r.add("triangles", f.triangles);

@@ -2,6 +2,7 @@
 
 #include "isomesh/core/error.h"
 #include "isomesh/io/streamed_mesh_writer.h"
+#include "isomesh/mesh/measures.h"
 #include "isomesh/mesher/slab_mesher.h"
 
 #include <glm/geometric.hpp>
@@ -25,63 +26,84 @@ std::uint64_t edge_key(VertexId a, VertexId b) {
   return (std::uint64_t(a) << 32) | b;
 }
 
-// Edges of the triangles as they come, batch by batch: an edge of one batch
-// can be used again by the next batch only if both its vertices are on the
-// face the two slabs share, that is numbered from the later slab's first
-// vertex on; every other edge is final once its batch is counted.
+// The edge figures of the triangles as they come, batch by batch (a batch:
+// one slab's triangles). measure_mesh counts each batch; an edge is used by
+// two batches only if it lies in the face the two slabs share, between two
+// vertices of that face, and for those edges the two counts are put together.
 class EdgeTally {
  public:
-  void add(const std::vector<Triangle>& batch, std::uint64_t shared_from, StreamedFigures& f) {
-    std::unordered_map<std::uint64_t, std::uint32_t> uses;
-    uses.reserve(batch.size() * 2);
-    for (const Triangle& t : batch)
-      for (int c = 0; c < 3; ++c) ++uses[edge_key(t[c], t[(c + 1) % 3])];
-    for (const auto& [key, n] : carried_) uses[key] += n;  // the previous batch's shared edges
-    carried_.clear();
-    for (const auto& [key, n] : uses) {
-      const std::uint64_t a = key >> 32, b = key & 0xFFFFFFFFu;
-      if (a >= shared_from && b >= shared_from) {
-        carried_.emplace(key, n);  // the next batch may use it too
-        continue;
-      }
-      count(n, f);
+  // `positions`: the vertices the batch may use, from `first` on; `below`
+  // and `above`: the vertices of its slab's bottom and top faces.
+  void add(const std::vector<Triangle>& batch, const std::vector<Vec3f>& positions, std::uint64_t first,
+           const std::vector<std::uint64_t>& below, const std::vector<std::uint64_t>& above, StreamedFigures& f) {
+    if (batch.empty()) {
+      carried_.clear();
+      return;
     }
-  }
-  void finish(StreamedFigures& f) {
-    for (const auto& [key, n] : carried_) count(n, f);
-    carried_.clear();
+    IndexedMesh local;
+    local.positions.assign(positions.begin(), positions.end());
+    local.triangles.resize(batch.size());
+    for (std::size_t t = 0; t < batch.size(); ++t)
+      for (int c = 0; c < 3; ++c) local.triangles[t][c] = VertexId(batch[t][c] - first);
+    const MeshMeasures m = measure_mesh(local);
+    f.edges += m.edges;
+    f.boundary_edges += m.boundary_edges;
+    f.non_manifold_edges += m.non_manifold_edges;
+    f.area += m.area;
+
+    // Edges between two vertices of one face, with their uses in this batch.
+    std::vector<std::uint8_t> face(positions.size(), 0);  // bit 1: bottom face, bit 2: top face
+    for (std::uint64_t v : below) face[std::size_t(v - first)] |= 1;
+    for (std::uint64_t v : above) face[std::size_t(v - first)] |= 2;
+    std::unordered_map<std::uint64_t, std::uint32_t> bottom, top;
+    for (const Triangle& t : local.triangles)
+      for (int c = 0; c < 3; ++c) {
+        const VertexId a = t[c], b = t[(c + 1) % 3];
+        const std::uint8_t both = face[a] & face[b];
+        const std::uint64_t key = edge_key(VertexId(a + first), VertexId(b + first));
+        if (both & 1) ++bottom[key];
+        if (both & 2) ++top[key];
+      }
+    // Each bottom-face edge was counted by this batch and, if the batch below
+    // used it too, by that one: count it once, classified by its total uses.
+    for (const auto& [key, here] : bottom) {
+      const auto it = carried_.find(key);
+      if (it == carried_.end()) continue;
+      const std::uint32_t there = it->second, total = here + there;
+      f.edges -= 1;
+      f.boundary_edges -= (here == 1) + (there == 1);
+      f.boundary_edges += total == 1;
+      f.non_manifold_edges -= (here > 2) + (there > 2);
+      f.non_manifold_edges += total > 2;
+    }
+    carried_ = std::move(top);
   }
 
  private:
-  static void count(std::uint32_t n, StreamedFigures& f) {
-    ++f.edges;
-    if (n == 1) ++f.boundary_edges;
-    if (n > 2) ++f.non_manifold_edges;
-  }
-  std::unordered_map<std::uint64_t, std::uint32_t> carried_;
+  std::unordered_map<std::uint64_t, std::uint32_t> carried_;  // the batch below's top-face edges
 };
 
 }  // namespace
 
-Index slab_height_for(const GridGeometry& grid, std::size_t sample_bytes, std::uint64_t memory_limit) {
-  // Per sample layer: the piece as stored, its float window, the part the
-  // mesher copies, its inside mask, and room for a dense surface's mesh
-  // (about one vertex and two triangles per cell: 24 + 12 bytes with
-  // normals, 24 bytes of triangles, twice for the part's and the output's
-  // copies). Two layers of halo and one slab's waiting triangles on top.
+Index slab_height_for(const GridGeometry& grid, std::size_t sample_bytes, std::uint64_t memory_limit, double mesh_bytes_per_layer) {
+  // Per sample layer: the piece as stored, its float copy, the window the
+  // mesher reads, the next window being filled, the mask and row counts of
+  // the engine; and the slab's mesh (handed out, and waiting for the next
+  // slab) at `mesh_bytes_per_layer`. Two layers of halo on top.
   const double layer = double(grid.nx()) * double(grid.ny());
-  const double per_layer = layer * (double(sample_bytes) + 4.0 + 4.0 + 0.25 + 2.0 * (36.0 + 24.0));
-  const double fixed = 3.0 * per_layer;
-  const double h = (double(memory_limit) - fixed) / per_layer;
+  const double per_layer = layer * (double(sample_bytes) + 4.0 + 4.0 + 4.0 + 1.0) + mesh_bytes_per_layer;
+  const double h = (double(memory_limit) - 2.0 * per_layer) / per_layer;
   return std::max<Index>(1, Index(std::min(h, double(std::max<Index>(1, grid.nz() - 1)))));
 }
 
 StreamedFigures extract_streamed(SlabReader& reader, const std::string& source, double iso, MeshMethod method,
-                                 const MeshOptions& options, Index slab_height, const std::filesystem::path& output,
+                                 const MeshOptions& options, const SlabPlan& plan, const std::filesystem::path& output,
                                  MeshFormat format, const MeshWriteOptions& write, const std::function<void(double)>& progress) {
   const GridGeometry& g = reader.geometry();
+  const Index fixed_height = plan.height;
+  const std::uint64_t memory_limit = plan.memory_limit;
+  const std::size_t sample_bytes = plan.sample_bytes;
   StreamedFigures f;
-  f.slab_height = slab_height;
   SlabMesher mesher(g, iso, method, options);
   StreamedMeshWriter writer(output, format, write);
   EdgeTally edges;
@@ -91,57 +113,64 @@ StreamedFigures extract_streamed(SlabReader& reader, const std::string& source, 
   double det_sum = 0.0;
   Vec3 cross_sum(0.0);
   Box3 box;
-  std::vector<Vec3f> recent;  // positions of the vertices triangles may still use (this call's and the last)
-  std::uint64_t recent_first = 0;
+  // The vertices the next batch of triangles may use: the last call's and
+  // this call's (a slab's triangles come with the next slab's vertices).
+  std::vector<Vec3f> window_positions;
+  std::uint64_t window_first_vertex = 0;
+  std::vector<std::uint64_t> last_bottom;  // the previous call's bottom face
 
-  std::vector<float> window;  // sample layers [window_first, window_first + layers held)
+  DenseVolume window;  // sample layers [window_first, window_first + its nz)
   Index window_first = 0;
   const std::size_t layer = std::size_t(g.nx() * g.ny());
   SlabOutput out;
-  std::vector<Vec3f> previous_positions;
-  std::uint64_t previous_first = 0;
 
-  const auto position = [&](VertexId v) -> Vec3 {
-    if (v >= recent_first) return Vec3(recent[v - recent_first]) - grid_centre;
-    return Vec3(previous_positions[v - previous_first]) - grid_centre;
-  };
-  const auto take = [&](std::uint64_t shared_from) {
+  const auto take = [&] {
     auto t = std::chrono::steady_clock::now();
     for (const Vec3f& p : out.positions)
       if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) box.expand(Vec3(p));
-    previous_positions.swap(recent);
-    previous_first = recent_first;
-    recent_first = f.vertices;
-    recent.assign(out.positions.begin(), out.positions.end());
+    window_positions.insert(window_positions.end(), out.positions.begin(), out.positions.end());
     for (const Triangle& tri : out.triangles) {
-      const Vec3 a = position(tri[0]), b = position(tri[1]), c = position(tri[2]);
-      f.area += 0.5 * glm::length(glm::cross(b - a, c - a));
+      const Vec3 a = Vec3(window_positions[tri[0] - window_first_vertex]) - grid_centre;
+      const Vec3 b = Vec3(window_positions[tri[1] - window_first_vertex]) - grid_centre;
+      const Vec3 c = Vec3(window_positions[tri[2] - window_first_vertex]) - grid_centre;
       det_sum += glm::dot(a, glm::cross(b, c));
       cross_sum += glm::cross(a, b) + glm::cross(b, c) + glm::cross(c, a);
     }
-    edges.add(out.triangles, shared_from, f);
+    // These triangles are the previous slab's: its bottom face is the last
+    // call's, its top face this call's.
+    edges.add(out.triangles, window_positions, window_first_vertex, last_bottom, out.bottom_face, f);
     writer.add_vertices(out.positions.data(), out.normals.empty() ? nullptr : out.normals.data(), out.positions.size());
     writer.add_triangles(out.triangles.data(), out.triangles.size());
-    f.vertices += out.positions.size();
+    // Keep only this call's vertices for the next batch.
+    const std::size_t keep = out.positions.size();
+    window_positions.erase(window_positions.begin(), window_positions.end() - std::ptrdiff_t(keep));
+    f.vertices += keep;
+    window_first_vertex = f.vertices - keep;
     f.triangles += out.triangles.size();
+    last_bottom = out.bottom_face;
     out.clear();
     f.write_seconds += since(t);
   };
 
   const Index nz = g.nz();
+  const std::size_t layer_samples = std::size_t(g.nx() * g.ny());
+  // Without a height given, each slab's comes from the memory limit and the
+  // mesh bytes per layer seen so far (a guess of one triangle per 50 samples
+  // before the first slab), twice for safety.
+  double mesh_per_layer = double(layer_samples) / 50.0 * 60.0;
   for (Index z0 = 0; z0 + 1 < nz;) {
-    const Index z1 = std::min(nz - 1, z0 + slab_height);
+    const Index height = fixed_height > 0 ? fixed_height : slab_height_for(g, sample_bytes, memory_limit, 2.0 * mesh_per_layer);
+    f.slab_height = std::max(f.slab_height, height);
+    const Index z1 = std::min(nz - 1, z0 + height);
     const Index first = mesher.window_first(z0), last = mesher.window_last(z1);
     auto t = std::chrono::steady_clock::now();
-    // Drop the layers below the window, read the ones above what is held.
-    const Index drop = first - window_first;
-    if (drop > 0) {
-      window.erase(window.begin(), window.begin() + std::ptrdiff_t(std::size_t(drop) * layer));
-      window_first = first;
-    }
-    const Index held = Index(window.size() / layer);
-    if (window_first + held <= last) {
-      const Index from = window_first + held;
+    // This slab's window: the layers the last one shares with it, then new ones.
+    DenseVolume next(mesher.window_geometry(last - first + 1), DenseVolume::Uninitialized{});
+    const Index held = window.size() == 0 ? 0 : std::max<Index>(0, window_first + window.geometry().nz() - first);
+    if (held > 0)
+      std::copy_n(window.data() + std::size_t(first - window_first) * layer, std::size_t(held) * layer, next.data());
+    if (first + held <= last) {
+      const Index from = first + held;
       SampleVolume piece = reader.next_layers(last + 1 - from);
       const bool may_be_non_finite = piece.is_float();
       const DenseVolume floats = std::move(piece).to_dense();
@@ -157,21 +186,24 @@ StreamedFigures extract_streamed(SlabReader& reader, const std::string& source, 
                              "): a streamed run meshes finite samples only (without --memory-limit, --nan-as and "
                              "--inf-as say how to treat them)");
           }
-      window.insert(window.end(), floats.data(), floats.data() + floats.size());
+      std::copy_n(floats.data(), floats.size(), next.data() + std::size_t(held) * layer);
     }
+    window = std::move(next);
+    window_first = first;
     f.read_seconds += since(t);
     t = std::chrono::steady_clock::now();
-    const std::uint64_t before = mesher.vertices_handed_out();
-    mesher.add(z0, z1, window.data() + std::size_t(first - window_first) * layer, out);
+    mesher.add(z0, z1, window, out);
     f.mesh_seconds += since(t);
-    take(before);  // the previous slab's triangles: shared face from this slab's first vertex
+    // Mesh bytes of this call: its vertices (with normals) and triangles, about one slab's worth.
+    const double bytes = double(out.positions.size()) * 24.0 + double(out.triangles.size()) * (12.0 + 24.0);
+    if (out.triangles.size() > 0) mesh_per_layer = std::max(mesh_per_layer * 0.5, bytes / double(z1 - z0));
+    take();
     ++f.slabs;
     if (progress) progress(double(z1) / double(nz - 1));
     z0 = z1;
   }
   mesher.finish(out);
-  take(f.vertices);
-  edges.finish(f);
+  take();
   const Vec3 c = (box.empty() ? grid_centre : box.center()) - grid_centre;
   f.volume = (det_sum - glm::dot(c, cross_sum)) / 6.0;
   f.euler = (long long)f.vertices - (long long)f.edges + (long long)f.triangles;

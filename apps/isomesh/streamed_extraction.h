@@ -21,21 +21,31 @@ struct StreamedFigures {
   std::uint64_t boundary_edges = 0, non_manifold_edges = 0;
   long long euler = 0;
   double area = 0.0, volume = 0.0;  // volume about the vertices' box centre, as measure_mesh
-  Index slab_height = 0, slabs = 0;
+  Index slab_height = 0, slabs = 0;  // the highest slab's cell layers, and how many slabs
   std::uint64_t bytes_read = 0;
   double read_seconds = 0.0, mesh_seconds = 0.0, write_seconds = 0.0;
   bool closed() const { return boundary_edges == 0 && non_manifold_edges == 0; }
 };
 
 // Cell layers per slab that keep one slab's samples, their copies and its
-// mesh within `memory_limit` bytes (at least 1).
-Index slab_height_for(const GridGeometry& grid, std::size_t sample_bytes, std::uint64_t memory_limit);
+// mesh (`mesh_bytes_per_layer` of it per cell layer) within `memory_limit`
+// bytes (at least 1).
+Index slab_height_for(const GridGeometry& grid, std::size_t sample_bytes, std::uint64_t memory_limit, double mesh_bytes_per_layer);
 
-// Meshes every slab of `reader` (at `slab_height` cell layers) into `output`.
-// `progress` hears the fraction of layers done. A non-finite sample is an
-// InputError naming `source` and the sample; nothing is written then.
+// How high the slabs are: `height` cell layers each, or (height 0) as many
+// as keep each slab within `memory_limit`, from the mesh bytes per layer the
+// slabs so far made.
+struct SlabPlan {
+  Index height = 0;
+  std::uint64_t memory_limit = 0;
+  std::size_t sample_bytes = 4;  // the file's sample size
+};
+
+// Meshes every slab of `reader` into `output`. `progress` hears the fraction
+// of layers done. A non-finite sample is an InputError naming `source` and
+// the sample; nothing is written then.
 StreamedFigures extract_streamed(SlabReader& reader, const std::string& source, double iso, MeshMethod method,
-                                 const MeshOptions& options, Index slab_height, const std::filesystem::path& output,
+                                 const MeshOptions& options, const SlabPlan& plan, const std::filesystem::path& output,
                                  MeshFormat format, const MeshWriteOptions& write, const std::function<void(double)>& progress = {});
 
 }  // namespace isomesh

@@ -50,6 +50,7 @@ class PlaceReader final : public SlabReader {
   }
 
   std::uint64_t bytes_read() const override { return bytes_; }
+  std::size_t sample_bytes() const override { return element_bytes(place_.type); }
 
  private:
   void read_into(detail::SampleStream& stream) {

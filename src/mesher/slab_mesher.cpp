@@ -28,19 +28,27 @@ SlabMesher::SlabMesher(const GridGeometry& geometry, double iso, MeshMethod meth
     throw std::invalid_argument("slab mesher: block ranges and cell selections are of a whole volume; a slab takes neither");
 }
 
-void SlabMesher::add(Index z0, Index z1, const float* window, SlabOutput& out) {
+GridGeometry SlabMesher::window_geometry(Index layers) const {
+  GridGeometry w;
+  w.dims = {g_.nx(), g_.ny(), layers};
+  w.spacing = g_.spacing;
+  w.axes = g_.axes;  // the winding; the frame below places the vertices
+  return w;
+}
+
+void SlabMesher::add(Index z0, Index z1, const DenseVolume& window, SlabOutput& out) {
   if (z0 != next_z_ || z1 <= z0 || z1 > nz_ - 1)
     throw std::invalid_argument("slab mesher: cell layers [" + std::to_string(z0) + ", " + std::to_string(z1) +
                                 ") do not follow layer " + std::to_string(next_z_) + " within the volume's " +
                                 std::to_string(nz_ - 1));
-  next_z_ = z1;
   const Index first = window_first(z0), last_layer = window_last(z1);
-  GridGeometry pg;
-  pg.dims = {g_.nx(), g_.ny(), last_layer - first + 1};
-  pg.spacing = g_.spacing;
-  pg.axes = g_.axes;  // the winding; the frame below places the vertices
-  DenseVolume part(pg, DenseVolume::Uninitialized{});
-  std::copy_n(window, pg.sample_count(), part.data());
+  const GridGeometry pg = window_geometry(last_layer - first + 1);
+  const GridGeometry& wg = window.geometry();
+  if (wg.dims != pg.dims || wg.spacing != pg.spacing || wg.axes != pg.axes)
+    throw std::invalid_argument("slab mesher: the window is not of sample layers " + std::to_string(first) + " .. " +
+                                std::to_string(last_layer) + " (window_geometry)");
+  const DenseVolume& part = window;
+  next_z_ = z1;
 
   MarchingCubesOptions mo;
   mo.compute_normals = options_.compute_normals;
@@ -54,41 +62,56 @@ void SlabMesher::add(Index z0, Index z1, const float* window, SlabOutput& out) {
   const Index ny = pg.ny();
   const Index c0 = z0 - first, c1 = z1 - first;
   const bool top_is_last = z1 == nz_ - 1;
-  std::vector<std::uint64_t> global(m.positions.size(), kDropped);
-  std::vector<std::uint64_t> bottom;  // this slab's bottom-face vertices, in order: the previous slab's pending ones
-  std::uint64_t pending = 0;
-  const auto emit = [&](std::uint64_t v) {
-    global[v] = emitted_++;
-    out.positions.push_back(m.positions[std::size_t(v)]);
-    if (!m.normals.empty()) out.normals.push_back(m.normals[std::size_t(v)]);
-  };
-  std::uint64_t base = 0;
-  std::vector<std::uint64_t> triangle_base(rows.size() + 1, 0);
+  out.positions.reserve(out.positions.size() + m.positions.size());
+  if (!m.normals.empty()) out.normals.reserve(out.normals.size() + m.normals.size());
+  // Row r's vertices start at vertex_base[r]; its triangles at triangle_base[r].
+  std::vector<std::uint64_t> vertex_base(rows.size() + 1, 0), triangle_base(rows.size() + 1, 0);
   for (std::size_t r = 0; r < rows.size(); ++r) {
-    const detail::RowCounts& rc = rows[r];
-    const Index k = Index(r) / ny;
-    triangle_base[r + 1] = triangle_base[r] + rc.triangles;
-    if (k >= c0 && k < c1) {
-      for (std::uint64_t v = base; v < base + rc.vertices(); ++v) emit(v);
-      if (k == c0 && z0 > 0)
-        for (std::uint64_t v = base; v < base + rc.x + rc.y; ++v) bottom.push_back(global[v]);
-    } else if (k == c1) {
-      // The top face's x- and y-edge vertices: the next slab's first rows, or
-      // the volume's last layer.
-      for (std::uint64_t v = base; v < base + rc.x + rc.y; ++v) {
-        if (top_is_last)
-          emit(v);
-        else
-          global[v] = kPending + pending++;
-      }
-    }
-    base += rc.vertices();
+    vertex_base[r + 1] = vertex_base[r] + rows[r].vertices();
+    triangle_base[r + 1] = triangle_base[r] + rows[r].triangles;
   }
-  if (base != m.positions.size()) throw std::logic_error("slab mesher: the rows do not account for the part's vertices");
+  if (vertex_base.back() != m.positions.size()) throw std::logic_error("slab mesher: the rows do not account for the part's vertices");
+  const auto row_start = [&](Index k) { return vertex_base[std::min(rows.size(), std::size_t(k * ny))]; };
+  // The rows of layers [c0, c1) hold every vertex of this slab but its top
+  // face, in one run: handed out as they are.
+  const std::uint64_t core_begin = rows.empty() ? 0 : row_start(c0), core_end = rows.empty() ? 0 : row_start(c1);
+  const std::uint64_t numbered_from = emitted_;
+  const auto hand_out = [&](std::uint64_t from, std::uint64_t to) {
+    out.positions.insert(out.positions.end(), m.positions.begin() + std::ptrdiff_t(from), m.positions.begin() + std::ptrdiff_t(to));
+    if (!m.normals.empty())
+      out.normals.insert(out.normals.end(), m.normals.begin() + std::ptrdiff_t(from), m.normals.begin() + std::ptrdiff_t(to));
+    emitted_ += to - from;
+  };
+  hand_out(core_begin, core_end);
+  // The top face's x- and y-edge vertices (rows of layer c1, before each
+  // row's halo z-edge and cell vertices): the next slab's first rows, or the
+  // volume's last layer. top[v - core_end]: the number given, or pending.
+  const std::uint64_t top_end = rows.empty() ? 0 : row_start(c1 + 1);
+  std::vector<std::uint64_t> top(std::size_t(top_end - core_end), kDropped);
+  std::uint64_t pending = 0;
+  for (Index j = 0; j < ny && !rows.empty(); ++j) {
+    const std::size_t r = std::size_t(j + ny * c1);
+    const std::uint64_t from = vertex_base[r], to = from + rows[r].x + rows[r].y;
+    for (std::uint64_t v = from; v < to; ++v) top[std::size_t(v - core_end)] = top_is_last ? emitted_ + (v - from) : kPending + pending++;
+    if (top_is_last) hand_out(from, to);
+  }
+  const auto number = [&](std::uint64_t v) {
+    if (v >= core_begin && v < core_end) return numbered_from + (v - core_begin);
+    if (v >= core_end && v < top_end) return top[std::size_t(v - core_end)];
+    return kDropped;
+  };
+  // This slab's bottom face: the x- and y-edge vertices of layer c0's rows.
+  std::vector<std::uint64_t> bottom;
+  if (z0 > 0)
+    for (Index j = 0; j < ny && !rows.empty(); ++j) {
+      const std::size_t r = std::size_t(j + ny * c0);
+      for (std::uint64_t v = vertex_base[r]; v < vertex_base[r] + rows[r].x + rows[r].y; ++v) bottom.push_back(number(v));
+    }
   if (bottom.size() != pending_count_)
     throw std::logic_error("slab mesher: " + std::to_string(bottom.size()) + " vertices on a slab's bottom face, " +
                            std::to_string(pending_count_) + " left by the slab below");
 
+  out.bottom_face.insert(out.bottom_face.end(), bottom.begin(), bottom.end());
   // The previous slab's triangles, now that its top layer is numbered.
   for (const auto& t : waiting_) {
     Triangle resolved;
@@ -107,7 +130,7 @@ void SlabMesher::add(Index z0, Index z1, const float* window, SlabOutput& out) {
     for (std::size_t f = from; f < to; ++f) {
       std::array<std::uint64_t, 3> t;
       for (int c = 0; c < 3; ++c) {
-        t[c] = global[m.triangles[f][c]];
+        t[c] = number(m.triangles[f][c]);
         if (t[c] == kDropped) throw std::logic_error("slab mesher: a slab's triangle uses a vertex of its halo");
       }
       waiting_.push_back(t);

@@ -15,6 +15,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -42,8 +43,9 @@ IndexedMesh slabbed(const DenseVolume& v, double iso, MeshMethod method, const M
     const Index z1 = std::min(nz - 1, z0 + heights[turn++ % heights.size()]);
     const Index first = mesher.window_first(z0), last = mesher.window_last(z1);
     // A window of its own (not a view into the volume): nothing outside it is read.
-    const std::vector<float> window(v.data() + std::size_t(first) * layer, v.data() + std::size_t(last + 1) * layer);
-    mesher.add(z0, z1, window.data(), out);
+    DenseVolume window(mesher.window_geometry(last - first + 1));
+    std::copy(v.data() + std::size_t(first) * layer, v.data() + std::size_t(last + 1) * layer, window.data());
+    mesher.add(z0, z1, window, out);
     take();
     z0 = z1;
   }
@@ -157,10 +159,11 @@ TEST(SlabMesher, SlabsOutOfOrderAreRefused) {
   const DenseVolume v = random_integers({5, 5, 6}, 7);
   SlabMesher mesher(v.geometry(), 0.0, MeshMethod::mc);
   SlabOutput out;
-  const std::vector<float> window(v.data(), v.data() + v.size());
-  EXPECT_THROW(mesher.add(1, 3, window.data(), out), std::invalid_argument);  // does not start at 0
-  EXPECT_THROW(mesher.add(0, 6, window.data(), out), std::invalid_argument);  // past the last cell layer
-  mesher.add(0, 2, window.data(), out);
+  DenseVolume window(mesher.window_geometry(4));
+  EXPECT_THROW(mesher.add(1, 3, window, out), std::invalid_argument);  // does not start at 0
+  EXPECT_THROW(mesher.add(0, 6, window, out), std::invalid_argument);  // past the last cell layer
+  EXPECT_THROW(mesher.add(0, 2, DenseVolume(mesher.window_geometry(3)), out), std::invalid_argument);  // layers 0..3 needed
+  mesher.add(0, 2, window, out);
   EXPECT_THROW(mesher.finish(out), std::logic_error);  // layers 2..5 not given
 }
 

@@ -23,6 +23,7 @@ class SlabReader {
   virtual ~SlabReader() = default;
 
   const GridGeometry& geometry() const { return geometry_; }
+  virtual std::size_t sample_bytes() const = 0;  // of a sample as the file stores it
   // The next `layers` z-layers (at most those left). InputError if the file
   // ends early or its compressed data is damaged.
   virtual SampleVolume next_layers(Index layers) = 0;

@@ -18,6 +18,7 @@
 //   mesher.finish(out);                  // the last slab's triangles
 #include "isomesh/mesh/indexed_mesh.h"
 #include "isomesh/mesher/method.h"
+#include "isomesh/volume/dense_volume.h"
 
 #include <array>
 #include <cstdint>
@@ -31,10 +32,15 @@ struct SlabOutput {
   std::vector<Vec3f> positions;
   std::vector<Vec3f> normals;  // one per position when normals are computed
   std::vector<Triangle> triangles;
+  // The vertices of this slab's bottom face (the face it shares with the slab
+  // below), in order: the previous call's triangles may share edges between
+  // them with this call's (figures counted slab by slab need them).
+  std::vector<std::uint64_t> bottom_face;
   void clear() {
     positions.clear();
     normals.clear();
     triangles.clear();
+    bottom_face.clear();
   }
 };
 
@@ -51,9 +57,12 @@ class SlabMesher {
 
   // Meshes cell layers [z0, z1): z0 is where the previous call stopped (0 at
   // first), z0 < z1 <= nz - 1. `window` holds sample layers window_first(z0)
-  // .. window_last(z1) whole, x fastest then y then z, as floats (the values
-  // the whole volume's mesher would read). Appends to `out`.
-  void add(Index z0, Index z1, const float* window, SlabOutput& out);
+  // .. window_last(z1) whole, as floats (the values the whole volume's mesher
+  // would read); its geometry is window_geometry's. Appends to `out`.
+  void add(Index z0, Index z1, const DenseVolume& window, SlabOutput& out);
+  // The geometry of a window of `layers` sample layers: the volume's spacing
+  // and axes (the vertices are placed on the whole volume's grid).
+  GridGeometry window_geometry(Index layers) const;
   // After the last slab (z1 = nz - 1): its triangles.
   void finish(SlabOutput& out);
 
