@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <stdexcept>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -96,13 +97,70 @@ Index slab_height_for(const GridGeometry& grid, std::size_t sample_bytes, std::u
   return std::max<Index>(1, Index(std::min(h, double(std::max<Index>(1, grid.nz() - 1)))));
 }
 
+void mesh_slabs(SlabReader& reader, SlabMesher& mesher, const SlabPlan& plan, Index z_begin, Index z_end, const std::string& source,
+                StreamedFigures& f, const std::function<void(SlabOutput&)>& take, const std::function<void(double)>& progress) {
+  const GridGeometry& g = reader.geometry();
+  const std::size_t layer = std::size_t(g.nx() * g.ny());
+  DenseVolume window;  // sample layers [window_first, window_first + its nz)
+  Index window_first = 0;
+  SlabOutput out;
+  // Without a height given, each slab's comes from the memory limit and the
+  // mesh bytes per layer seen so far (a guess of one triangle per 50 samples
+  // before the first slab), twice for safety.
+  double mesh_per_layer = double(layer) / 50.0 * 60.0;
+  for (Index z0 = z_begin; z0 < z_end;) {
+    const Index height = plan.height > 0 ? plan.height : slab_height_for(g, plan.sample_bytes, plan.memory_limit, 2.0 * mesh_per_layer);
+    f.slab_height = std::max(f.slab_height, height);
+    const Index z1 = std::min(z_end, z0 + height);
+    const Index first = mesher.window_first(z0), last = mesher.window_last(z1);
+    auto t = std::chrono::steady_clock::now();
+    // This slab's window: the layers the last one shares with it, then new ones.
+    DenseVolume next(mesher.window_geometry(last - first + 1), DenseVolume::Uninitialized{});
+    const Index held = window.size() == 0 ? 0 : std::max<Index>(0, window_first + window.geometry().nz() - first);
+    if (held > 0)
+      std::copy_n(window.data() + std::size_t(first - window_first) * layer, std::size_t(held) * layer, next.data());
+    if (first + held <= last) {
+      const Index from = first + held;
+      if (reader.layers_read() != from) throw std::logic_error("mesh_slabs: the reader is not at layer " + std::to_string(from));
+      SampleVolume piece = reader.next_layers(last + 1 - from);
+      const bool may_be_non_finite = piece.is_float();
+      const DenseVolume floats = std::move(piece).to_dense();
+      // The whole-volume command refuses non-finite samples unless told how
+      // to treat them (--nan-as, --inf-as), which a streamed run cannot do.
+      if (may_be_non_finite)
+        for (std::size_t n = 0; n < floats.size(); ++n)
+          if (!std::isfinite(floats.data()[n])) {
+            const std::size_t i = n % std::size_t(g.nx()), j = (n / std::size_t(g.nx())) % std::size_t(g.ny());
+            const std::size_t k = std::size_t(from) + n / layer;
+            throw InputError(source + ": a non-finite sample (" + std::to_string(floats.data()[n]) + ") at (" +
+                             std::to_string(i) + ", " + std::to_string(j) + ", " + std::to_string(k) +
+                             "): a streamed run meshes finite samples only (without --memory-limit, --nan-as and "
+                             "--inf-as say how to treat them)");
+          }
+      std::copy_n(floats.data(), floats.size(), next.data() + std::size_t(held) * layer);
+    }
+    window = std::move(next);
+    window_first = first;
+    f.read_seconds += since(t);
+    t = std::chrono::steady_clock::now();
+    mesher.add(z0, z1, window, out);
+    f.mesh_seconds += since(t);
+    // Mesh bytes of this call: its vertices (with normals) and triangles, about one slab's worth.
+    const double bytes = double(out.positions.size()) * 24.0 + double(out.triangles.size()) * (12.0 + 24.0);
+    if (out.triangles.size() > 0) mesh_per_layer = std::max(mesh_per_layer * 0.5, bytes / double(z1 - z0));
+    take(out);
+    out.clear();
+    ++f.slabs;
+    if (progress) progress(double(z1 - z_begin) / double(z_end - z_begin));
+    z0 = z1;
+  }
+  f.bytes_read = reader.bytes_read();
+}
+
 StreamedFigures extract_streamed(SlabReader& reader, const std::string& source, double iso, MeshMethod method,
                                  const MeshOptions& options, const SlabPlan& plan, const std::filesystem::path& output,
                                  MeshFormat format, const MeshWriteOptions& write, const std::function<void(double)>& progress) {
   const GridGeometry& g = reader.geometry();
-  const Index fixed_height = plan.height;
-  const std::uint64_t memory_limit = plan.memory_limit;
-  const std::size_t sample_bytes = plan.sample_bytes;
   StreamedFigures f;
   SlabMesher mesher(g, iso, method, options);
   StreamedMeshWriter writer(output, format, write);
@@ -119,12 +177,8 @@ StreamedFigures extract_streamed(SlabReader& reader, const std::string& source, 
   std::uint64_t window_first_vertex = 0;
   std::vector<std::uint64_t> last_bottom;  // the previous call's bottom face
 
-  DenseVolume window;  // sample layers [window_first, window_first + its nz)
-  Index window_first = 0;
-  const std::size_t layer = std::size_t(g.nx() * g.ny());
   SlabOutput out;
-
-  const auto take = [&] {
+  const auto take_output = [&](SlabOutput& out) {
     auto t = std::chrono::steady_clock::now();
     for (const Vec3f& p : out.positions)
       if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) box.expand(Vec3(p));
@@ -152,58 +206,9 @@ StreamedFigures extract_streamed(SlabReader& reader, const std::string& source, 
     f.write_seconds += since(t);
   };
 
-  const Index nz = g.nz();
-  const std::size_t layer_samples = std::size_t(g.nx() * g.ny());
-  // Without a height given, each slab's comes from the memory limit and the
-  // mesh bytes per layer seen so far (a guess of one triangle per 50 samples
-  // before the first slab), twice for safety.
-  double mesh_per_layer = double(layer_samples) / 50.0 * 60.0;
-  for (Index z0 = 0; z0 + 1 < nz;) {
-    const Index height = fixed_height > 0 ? fixed_height : slab_height_for(g, sample_bytes, memory_limit, 2.0 * mesh_per_layer);
-    f.slab_height = std::max(f.slab_height, height);
-    const Index z1 = std::min(nz - 1, z0 + height);
-    const Index first = mesher.window_first(z0), last = mesher.window_last(z1);
-    auto t = std::chrono::steady_clock::now();
-    // This slab's window: the layers the last one shares with it, then new ones.
-    DenseVolume next(mesher.window_geometry(last - first + 1), DenseVolume::Uninitialized{});
-    const Index held = window.size() == 0 ? 0 : std::max<Index>(0, window_first + window.geometry().nz() - first);
-    if (held > 0)
-      std::copy_n(window.data() + std::size_t(first - window_first) * layer, std::size_t(held) * layer, next.data());
-    if (first + held <= last) {
-      const Index from = first + held;
-      SampleVolume piece = reader.next_layers(last + 1 - from);
-      const bool may_be_non_finite = piece.is_float();
-      const DenseVolume floats = std::move(piece).to_dense();
-      // The whole-volume command refuses non-finite samples unless told how
-      // to treat them (--nan-as, --inf-as), which a streamed run cannot do.
-      if (may_be_non_finite)
-        for (std::size_t n = 0; n < floats.size(); ++n)
-          if (!std::isfinite(floats.data()[n])) {
-            const std::size_t i = n % std::size_t(g.nx()), j = (n / std::size_t(g.nx())) % std::size_t(g.ny());
-            const std::size_t k = std::size_t(from) + n / layer;
-            throw InputError(source + ": a non-finite sample (" + std::to_string(floats.data()[n]) + ") at (" +
-                             std::to_string(i) + ", " + std::to_string(j) + ", " + std::to_string(k) +
-                             "): a streamed run meshes finite samples only (without --memory-limit, --nan-as and "
-                             "--inf-as say how to treat them)");
-          }
-      std::copy_n(floats.data(), floats.size(), next.data() + std::size_t(held) * layer);
-    }
-    window = std::move(next);
-    window_first = first;
-    f.read_seconds += since(t);
-    t = std::chrono::steady_clock::now();
-    mesher.add(z0, z1, window, out);
-    f.mesh_seconds += since(t);
-    // Mesh bytes of this call: its vertices (with normals) and triangles, about one slab's worth.
-    const double bytes = double(out.positions.size()) * 24.0 + double(out.triangles.size()) * (12.0 + 24.0);
-    if (out.triangles.size() > 0) mesh_per_layer = std::max(mesh_per_layer * 0.5, bytes / double(z1 - z0));
-    take();
-    ++f.slabs;
-    if (progress) progress(double(z1) / double(nz - 1));
-    z0 = z1;
-  }
+  mesh_slabs(reader, mesher, plan, 0, g.nz() - 1, source, f, take_output, progress);
   mesher.finish(out);
-  take();
+  take_output(out);
   const Vec3 c = (box.empty() ? grid_centre : box.center()) - grid_centre;
   f.volume = (det_sum - glm::dot(c, cross_sum)) / 6.0;
   f.euler = (long long)f.vertices - (long long)f.edges + (long long)f.triangles;

@@ -8,6 +8,7 @@
 #include "isomesh/io/mesh_writer.h"
 #include "isomesh/io/slab_reader.h"
 #include "isomesh/mesher/method.h"
+#include "isomesh/mesher/slab_mesher.h"
 
 #include <cstdint>
 #include <filesystem>
@@ -40,6 +41,13 @@ struct SlabPlan {
   std::uint64_t memory_limit = 0;
   std::size_t sample_bytes = 4;  // the file's sample size
 };
+
+// Reads and meshes cell layers [z_begin, z_end) slab by slab, `take`
+// hearing each call's output; `reader` must stand at
+// mesher.window_first(z_begin). Counts the slabs, their seconds and the bytes
+// read into `f`; the caller finishes the mesher.
+void mesh_slabs(SlabReader& reader, SlabMesher& mesher, const SlabPlan& plan, Index z_begin, Index z_end, const std::string& source,
+                StreamedFigures& f, const std::function<void(SlabOutput&)>& take, const std::function<void(double)>& progress = {});
 
 // Meshes every slab of `reader` into `output`. `progress` hears the fraction
 // of layers done. A non-finite sample is an InputError naming `source` and

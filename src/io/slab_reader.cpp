@@ -49,6 +49,19 @@ class PlaceReader final : public SlabReader {
     return piece;
   }
 
+  void skip_layers(Index layers) override {
+    layers = std::min(layers, geometry_.nz() - next_);
+    if (place_.gzip) {
+      const Index kChunk = 16;
+      for (Index done = 0; done < layers; done += kChunk) (void)next_layers(std::min(kChunk, layers - done));
+      return;
+    }
+    const std::uint64_t bytes = std::uint64_t(layers) * std::uint64_t(geometry_.nx() * geometry_.ny()) * element_bytes(place_.type);
+    in_.seekg(std::streamoff(bytes), std::ios::cur);
+    if (!in_) detail::fail(place_.file, "cannot seek to layer " + std::to_string(next_ + layers));
+    next_ += layers;
+  }
+
   std::uint64_t bytes_read() const override { return bytes_; }
   std::size_t sample_bytes() const override { return element_bytes(place_.type); }
 

@@ -17,13 +17,16 @@ namespace {
 
 // Vertex numbers at and above this stand for the n-th vertex of a slab's top
 // layer, numbered by the next slab (VertexId is 32-bit: no real number is this big).
-constexpr std::uint64_t kPending = std::uint64_t(1) << 40;
+constexpr std::uint64_t kPending = SlabMesher::pending_base;
 constexpr std::uint64_t kDropped = ~std::uint64_t(0);
 
 }  // namespace
 
-SlabMesher::SlabMesher(const GridGeometry& geometry, double iso, MeshMethod method, const MeshOptions& options)
-    : g_(geometry), iso_(iso), method_(method), options_(options), nz_(geometry.nz()) {
+SlabMesher::SlabMesher(const GridGeometry& geometry, double iso, MeshMethod method, const MeshOptions& options, Index first_layer)
+    : g_(geometry), iso_(iso), method_(method), options_(options), nz_(geometry.nz()), first_layer_(first_layer),
+      next_z_(first_layer) {
+  if (first_layer < 0 || (first_layer > 0 && first_layer >= nz_ - 1))
+    throw std::invalid_argument("slab mesher: first cell layer " + std::to_string(first_layer) + " is not in the volume");
   if (options.blocks || options.selection)
     throw std::invalid_argument("slab mesher: block ranges and cell selections are of a whole volume; a slab takes neither");
 }
@@ -107,7 +110,10 @@ void SlabMesher::add(Index z0, Index z1, const DenseVolume& window, SlabOutput& 
       const std::size_t r = std::size_t(j + ny * c0);
       for (std::uint64_t v = vertex_base[r]; v < vertex_base[r] + rows[r].x + rows[r].y; ++v) bottom.push_back(number(v));
     }
-  if (bottom.size() != pending_count_)
+  // A part's first slab: its bottom face is its own (the part below numbers
+  // nothing of it); the list goes out for that part.
+  const bool part_start = z0 == first_layer_ && first_layer_ > 0;
+  if (!part_start && bottom.size() != pending_count_)
     throw std::logic_error("slab mesher: " + std::to_string(bottom.size()) + " vertices on a slab's bottom face, " +
                            std::to_string(pending_count_) + " left by the slab below");
 
@@ -137,6 +143,11 @@ void SlabMesher::add(Index z0, Index z1, const DenseVolume& window, SlabOutput& 
     }
   }
   pending_count_ = pending;
+}
+
+std::vector<std::array<std::uint64_t, 3>> SlabMesher::finish_open() {
+  triangles_out_ += waiting_.size();
+  return std::move(waiting_);
 }
 
 void SlabMesher::finish(SlabOutput& out) {

@@ -28,6 +28,9 @@ class SlabReader {
   // ends early or its compressed data is damaged.
   virtual SampleVolume next_layers(Index layers) = 0;
   Index layers_read() const { return next_; }
+  // Moves past the next `layers` z-layers without keeping them: a seek for
+  // raw data, inflating for gzip (a rank's brick starts there, mpi).
+  virtual void skip_layers(Index layers) = 0;
   // Bytes of the file read so far (compressed bytes for gzip data).
   virtual std::uint64_t bytes_read() const = 0;
 

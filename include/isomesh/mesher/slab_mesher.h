@@ -48,7 +48,12 @@ class SlabMesher {
  public:
   // geometry: the whole volume's. Throws std::invalid_argument for options it
   // cannot honour (block ranges or a cell selection of the whole volume).
-  SlabMesher(const GridGeometry& geometry, double iso, MeshMethod method, const MeshOptions& options = {});
+  // `first_layer` > 0 meshes a part of the volume from that cell layer on
+  // (a rank's brick, mpi): its bottom face's vertices are its own, numbered
+  // from 0 with the rest, and listed in the first call's bottom_face for the
+  // part below, whose triangles use them.
+  SlabMesher(const GridGeometry& geometry, double iso, MeshMethod method, const MeshOptions& options = {},
+             Index first_layer = 0);
 
   // The sample layers the window for cell layers [z0, z1) must hold: one more
   // each way where the volume has it (the normals' central differences).
@@ -65,6 +70,11 @@ class SlabMesher {
   GridGeometry window_geometry(Index layers) const;
   // After the last slab (z1 = nz - 1): its triangles.
   void finish(SlabOutput& out);
+  // After the last slab of a part that stops below the volume's top: its
+  // triangles, with the vertices of its top face (the part above's bottom
+  // face, numbered there) as pending_base + n for the n-th of them.
+  static constexpr std::uint64_t pending_base = std::uint64_t(1) << 40;
+  std::vector<std::array<std::uint64_t, 3>> finish_open();
 
   std::uint64_t vertices_handed_out() const { return emitted_; }
   std::uint64_t triangles_handed_out() const { return triangles_out_; }
@@ -75,6 +85,7 @@ class SlabMesher {
   MeshMethod method_;
   MeshOptions options_;
   Index nz_;
+  Index first_layer_ = 0;
   Index next_z_ = 0;               // the z0 the next call must give
   std::uint64_t emitted_ = 0;      // vertices handed out
   std::uint64_t triangles_out_ = 0;
