@@ -49,6 +49,10 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(ZLIB REQUIRED)
 # DICOM's compressed transfer syntaxes (libgdcm-dev; src/io/dicom_decompression.cpp).
 find_package(GDCM REQUIRED)
+# extract under mpirun (apps/isomesh/distributed_extraction.h), when MPI is
+# there (libopenmpi-dev); the build works without it.
+find_package(MPI COMPONENTS CXX)
+set(ISOMESH_WITH_MPI ${MPI_CXX_FOUND})
 
 # Our libraries are static (a dependency's config turns shared libraries on).
 set(BUILD_SHARED_LIBS OFF)

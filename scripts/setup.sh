@@ -8,6 +8,8 @@ packages=(
   libgtest-dev libbenchmark-dev
   # DICOM's compressed transfer syntaxes, and gdcmconv for the test series.
   libgdcm-dev libgdcm-tools
+  # extract under mpirun, and its tests (VTK's packages bring libopenmpi-dev already).
+  libopenmpi-dev openmpi-bin
   # isomesh view and its tests: a virtual X server (xvfb-run needs xauth,
   # only recommended by xvfb) and Mesa's software OpenGL for VTK.
   xvfb xauth libgl1-mesa-dri

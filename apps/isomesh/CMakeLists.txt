@@ -8,12 +8,30 @@ add_library(isomesh_cli STATIC cli_main.cpp extract_command.cpp streamed_extract
   forwarding.cpp component_options.cpp listing_commands.cpp vector_options.cpp patient_frame.cpp camera_options.cpp compare_picture.cpp
   labels_command.cpp label_selection.cpp)
 target_include_directories(isomesh_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+if(ISOMESH_WITH_MPI)
+  target_compile_definitions(isomesh_cli PRIVATE ISOMESH_BUILT_WITH_MPI)  # --version says so
+endif()
 target_link_libraries(isomesh_cli PUBLIC CLI11::CLI11 isomesh_io isomesh_render isomesh_mesher isomesh_mesh isomesh_volume isomesh_field
   isomesh_core PRIVATE isomesh_peers isomesh_peers_vdb isomesh_peers_cgal nlohmann_json::nlohmann_json isomesh_build_options)
 
-add_executable(isomesh-full main.cpp)
+# extract under mpirun (distributed_extraction.h): isomesh-full alone links
+# MPI, when the build finds it (Debian's libopenmpi-dev); the front end hands
+# such runs on, and its stand-ins (front_stand_ins.cpp) say one process.
+if(ISOMESH_WITH_MPI)
+  add_library(isomesh_cli_mpi OBJECT mpi_session.cpp distributed_extraction.cpp)
+  target_compile_definitions(isomesh_cli_mpi PRIVATE ISOMESH_HAVE_MPI)
+  target_link_libraries(isomesh_cli_mpi PRIVATE isomesh_cli MPI::MPI_CXX isomesh_build_options)
+else()
+  add_library(isomesh_cli_mpi OBJECT mpi_session.cpp distributed_stand_in.cpp)
+  target_link_libraries(isomesh_cli_mpi PRIVATE isomesh_cli isomesh_build_options)
+endif()
+
+add_executable(isomesh-full main.cpp $<TARGET_OBJECTS:isomesh_cli_mpi>)
 set_target_properties(isomesh-full PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 target_link_libraries(isomesh-full PRIVATE isomesh_cli isomesh_build_options)
+if(ISOMESH_WITH_MPI)
+  target_link_libraries(isomesh-full PRIVATE MPI::MPI_CXX)
+endif()
 target_link_options(isomesh-full PRIVATE -Wl,--as-needed)
 
 # The front end. Its stand-ins (the io layer's and front_stand_ins.cpp) come

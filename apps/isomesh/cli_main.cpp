@@ -20,7 +20,11 @@ int run_cli(int argc, char** argv, const std::function<void(CLI::App&)>& add_com
   install_interrupt_cleanup();
   CLI::App app{"isomesh: turns density fields (procedural scenes, scans) into meshes, and measures them."};
   app.require_subcommand(1);
+#ifdef ISOMESH_BUILT_WITH_MPI
+  app.set_version_flag("--version", "isomesh " ISOMESH_VERSION_STRING " (with MPI: extract under mpirun)");
+#else
   app.set_version_flag("--version", "isomesh " ISOMESH_VERSION_STRING);
+#endif
   // Options of every command, given before or after the command's name.
   app.fallthrough();
   // Flag callbacks run while parsing, before any command runs.

@@ -3,7 +3,9 @@
 //                 [--vertex-rule separated|raw] [--nan-as outside|inside] [--inf-as sign|outside|inside]
 #include "extract_command.h"
 
+#include "distributed_extraction.h"
 #include "memory_size.h"
+#include "mpi_session.h"
 #include "streamed_extraction.h"
 #include "isomesh/io/slab_reader.h"
 #include "isomesh/io/streamed_mesh_writer.h"
@@ -138,7 +140,8 @@ std::string stream_conflicts(const ExtractArgs& args, MeshFormat format) {
 }
 
 std::optional<StreamPlan> stream_plan(const ExtractArgs& args, MeshFormat format) {
-  const bool asked = !args.memory_limit.empty() || args.slab_height > 0;
+  // Under mpirun with several ranks the work is shared: streamed by nature.
+  const bool asked = !args.memory_limit.empty() || args.slab_height > 0 || mpi_world().size > 1;
   StreamPlan plan;
   if (!args.memory_limit.empty()) {
     const auto limit = parse_memory_size(args.memory_limit);
@@ -167,17 +170,70 @@ std::optional<StreamPlan> stream_plan(const ExtractArgs& args, MeshFormat format
   }
   const std::string conflicts = stream_conflicts(args, format);
   if (!conflicts.empty()) {
+    if (mpi_world().size > 1) throw InputError("extract under mpirun: a mesh shared between ranks cannot have " + conflicts);
     if (!plan.automatic) throw InputError("--memory-limit: a streamed mesh cannot have " + conflicts);
     std::cerr << "isomesh extract: warning: the volume (" << memory_size_text(in_core_estimate(g))
               << " in memory) may not fit in the " << memory_size_text(*available_memory())
               << " free; it is read whole, since streaming it (--memory-limit) cannot have " << conflicts << "\n";
     return std::nullopt;
   }
-  if (plan.limit == 0) plan.limit = *available_memory() / 2;
+  if (mpi_world().size > 1 && args.ascii) throw InputError("extract under mpirun: the shared file is binary PLY (no --ascii)");
+  if (plan.limit == 0) plan.limit = available_memory().value_or(std::uint64_t(1) << 31) / 2 / std::uint64_t(mpi_world().size);
   return plan;
 }
 
+void run_distributed_extract(const ExtractArgs& args, StreamPlan& plan, MeshMethod method) {
+  const MpiWorld& world = mpi_world();
+  ThreadLimit limit(args.grid.threads);
+  const GridGeometry g = plan.reader->geometry();
+  SlabPlan slabs;
+  slabs.height = args.slab_height;
+  slabs.memory_limit = plan.limit;
+  slabs.sample_bytes = plan.reader->sample_bytes();
+  MeshOptions mopt = args.grid.mesh_options();
+  mopt.progress = {};
+  const auto t0 = std::chrono::steady_clock::now();
+  DistributedFigures f;
+  try {
+    f = extract_distributed(*plan.reader, args.input, *args.iso, method, mopt, slabs, args.output, true);
+  } catch (const RankFailed&) {
+    std::exit(2);  // another rank failed and said why
+  }
+  if (world.rank != 0) return;
+  const double wall = seconds_since(t0);
+  Report r;
+  r.add("input", args.input, args.input + " (volume file, shared between " + std::to_string(world.size) + " ranks)");
+  add_grid(r, g);
+  add_volume_file(r, plan.info);
+  r.add("method", args.method);
+  r.add("iso", *args.iso, format_number(*args.iso, 9));
+  nlohmann::json ranks = nlohmann::json::array();
+  std::string lines;
+  for (const RankFigures& k : f.ranks) {
+    ranks.push_back({{"rank", k.rank}, {"layers", {k.z0, k.z1}}, {"slabs", k.slabs}, {"bytes_read", k.bytes_read},
+                     {"vertices", k.vertices}, {"triangles", k.triangles}, {"bytes_written", k.bytes_written},
+                     {"seconds", {{"read", k.read_seconds}, {"mesh", k.mesh_seconds}, {"write", k.write_seconds}, {"wait", k.wait_seconds}}}});
+    lines += "\n  rank " + std::to_string(k.rank) + ": cell layers " + std::to_string(k.z0) + ".." + std::to_string(k.z1) + ", " +
+             memory_size_text(k.bytes_read) + " read, " + std::to_string(k.triangles) + " triangles, read " +
+             format_number(k.read_seconds, 3) + " s, mesh " + format_number(k.mesh_seconds, 3) + " s, write " +
+             format_number(k.write_seconds, 3) + " s, wait " + format_number(k.wait_seconds, 3) + " s";
+  }
+  r.add("ranks", world.size, std::to_string(world.size) + " (slabs along z, one per rank)" + lines);
+  r.add_json("rank_figures", ranks);
+  r.add("vertices", f.vertices);
+  r.add("triangles", f.triangles);
+  r.add("seconds", {{"wall", wall}}, "wall " + format_number(wall, 3));
+  r.add("area", f.area, format_number(f.area, 8));
+  r.add_json("signed_volume", f.volume);
+  r.add("volume", f.volume, format_number(f.volume, 8) + " (signed; closed or not is not counted across ranks)");
+  r.add("components", nullptr, "not counted: they need the whole mesh, which no rank holds");
+  r.add("output", args.output);
+  if (!args.quiet) r.print(summary_stream({args.output, args.stats}));
+  if (!args.stats.empty()) r.save(args.stats);
+}
+
 void run_streamed_extract(const ExtractArgs& args, StreamPlan& plan, MeshMethod method, MeshFormat format) {
+  if (mpi_world().size > 1) return run_distributed_extract(args, plan, method);
   ThreadLimit limit(args.grid.threads);
   ProgressLine progress("extract", args.quiet);
   const GridGeometry g = plan.reader->geometry();
@@ -260,7 +316,16 @@ void run_extract(const ExtractArgs& args) {
   if (args.iso && !std::isfinite(*args.iso)) throw InputError("--iso: the threshold must be a finite number");
   check_distinct_outputs({{"-o", args.output}, {"--stats", args.stats}, {"--save-volume", args.save_volume}});
   const MeshMethod method = mesh_method_from_name(args.method);
-  if (std::optional<StreamPlan> plan = stream_plan(args, *format)) return run_streamed_extract(args, *plan, method, *format);
+  std::optional<StreamPlan> plan;
+  try {
+    plan = stream_plan(args, *format);
+  } catch (const InputError&) {
+    // Under mpirun every rank meets the same bad input here: rank 0 says it.
+    if (mpi_world().size > 1 && mpi_world().rank != 0) std::exit(2);
+    throw;
+  }
+  if (plan) return run_streamed_extract(args, *plan, method, *format);
+  if (mpi_world().size > 1) throw InputError("extract under mpirun: " + args.input + " is meshed whole; give a raw or NRRD file");
   ThreadLimit limit(args.grid.threads);
   ProgressLine progress("extract", args.quiet);
 

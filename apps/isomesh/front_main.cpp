@@ -7,6 +7,7 @@
 #include "cli_main.h"
 #include "command_summaries.h"
 #include "extract_command.h"
+#include "mpi_session.h"
 #include "forwarding.h"
 #include "info_command.h"
 #include "listing_commands.h"
@@ -19,6 +20,8 @@ int main(int argc, char** argv) {
   using namespace isomesh::cli;
   const std::string command = command_name(argc, argv);
   if (command == "view") run_sibling("isomesh-view", argv);
+  // Under mpirun the ranks share the work in isomesh-full, which links MPI.
+  if (launched_by_mpirun() && command == "extract") run_sibling("isomesh-full", argv);
   const bool runs_here = command == "info" || command == "extract" || command == "scenes" || command == "formats";
   if (!runs_here) {
     for (const CommandSummary& c : kCommandSummaries) {

@@ -2,6 +2,8 @@
 // sparse grid is OpenVDB's: `extract --sparse` goes on to isomesh-full
 // before any work. Only load_sparse_input makes a SparseInput, so the
 // members below it are never reached here.
+#include "distributed_extraction.h"
+#include "mpi_session.h"
 #include "sparse_input.h"
 
 #include "isomesh/io/without_libraries.h"
@@ -29,5 +31,17 @@ bool SparseInput::has_active_blocks() const { unreachable(); }
 IndexedMesh SparseInput::mesh(double, MeshMethod, const MeshOptions&) const { unreachable(); }
 void SparseInput::save(const std::string&) const { unreachable(); }
 void SparseInput::add_to(Report&) const { unreachable(); }
+
+// One process: the front end hands runs under mpirun to isomesh-full.
+namespace {
+const MpiWorld one_process;
+}  // namespace
+void start_mpi_if_launched(int*, char***) {}
+const MpiWorld& mpi_world() { return one_process; }
+bool built_with_mpi() { return false; }
+DistributedFigures extract_distributed(SlabReader&, const std::string&, double, MeshMethod, const MeshOptions&, const SlabPlan&,
+                                       const std::filesystem::path&, bool) {
+  unreachable();
+}
 
 }  // namespace isomesh::cli

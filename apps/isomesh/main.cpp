@@ -8,11 +8,13 @@
 #include "info_command.h"
 #include "labels_command.h"
 #include "listing_commands.h"
+#include "mpi_session.h"
 #include "render_command.h"
 #include "sweep_command.h"
 
 int main(int argc, char** argv) {
   isomesh::cli::forward_view_command(argc, argv);
+  isomesh::cli::start_mpi_if_launched(&argc, &argv);
   return isomesh::cli::run_cli(argc, argv, [](CLI::App& app) {
     isomesh::cli::add_extract_command(app);
     isomesh::cli::add_labels_command(app);

@@ -55,6 +55,20 @@ void write_mesh(const std::filesystem::path& path, const IndexedMesh& mesh, cons
   out.commit();
 }
 
+std::string ply_binary_header(std::uint64_t vertices, std::uint64_t triangles, bool normals) {
+  const detail::MeshEncoding e;
+  return detail::ply_header(std::size_t(vertices), std::size_t(triangles), normals, e);
+}
+
+void ply_binary_vertices(ByteSink& sink, const Vec3f* positions, const Vec3f* normals, std::size_t count) {
+  detail::encode_ply_vertices(sink, positions, normals, count, false);
+}
+
+void ply_binary_faces(ByteSink& sink, const Triangle* triangles, std::size_t count) {
+  const detail::MeshEncoding e;
+  detail::encode_ply_faces(sink, triangles, count, e);
+}
+
 void write_mesh(const std::filesystem::path& path, const TriMesh& mesh, const MeshWriteOptions& options) {
   write_mesh(path, to_indexed(mesh), options);
 }

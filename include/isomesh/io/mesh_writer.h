@@ -54,6 +54,14 @@ struct MeshWriteOptions {
 // be made and WriteError if writing fails.
 void write_mesh(const std::filesystem::path& path, const IndexedMesh& mesh, const MeshWriteOptions& options = {});
 void write_mesh(const std::filesystem::path& path, const TriMesh& mesh, const MeshWriteOptions& options = {});
+
+// A binary PLY made of pieces that several writers put at their offsets
+// (extract under mpirun): the header for the final counts (with vertex
+// normals or without), and the bytes of a run of vertices (12 or 24 bytes
+// each) or of triangles (13 bytes each), exactly as write_mesh writes them.
+std::string ply_binary_header(std::uint64_t vertices, std::uint64_t triangles, bool normals);
+void ply_binary_vertices(ByteSink& sink, const Vec3f* positions, const Vec3f* normals, std::size_t count);
+void ply_binary_faces(ByteSink& sink, const Triangle* triangles, std::size_t count);
 // The same bytes into any sink (tests write to memory).
 void write_mesh(ByteSink& sink, MeshFormat format, const IndexedMesh& mesh, const MeshWriteOptions& options = {});
 

@@ -1,0 +1,242 @@
+#include "distributed_extraction.h"
+
+#include "mpi_session.h"
+
+#include "isomesh/core/error.h"
+#include "isomesh/io/byte_sink.h"
+#include "isomesh/io/mesh_writer.h"
+#include "isomesh/io/output_file.h"
+#include "isomesh/mesh/measures.h"
+
+#include <glm/geometric.hpp>
+#include <mpi.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <limits>
+
+namespace isomesh::cli {
+namespace {
+
+double since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+// Whether every rank got here without an error (collective).
+bool all_ok(bool ok) {
+  int mine = ok ? 1 : 0, all = 0;
+  MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+  return all == 1;
+}
+
+// Bytes at `offset` of the shared file, in pieces MPI's int counts hold.
+void write_at(MPI_File file, std::uint64_t offset, const std::string& bytes, const std::filesystem::path& output) {
+  constexpr std::size_t kPiece = std::size_t(1) << 30;
+  for (std::size_t done = 0; done < bytes.size(); done += kPiece) {
+    const int n = int(std::min(kPiece, bytes.size() - done));
+    MPI_Status status;
+    if (MPI_File_write_at(file, MPI_Offset(offset + done), bytes.data() + done, n, MPI_BYTE, &status) != MPI_SUCCESS)
+      throw WriteError(output_name(output) + ": MPI-IO could not write " + std::to_string(n) + " bytes at " +
+                       std::to_string(offset + done));
+  }
+}
+
+}  // namespace
+
+DistributedFigures extract_distributed(SlabReader& reader, const std::string& source, double iso, MeshMethod method,
+                                       const MeshOptions& options, const SlabPlan& plan, const std::filesystem::path& output,
+                                       bool normals) {
+  const MpiWorld& world = mpi_world();
+  const GridGeometry& g = reader.geometry();
+  const Index cells = g.nz() - 1;
+  const int r = world.rank, n = world.size;
+  RankFigures mine;
+  mine.rank = r;
+  mine.z0 = cells * r / n;
+  mine.z1 = cells * (r + 1) / n;
+
+  // Each rank meshes its slab into memory, numbered from 0.
+  std::vector<Vec3f> positions, vertex_normals;
+  std::vector<Triangle> closed;                          // triangles whose vertices are all this rank's
+  std::vector<std::array<std::uint64_t, 3>> open;        // the last ones, some vertices on the rank above
+  std::vector<std::uint64_t> bottom;                     // this rank's bottom face, for the rank below
+  std::string failure;
+  try {
+    if (n > cells) throw InputError(source + ": " + std::to_string(n) + " ranks for " + std::to_string(cells) +
+                                    " cell layers: at most one rank per layer");
+    SlabMesher mesher(g, iso, method, options, Index(mine.z0));
+    reader.skip_layers(mesher.window_first(Index(mine.z0)));
+    StreamedFigures f;
+    bool first_call = true;
+    mesh_slabs(reader, mesher, plan, Index(mine.z0), Index(mine.z1), source, f, [&](SlabOutput& out) {
+      positions.insert(positions.end(), out.positions.begin(), out.positions.end());
+      vertex_normals.insert(vertex_normals.end(), out.normals.begin(), out.normals.end());
+      closed.insert(closed.end(), out.triangles.begin(), out.triangles.end());
+      if (first_call) bottom = out.bottom_face;
+      first_call = false;
+    });
+    if (mine.z1 == cells) {
+      SlabOutput out;
+      mesher.finish(out);
+      closed.insert(closed.end(), out.triangles.begin(), out.triangles.end());
+    } else {
+      open = mesher.finish_open();
+    }
+    mine.bytes_read = f.bytes_read;
+    mine.read_seconds = f.read_seconds;
+    mine.mesh_seconds = f.mesh_seconds;
+    mine.slabs = std::uint64_t(f.slabs);
+  } catch (const std::exception& e) {
+    failure = e.what();
+  }
+  if (!all_ok(failure.empty())) {
+    if (!failure.empty()) throw InputError(failure);
+    throw RankFailed{};
+  }
+
+  // Numbering: exclusive scans of the counts, the totals to everyone.
+  auto t = std::chrono::steady_clock::now();
+  std::uint64_t counts[2] = {positions.size(), closed.size() + open.size()}, offsets[2] = {0, 0}, totals[2] = {0, 0};
+  MPI_Exscan(counts, offsets, 2, MPI_UINT64_T, MPI_SUM, MPI_COMM_WORLD);
+  if (r == 0) offsets[0] = offsets[1] = 0;  // Exscan leaves rank 0's undefined
+  MPI_Allreduce(counts, totals, 2, MPI_UINT64_T, MPI_SUM, MPI_COMM_WORLD);
+  mine.vertices = counts[0];
+  mine.triangles = counts[1];
+  // The bottom face goes down, numbered; the top face comes up.
+  for (std::uint64_t& v : bottom) v += offsets[0];
+  std::vector<std::uint64_t> top;
+  if (r > 0) {
+    const std::uint64_t size = bottom.size();
+    MPI_Send(&size, 1, MPI_UINT64_T, r - 1, 1, MPI_COMM_WORLD);
+    MPI_Send(bottom.data(), int(bottom.size()), MPI_UINT64_T, r - 1, 2, MPI_COMM_WORLD);
+  }
+  if (r + 1 < n) {
+    std::uint64_t size = 0;
+    MPI_Recv(&size, 1, MPI_UINT64_T, r + 1, 1, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    top.resize(std::size_t(size));
+    MPI_Recv(top.data(), int(size), MPI_UINT64_T, r + 1, 2, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  }
+  mine.wait_seconds += since(t);
+
+  // The triangles in the whole mesh's numbers; the area and volume terms.
+  t = std::chrono::steady_clock::now();
+  const bool with_normals = normals && !vertex_normals.empty();
+  const std::uint64_t header_normals_flag = with_normals ? 1 : 0;
+  std::uint64_t any_normals = 0;
+  MPI_Allreduce(&header_normals_flag, &any_normals, 1, MPI_UINT64_T, MPI_MAX, MPI_COMM_WORLD);
+  std::vector<Triangle> numbered(closed.size() + open.size());
+  for (std::size_t f = 0; f < closed.size(); ++f)
+    for (int c = 0; c < 3; ++c) numbered[f][c] = VertexId(closed[f][c] + offsets[0]);
+  for (std::size_t f = 0; f < open.size(); ++f)
+    for (int c = 0; c < 3; ++c) {
+      const std::uint64_t v = open[f][c];
+      numbered[closed.size() + f][c] =
+          VertexId(v >= SlabMesher::pending_base ? top.at(std::size_t(v - SlabMesher::pending_base)) : v + offsets[0]);
+    }
+  StringSink vertex_bytes, face_bytes;
+  ply_binary_vertices(vertex_bytes, positions.data(), any_normals ? vertex_normals.data() : nullptr, positions.size());
+  ply_binary_faces(face_bytes, numbered.data(), numbered.size());
+
+  // One file, under a temporary name in the output's folder until whole.
+  std::string temp;
+  if (r == 0) {
+    const std::filesystem::path out = std::filesystem::absolute(output);
+    temp = (out.parent_path() / ("." + out.filename().string() + ".isomesh-mpi-" + std::to_string(::getpid()))).string();
+  }
+  std::uint64_t temp_size = temp.size();
+  MPI_Bcast(&temp_size, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD);
+  temp.resize(std::size_t(temp_size));
+  MPI_Bcast(temp.data(), int(temp_size), MPI_CHAR, 0, MPI_COMM_WORLD);
+  MPI_File file;
+  if (MPI_File_open(MPI_COMM_WORLD, temp.c_str(), MPI_MODE_CREATE | MPI_MODE_WRONLY, MPI_INFO_NULL, &file) != MPI_SUCCESS)
+    throw OutputError(output_name(output) + ": MPI-IO cannot create " + temp);
+  const std::string header = ply_binary_header(totals[0], totals[1], any_normals != 0);
+  const std::uint64_t vertex_size = any_normals ? 24 : 12;
+  try {
+    if (r == 0) write_at(file, 0, header, output);
+    write_at(file, header.size() + offsets[0] * vertex_size, vertex_bytes.bytes(), output);
+    write_at(file, header.size() + totals[0] * vertex_size + offsets[1] * 13, face_bytes.bytes(), output);
+    failure.clear();
+  } catch (const std::exception& e) {
+    failure = e.what();
+  }
+  MPI_File_close(&file);
+  mine.bytes_written = vertex_bytes.bytes().size() + face_bytes.bytes().size() + (r == 0 ? header.size() : 0);
+  mine.write_seconds = since(t);
+  t = std::chrono::steady_clock::now();
+  const bool written = all_ok(failure.empty());
+  if (r == 0) {
+    if (written) {
+      std::error_code ec;
+      std::filesystem::rename(temp, output, ec);
+      if (ec) failure = output_name(output) + ": cannot rename " + temp + " into place (" + ec.message() + ")";
+    }
+    if (!written || !failure.empty()) std::filesystem::remove(temp);
+  }
+  const bool placed = all_ok(failure.empty());
+  mine.wait_seconds += since(t);
+  if (!placed) {
+    if (!failure.empty()) throw WriteError(failure);
+    throw RankFailed{};
+  }
+
+  // Figures: sums over ranks (the volume about the vertices' box centre, as measure_mesh).
+  double local[6] = {0, 0, 0, 0, 0, 0};  // area, det, cross x y z, unused
+  double lo[3] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+                  std::numeric_limits<double>::infinity()};
+  double hi[3] = {-lo[0], -lo[1], -lo[2]};
+  for (const Vec3f& p : positions)
+    for (int c = 0; c < 3; ++c)
+      if (std::isfinite(p[c])) lo[c] = std::min(lo[c], double(p[c])), hi[c] = std::max(hi[c], double(p[c]));
+  double glo[3], ghi[3];
+  MPI_Allreduce(lo, glo, 3, MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD);
+  MPI_Allreduce(hi, ghi, 3, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  const Vec3 centre = glo[0] <= ghi[0] ? 0.5 * (Vec3(glo[0], glo[1], glo[2]) + Vec3(ghi[0], ghi[1], ghi[2])) : Vec3(0.0);
+  // A triangle's vertices on the rank above are not here: the rank above's
+  // bottom-face positions are needed for the open triangles' terms.
+  std::vector<float> above_positions;
+  {
+    std::vector<float> mine_bottom;
+    for (std::uint64_t v : bottom) {
+      const Vec3f& p = positions[std::size_t(v - offsets[0])];
+      mine_bottom.insert(mine_bottom.end(), {p.x, p.y, p.z});
+    }
+    if (r > 0) MPI_Send(mine_bottom.data(), int(mine_bottom.size()), MPI_FLOAT, r - 1, 3, MPI_COMM_WORLD);
+    if (r + 1 < n) {
+      above_positions.resize(top.size() * 3);
+      MPI_Recv(above_positions.data(), int(above_positions.size()), MPI_FLOAT, r + 1, 3, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    }
+  }
+  const auto position = [&](std::uint64_t local_or_pending) {
+    if (local_or_pending >= SlabMesher::pending_base) {
+      const std::size_t k = std::size_t(local_or_pending - SlabMesher::pending_base) * 3;
+      return Vec3(above_positions[k], above_positions[k + 1], above_positions[k + 2]) - centre;
+    }
+    return Vec3(positions[std::size_t(local_or_pending)]) - centre;
+  };
+  const auto add = [&](std::uint64_t a, std::uint64_t b, std::uint64_t c) {
+    const Vec3 p = position(a), q = position(b), s = position(c);
+    local[0] += 0.5 * glm::length(glm::cross(q - p, s - p));
+    local[1] += glm::dot(p, glm::cross(q, s));
+  };
+  for (const Triangle& tri : closed) add(tri[0], tri[1], tri[2]);
+  for (const auto& tri : open) add(tri[0], tri[1], tri[2]);
+  double sums[2] = {0, 0};
+  MPI_Allreduce(local, sums, 2, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+
+  DistributedFigures out;
+  out.vertices = totals[0];
+  out.triangles = totals[1];
+  out.area = sums[0];
+  out.volume = sums[1] / 6.0;
+  out.ranks.resize(r == 0 ? std::size_t(n) : 0);
+  MPI_Gather(&mine, int(sizeof mine), MPI_BYTE, out.ranks.data(), int(sizeof mine), MPI_BYTE, 0, MPI_COMM_WORLD);
+  return out;
+}
+
+}  // namespace isomesh::cli

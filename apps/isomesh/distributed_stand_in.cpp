@@ -1,0 +1,13 @@
+// Without MPI: extract under mpirun says so (distributed_extraction.h).
+#include "distributed_extraction.h"
+
+#include "isomesh/core/error.h"
+
+namespace isomesh::cli {
+
+DistributedFigures extract_distributed(SlabReader&, const std::string&, double, MeshMethod, const MeshOptions&, const SlabPlan&,
+                                       const std::filesystem::path&, bool) {
+  throw InputError("this isomesh was built without MPI (libopenmpi-dev): it cannot share extract between ranks");
+}
+
+}  // namespace isomesh::cli

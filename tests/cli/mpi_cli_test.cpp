@@ -1,0 +1,120 @@
+// `mpirun -np N isomesh extract`: the ranks' shared file is the
+// single-process output byte for byte, at N = 1 to 4 (oversubscribed on this
+// 2-core machine), for mc and mc33, raw and NRRD (gzip: each rank inflates
+// up to its slab) inputs, with ranks meshing their slab in one piece or in
+// slabs of their own; the report names every rank's slab; a bad input is one
+// line from rank 0 and no file. Skipped where mpirun or an MPI build is missing.
+#include "cli_runner.h"
+
+#include <nlohmann/json.hpp>
+#include <zlib.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <random>
+#include <string>
+
+namespace {
+
+using Result = isomesh::test::CliResult;
+
+constexpr int kNx = 21, kNy = 18, kNz = 31;
+// OpenMPI refuses root without these (CI runs as root).
+const char* const kMpiEnv = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1";
+
+std::string ball_samples() {
+  std::mt19937 rng(9);
+  std::string out;
+  for (int k = 0; k < kNz; ++k)
+    for (int j = 0; j < kNy; ++j)
+      for (int i = 0; i < kNx; ++i) {
+        const double r = std::sqrt(std::pow(i - 10.2, 2) + std::pow(j - 8.7, 2) + std::pow(k - 15.1, 2));
+        out += char(std::clamp(240.0 - 15.0 * r + double(rng() % 40), 0.0, 255.0));
+      }
+  return out;
+}
+
+std::string gzipped(const std::string& data) {
+  z_stream z{};
+  EXPECT_EQ(deflateInit2(&z, 6, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY), Z_OK);
+  std::string out(deflateBound(&z, uLong(data.size())) + 64, '\0');
+  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(data.data()));
+  z.avail_in = uInt(data.size());
+  z.next_out = reinterpret_cast<Bytef*>(out.data());
+  z.avail_out = uInt(out.size());
+  EXPECT_EQ(deflate(&z, Z_FINISH), Z_STREAM_END);
+  out.resize(out.size() - z.avail_out);
+  deflateEnd(&z);
+  return out;
+}
+
+class MpiCli : public isomesh::test::CliTest {
+ protected:
+  void SetUp() override {
+    CliTest::SetUp();
+    if (std::system("command -v mpirun > /dev/null") != 0) GTEST_SKIP() << "mpirun (openmpi-bin) is missing";
+    const Result probe = run("--version");
+    if (probe.out.find("MPI") == std::string::npos) GTEST_SKIP() << "this isomesh was built without MPI: " << probe.out;
+  }
+  Result mpirun(int np, const std::string& args) const {
+    return run_executable("mpirun", "--oversubscribe -np " + std::to_string(np) + " " + std::string(ISOMESH_EXE) + " " + args,
+                          kMpiEnv);
+  }
+  void put(const std::string& name, const std::string& bytes) const {
+    std::ofstream(path(name), std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
+  }
+};
+
+TEST_F(MpiCli, EveryRankCountWritesTheSingleProcessBytes) {
+  const std::string samples = ball_samples();
+  put("ball.raw", samples);
+  const std::string sizes = std::to_string(kNx) + " " + std::to_string(kNy) + " " + std::to_string(kNz);
+  put("ball.nrrd", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: " + sizes +
+                       "\nspace: right-anterior-superior\nspace directions: (0.5,0,0) (0,0.5,0.2) (0,-0.1,1.5)\n"
+                       "space origin: (1,2,3)\nencoding: gzip\n\n" + gzipped(samples));
+  const std::string raw = path("ball.raw") + " --raw-dims " + std::to_string(kNx) + "," + std::to_string(kNy) + "," +
+                          std::to_string(kNz) + " --raw-type uint8";
+  for (const std::string input : {raw, path("ball.nrrd")})
+    for (const std::string method : {"mc", "mc33"}) {
+      SCOPED_TRACE(input + " " + method);
+      const std::string common = "extract " + input + " --iso 110 --method " + method;
+      const Result one = run(common + " -q -o " + path("one.ply"));
+      ASSERT_EQ(one.exit_code, 0) << one.err;
+      const std::string expected = slurp(path("one.ply"));
+      for (int np = 1; np <= 4; ++np)
+        for (const std::string slabs : {"", " --slab-height 2"}) {
+          SCOPED_TRACE("np " + std::to_string(np) + slabs);
+          const Result r = mpirun(np, common + slabs + " -o " + path("shared.ply") + " --stats " + path("shared.json"));
+          ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+          EXPECT_EQ(slurp(path("shared.ply")), expected);
+          if (np > 1) {
+            std::ifstream f(path("shared.json"));
+            const nlohmann::json s = nlohmann::json::parse(f);
+            EXPECT_EQ(s["ranks"], np);
+            ASSERT_EQ(s["rank_figures"].size(), std::size_t(np));
+            EXPECT_EQ(s["rank_figures"][0]["layers"][0], 0);
+            EXPECT_EQ(s["rank_figures"][np - 1]["layers"][1], kNz - 1);
+          }
+        }
+    }
+}
+
+TEST_F(MpiCli, BadInputIsOneLineFromRankZeroAndNoFile) {
+  put("short.raw", std::string(100, '\0'));
+  const Result r = mpirun(3, "extract " + path("short.raw") + " --raw-dims 10,10,10 --raw-type uint8 --iso 1 -o " + path("x.ply"));
+  EXPECT_NE(r.exit_code, 0);
+  // One rank says it (mpirun adds its own lines, and may stop the other ranks with SIGTERM).
+  EXPECT_NE(r.err.find("900 bytes short"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("900 bytes short"), r.err.rfind("900 bytes short")) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(path("x.ply")));
+  // More ranks than cell layers.
+  put("thin.raw", std::string(10 * 10 * 3, '\x05'));
+  const Result t = mpirun(3, "extract " + path("thin.raw") + " --raw-dims 10,10,3 --raw-type uint8 --iso 1 -o " + path("x.ply"));
+  EXPECT_NE(t.exit_code, 0);
+  EXPECT_NE(t.err.find("3 ranks for 2 cell layers"), std::string::npos) << t.err;
+  EXPECT_FALSE(std::filesystem::exists(path("x.ply")));
+}
+
+}  // namespace
