@@ -5,6 +5,7 @@
 
 #include "distributed_extraction.h"
 #include "memory_size.h"
+#include "peak_memory.h"
 #include "mpi_session.h"
 #include "streamed_extraction.h"
 #include "isomesh/io/slab_reader.h"
@@ -188,7 +189,9 @@ void run_distributed_extract(const ExtractArgs& args, StreamPlan& plan, MeshMeth
   const GridGeometry g = plan.reader->geometry();
   SlabPlan slabs;
   slabs.height = args.slab_height;
-  slabs.memory_limit = plan.limit;
+  // As run_streamed_extract's.
+  const std::uint64_t held = resident_bytes() + (std::uint64_t(64) << 20);
+  slabs.memory_limit = plan.limit > held ? (plan.limit - held) / 5 * 4 : plan.limit / 4;  // a fifth for the allocator's slack
   slabs.sample_bytes = plan.reader->sample_bytes();
   MeshOptions mopt = args.grid.mesh_options();
   mopt.progress = {};
@@ -239,7 +242,11 @@ void run_streamed_extract(const ExtractArgs& args, StreamPlan& plan, MeshMethod 
   const GridGeometry g = plan.reader->geometry();
   SlabPlan slabs;
   slabs.height = args.slab_height;
-  slabs.memory_limit = plan.limit;
+  // The slabs get what the process does not hold already (its code, the
+  // libraries, 64 MiB of buffers), less a fifth: measured peaks at 1 GiB
+  // were 7% above the limit without it (docs/large-volumes.md).
+  const std::uint64_t held = resident_bytes() + (std::uint64_t(64) << 20);
+  slabs.memory_limit = plan.limit > held ? (plan.limit - held) / 5 * 4 : plan.limit / 4;  // a fifth for the allocator's slack
   slabs.sample_bytes = plan.reader->sample_bytes();
   const double iso = *args.iso;
   MeshOptions mopt = args.grid.mesh_options();

@@ -107,7 +107,7 @@ void mesh_slabs(SlabReader& reader, SlabMesher& mesher, const SlabPlan& plan, In
   // Without a height given, each slab's comes from the memory limit and the
   // mesh bytes per layer seen so far (a guess of one triangle per 50 samples
   // before the first slab), twice for safety.
-  double mesh_per_layer = double(layer) / 50.0 * 60.0;
+  double mesh_per_layer = double(layer) / 50.0 * 180.0;
   for (Index z0 = z_begin; z0 < z_end;) {
     const Index height = plan.height > 0 ? plan.height : slab_height_for(g, plan.sample_bytes, plan.memory_limit, 2.0 * mesh_per_layer);
     f.slab_height = std::max(f.slab_height, height);
@@ -145,8 +145,13 @@ void mesh_slabs(SlabReader& reader, SlabMesher& mesher, const SlabPlan& plan, In
     t = std::chrono::steady_clock::now();
     mesher.add(z0, z1, window, out);
     f.mesh_seconds += since(t);
-    // Mesh bytes of this call: its vertices (with normals) and triangles, about one slab's worth.
-    const double bytes = double(out.positions.size()) * 24.0 + double(out.triangles.size()) * (12.0 + 24.0);
+    // Mesh bytes of this call, about one slab's worth: per triangle its copies
+    // (the slab's mesh, the output, waiting for the next slab, the edge
+    // tally's copy, the encoded bytes) and measure_mesh's work, about 120
+    // bytes; per vertex about as much again (positions and normals in the
+    // same places). Measured: 2.1 GiB peak at --memory-limit 2G on the 6 GiB
+    // head with 48 bytes a triangle assumed (docs/large-volumes.md).
+    const double bytes = double(out.positions.size()) * 120.0 + double(out.triangles.size()) * 120.0;
     if (out.triangles.size() > 0) mesh_per_layer = std::max(mesh_per_layer * 0.5, bytes / double(z1 - z0));
     take(out);
     out.clear();
