@@ -54,6 +54,9 @@ class MpiCli : public isomesh::test::CliTest {
  protected:
   void SetUp() override {
     CliTest::SetUp();
+#ifdef ISOMESH_UNDER_SANITIZERS
+    GTEST_SKIP() << "under the sanitizers: OpenMPI's allocations that outlive MPI_Finalize are leaks to LeakSanitizer";
+#endif
     if (std::system("command -v mpirun > /dev/null") != 0) GTEST_SKIP() << "mpirun (openmpi-bin) is missing";
     const Result probe = run("--version");
     if (probe.out.find("MPI") == std::string::npos) GTEST_SKIP() << "this isomesh was built without MPI: " << probe.out;
