@@ -96,7 +96,13 @@ std::string number(double v) {
 
 }  // namespace
 
-SampleVolume read_nifti(const fs::path& path, VolumeInfo& info, const ProgressCallback& progress) {
+namespace {
+
+// The header read and checked; then the samples read, or (with `place`)
+// only where they lie, for the slab reader: nullopt in *place where this
+// project does not decode them (64-bit integers; gzip data for VTK).
+SampleVolume read_nifti_or_place(const fs::path& path, VolumeInfo& info, const ProgressCallback& progress,
+                                 std::optional<SamplePlace>* place) {
   info = {};
   info.format = "NIfTI-1";
   info.files = {path};
@@ -282,6 +288,23 @@ SampleVolume read_nifti(const fs::path& path, VolumeInfo& info, const ProgressCa
                            " (scl_slope, scl_inter)");
     }
   };
+  if (place) {
+    note_scaling();
+    if (raw_type && (!gzip || inflate_into_volume)) {
+      SamplePlace p;
+      p.file = path;
+      p.type = *raw_type;
+      p.swap = swap;
+      p.slope = info.rescale_slope;
+      p.intercept = info.rescale_intercept;
+      p.geometry = g;
+      p.gzip = gzip;
+      p.offset = gzip ? 0 : offset;  // gzip: the whole file is one stream, the header in it
+      p.skip_inflated = gzip ? offset : 0;
+      *place = p;
+    }
+    return {};
+  }
   // Uncompressed, of a type the raw reader decodes: read the samples in file
   // order straight into the volume (no VTK image beside it).
   if (raw_type && !gzip) {
@@ -313,6 +336,18 @@ SampleVolume read_nifti(const fs::path& path, VolumeInfo& info, const ProgressCa
   note_scaling();
   for (const std::string& w : vtk_warnings) info.notes.push_back("VTK: " + w);
   return SampleVolume(std::move(volume));
+}
+
+}  // namespace
+
+SampleVolume read_nifti(const fs::path& path, VolumeInfo& info, const ProgressCallback& progress) {
+  return read_nifti_or_place(path, info, progress, nullptr);
+}
+
+std::optional<SamplePlace> nifti_sample_place(const fs::path& path, VolumeInfo& info) {
+  std::optional<SamplePlace> place;
+  (void)read_nifti_or_place(path, info, {}, &place);
+  return place;
 }
 
 }  // namespace isomesh::detail

@@ -144,8 +144,9 @@ std::unique_ptr<SlabReader> SlabReader::open(const fs::path& path, const ReadOpt
     place = detail::raw_sample_place(path, *options.raw, out);
   } else {
     const std::string ext = volume_file_extension(path);
-    if (ext != ".nrrd" && ext != ".nhdr") return nullptr;
-    place = detail::nrrd_sample_place(path, out);
+    if (ext == ".nrrd" || ext == ".nhdr") place = detail::nrrd_sample_place(path, out);
+    else if (ext == ".nii" || ext == ".nii.gz") place = detail::nifti_sample_place(path, out);
+    else return nullptr;
   }
   if (!place) return nullptr;
   // The world frame as read_volume_samples chooses it.

@@ -51,6 +51,10 @@ struct SamplePlace {
 // read_nrrd_volume fills it (describe_nrrd).
 std::optional<SamplePlace> nrrd_sample_place(const std::filesystem::path& path, VolumeInfo& info);
 void describe_nrrd(const NrrdInfo& nrrd, const std::filesystem::path& path, VolumeInfo& info);
+// NIfTI-1 (.nii, .nii.gz) of the types read here (8 to 32 bits, floats):
+// nullopt for 64-bit integers and the gzip data VTK decodes. `info` as
+// read_nifti fills it.
+std::optional<SamplePlace> nifti_sample_place(const std::filesystem::path& path, VolumeInfo& info);
 
 // Raw files: the layout given, checked against the file's size.
 SamplePlace raw_sample_place(const std::filesystem::path& path, const RawLayout& layout, VolumeInfo& info);

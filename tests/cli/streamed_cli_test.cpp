@@ -1,7 +1,8 @@
 // `isomesh extract --memory-limit` / `--slab-height`: the volume read in
 // slabs and the mesh written as it is made give the very bytes of the
-// in-core run, for raw files (8-bit, 16-bit big-endian, float32) and NRRD
-// files (raw and gzip data, attached and detached, an oblique LPS frame), mc
+// in-core run, for raw files (8-bit, 16-bit big-endian, float32), NRRD
+// files (raw and gzip data, attached and detached, an oblique LPS frame) and
+// NIfTI-1 files (.nii and .nii.gz, scaled int16 with an sform), mc
 // and mc33, slab heights 1 to 100, 1 and 2 threads, binary and text PLY; the
 // figures counted on the fly equal the whole mesh's; options it cannot
 // honour, inputs it cannot stream and damaged data are one-line errors that
@@ -88,7 +89,30 @@ class StreamedCli : public isomesh::test::CliTest {
     put("detached.raw", std::string(100, 'x') + samples<std::int16_t>(true));
     put("detached.nhdr", "NRRD0004\ntype: short\ndimension: 3\n" + sizes + oblique +
                              "encoding: raw\nendian: big\nbyte skip: -1\ndata file: detached.raw\n\n");
+    // NIfTI-1: int16 with a scaling and a qform-free sform (RAS), as .nii and .nii.gz.
+    std::string nifti(352, '\0');
+    const auto put32 = [&](std::size_t at, std::int32_t v) { std::memcpy(&nifti[at], &v, 4); };
+    const auto put16 = [&](std::size_t at, std::int16_t v) { std::memcpy(&nifti[at], &v, 2); };
+    const auto putf = [&](std::size_t at, float v) { std::memcpy(&nifti[at], &v, 4); };
+    put32(0, 348);
+    const std::int16_t dim[8] = {3, kNx, kNy, kNz, 1, 1, 1, 1};
+    for (int d = 0; d < 8; ++d) put16(40 + 2 * std::size_t(d), dim[d]);
+    put16(70, 4);  // DT_SIGNED_SHORT
+    put16(72, 16);
+    for (int d = 0; d < 8; ++d) putf(76 + 4 * std::size_t(d), 1.0f);
+    putf(108, 352.0f);  // vox_offset
+    putf(112, 0.5f);    // scl_slope
+    putf(116, -3.0f);   // scl_inter
+    nifti[123] = 2;     // mm
+    put16(254, 1);      // sform_code
+    const float srow[12] = {0.8f, 0.1f, 0, -20, 0, 0.9f, 0, 10, 0, 0, 1.1f, 5};
+    for (int n = 0; n < 12; ++n) putf(280 + 4 * std::size_t(n), srow[n]);
+    std::memcpy(&nifti[344], "n+1\0", 4);
+    put("i16.nii", nifti + samples<std::int16_t>(false));
+    put("i16.nii.gz", gzipped(nifti + samples<std::int16_t>(false)));
     return {{path("u8.raw") + dims + " --raw-type uint8", 120.0},
+            {path("i16.nii"), 45.0},
+            {path("i16.nii.gz"), 45.0},
             {path("i16be.raw") + dims + " --raw-type int16 --raw-endian big", 97.0},
             {path("f32.raw") + dims + " --raw-type float32", 1.2},
             {path("u16.nrrd"), 140.0},
@@ -130,7 +154,7 @@ TEST_F(StreamedCli, SlabsGiveTheInCoreBytes) {
 }
 
 TEST_F(StreamedCli, TextPlyAndTheReport) {
-  const Input in = inputs()[3];  // u16.nrrd, oblique LPS: written in RAS
+  const Input in = inputs()[5];  // u16.nrrd, oblique LPS: written in RAS
   const std::string common = "extract " + in.args + " --iso 140 --ascii";
   ASSERT_EQ(run(common + " -q -o " + path("whole.ply")).exit_code, 0);
   const Result r = run(common + " --slab-height 3 -o " + path("slabs.ply"));
