@@ -290,7 +290,7 @@ void run_streamed_extract(const ExtractArgs& args, StreamPlan& plan, MeshMethod 
           "not defined: the mesh is open (" + std::to_string(f.boundary_edges) +
               (f.boundary_edges == 1 ? " boundary edge" : " boundary edges") + "); its triangles' signed volume is " + volume_text);
   r.add_json("signed_volume", f.volume);
-  r.add("components", nullptr, "not counted: they need the whole mesh, and this one was streamed");
+  r.add("components", f.components);
   r.add("euler", f.euler);
   r.add("boundary_edges", f.boundary_edges);
   r.add("non_manifold_edges", f.non_manifold_edges);

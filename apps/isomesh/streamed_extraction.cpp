@@ -84,6 +84,66 @@ class EdgeTally {
   std::unordered_map<std::uint64_t, std::uint32_t> carried_;  // the batch below's top-face edges
 };
 
+// Connected components of the triangles (joined by shared vertices) as the
+// batches come: a union-find over each batch's vertices, then over
+// component ids across batches, joined where a component of one batch holds
+// a vertex of the face it shares with the next. Only the ids of the current
+// face's vertices are kept from batch to batch, and one parent per id.
+class ComponentTally {
+ public:
+  void add(const std::vector<Triangle>& batch, std::size_t window_size, std::uint64_t first,
+           const std::vector<std::uint64_t>& below, const std::vector<std::uint64_t>& above) {
+    std::vector<std::uint32_t> parent(window_size);
+    for (std::size_t v = 0; v < window_size; ++v) parent[v] = std::uint32_t(v);
+    const auto find = [&](std::uint32_t v) {
+      while (parent[v] != v) v = parent[v] = parent[parent[v]];
+      return v;
+    };
+    std::vector<std::uint8_t> used(window_size, 0);
+    for (const Triangle& t : batch) {
+      const std::uint32_t a = std::uint32_t(t[0] - first), b = std::uint32_t(t[1] - first), c = std::uint32_t(t[2] - first);
+      used[a] = used[b] = used[c] = 1;
+      const std::uint32_t ra = find(a), rb = find(b), rc = find(c);
+      parent[rb] = ra;
+      parent[find(rc)] = find(ra);
+    }
+    // A new id for each local component; joined with the ids its bottom-face vertices had.
+    std::vector<std::uint64_t> id(window_size, kNone);
+    for (std::size_t v = 0; v < window_size; ++v)
+      if (used[v] && id[find(std::uint32_t(v))] == kNone) id[find(std::uint32_t(v))] = new_id();
+    for (std::uint64_t v : below) {
+      const auto it = face_ids_.find(v);
+      if (it == face_ids_.end() || !used[std::size_t(v - first)]) continue;
+      join(it->second, id[find(std::uint32_t(v - first))]);
+    }
+    face_ids_.clear();
+    for (std::uint64_t v : above)
+      if (used[std::size_t(v - first)]) face_ids_[v] = id[find(std::uint32_t(v - first))];
+  }
+  std::uint64_t components() {
+    std::uint64_t roots = 0;
+    for (std::uint64_t i = 0; i < parent_.size(); ++i) roots += root(i) == i;
+    return roots;
+  }
+
+ private:
+  static constexpr std::uint64_t kNone = ~std::uint64_t(0);
+  std::uint64_t new_id() {
+    parent_.push_back(parent_.size());
+    return parent_.size() - 1;
+  }
+  std::uint64_t root(std::uint64_t i) {
+    while (parent_[i] != i) i = parent_[i] = parent_[parent_[i]];
+    return i;
+  }
+  void join(std::uint64_t a, std::uint64_t b) {
+    a = root(a), b = root(b);
+    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
+  }
+  std::vector<std::uint64_t> parent_;                       // over component ids
+  std::unordered_map<std::uint64_t, std::uint64_t> face_ids_;  // the last batch's top-face vertices -> ids
+};
+
 }  // namespace
 
 Index slab_height_for(const GridGeometry& grid, std::size_t sample_bytes, std::uint64_t memory_limit, double mesh_bytes_per_layer) {
@@ -170,6 +230,7 @@ StreamedFigures extract_streamed(SlabReader& reader, const std::string& source, 
   SlabMesher mesher(g, iso, method, options);
   StreamedMeshWriter writer(output, format, write);
   EdgeTally edges;
+  ComponentTally components;
   // Volume about the grid's centre, moved to the vertices' box centre at the
   // end: det(p0 - c, p1 - c, p2 - c) = det(p0, p1, p2) - c . (p0 x p1 + p1 x p2 + p2 x p0).
   const Vec3 grid_centre = g.bounds().center();
@@ -198,6 +259,7 @@ StreamedFigures extract_streamed(SlabReader& reader, const std::string& source, 
     // These triangles are the previous slab's: its bottom face is the last
     // call's, its top face this call's.
     edges.add(out.triangles, window_positions, window_first_vertex, last_bottom, out.bottom_face, f);
+    components.add(out.triangles, window_positions.size(), window_first_vertex, last_bottom, out.bottom_face);
     writer.add_vertices(out.positions.data(), out.normals.empty() ? nullptr : out.normals.data(), out.positions.size());
     writer.add_triangles(out.triangles.data(), out.triangles.size());
     // Keep only this call's vertices for the next batch.
@@ -217,6 +279,7 @@ StreamedFigures extract_streamed(SlabReader& reader, const std::string& source, 
   const Vec3 c = (box.empty() ? grid_centre : box.center()) - grid_centre;
   f.volume = (det_sum - glm::dot(c, cross_sum)) / 6.0;
   f.euler = (long long)f.vertices - (long long)f.edges + (long long)f.triangles;
+  f.components = components.components();
   f.bytes_read = reader.bytes_read();
   auto t = std::chrono::steady_clock::now();
   writer.finish();

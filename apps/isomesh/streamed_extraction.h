@@ -2,9 +2,10 @@
 // extract --memory-limit: a volume file meshed slab by slab (SlabReader ->
 // SlabMesher -> StreamedMeshWriter), so that neither the volume nor its mesh
 // is held whole. The output is the in-core command's, byte for byte. Figures
-// that need the whole mesh at once are counted on the fly where a slab's
-// neighbours suffice (edges, boundary and non-manifold edges, so Euler
-// characteristic, closed); components are not counted.
+// that need the whole mesh at once are counted on the fly, since a slab's
+// mesh meets only its neighbours' (edges, boundary and non-manifold edges,
+// so Euler characteristic and closed; components, by a union-find joined
+// over the faces the slabs share).
 #include "isomesh/io/mesh_writer.h"
 #include "isomesh/io/slab_reader.h"
 #include "isomesh/mesher/method.h"
@@ -19,7 +20,7 @@ namespace isomesh {
 
 struct StreamedFigures {
   std::uint64_t vertices = 0, triangles = 0, edges = 0;
-  std::uint64_t boundary_edges = 0, non_manifold_edges = 0;
+  std::uint64_t boundary_edges = 0, non_manifold_edges = 0, components = 0;
   long long euler = 0;
   double area = 0.0, volume = 0.0;  // volume about the vertices' box centre, as measure_mesh
   Index slab_height = 0, slabs = 0;  // the highest slab's cell layers, and how many slabs

@@ -143,7 +143,7 @@ TEST_F(StreamedCli, SlabsGiveTheInCoreBytes) {
         ASSERT_EQ(r.exit_code, 0) << r.err;
         EXPECT_EQ(slurp(path("slabs.ply")), expected);
         const nlohmann::json s = stats(path("slabs.json"));
-        for (const char* key : {"vertices", "triangles", "euler", "boundary_edges", "non_manifold_edges", "closed"})
+        for (const char* key : {"vertices", "triangles", "euler", "boundary_edges", "non_manifold_edges", "closed", "components"})
           EXPECT_EQ(s[key], w[key]) << key;
         EXPECT_NEAR(s["area"].get<double>(), w["area"].get<double>(), 1e-9 * w["area"].get<double>());
         EXPECT_NEAR(s["signed_volume"].get<double>(), w["signed_volume"].get<double>(),
@@ -162,7 +162,7 @@ TEST_F(StreamedCli, TextPlyAndTheReport) {
   EXPECT_EQ(slurp(path("slabs.ply")), slurp(path("whole.ply")));
   EXPECT_NE(r.out.find("read in slabs"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("9 slabs of 3 cell layers"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("components          not counted"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("components          "), std::string::npos) << r.out;
 }
 
 TEST_F(StreamedCli, WhatItCannotDoIsOneLineAndNoFile) {
