@@ -133,7 +133,9 @@ std::string stream_conflicts(const ExtractArgs& args, MeshFormat format) {
   if (args.smooth > 0) c.push_back("--smooth");
   if (args.max_error != "0" && parse_error_bound(args.max_error)->value > 0.0) c.push_back("--max-error");
   if (!args.non_finite.nan_as.empty() || !args.non_finite.inf_as.empty()) c.push_back("--nan-as/--inf-as");
-  if (!StreamedMeshWriter::can_stream(format)) c.push_back("a " + std::filesystem::path(args.output).extension().string() + " output (PLY only: its counts are written last)");
+  if (!StreamedMeshWriter::can_stream(format))
+    c.push_back("a " + std::filesystem::path(args.output).extension().string() + " output (PLY, OBJ and STL are written as made)");
+  if (mpi_world().size > 1 && format != MeshFormat::ply) c.push_back("a non-PLY output (the ranks' shared file is binary PLY)");
   if (written_in_place(args.output)) c.push_back("an output that is a device, a pipe or standard output");
   std::string out;
   for (const std::string& x : c) out += (out.empty() ? "" : ", ") + x;
@@ -597,7 +599,7 @@ void add_extract_command(CLI::App& app) {
   cmd->add_option("--memory-limit", args->memory_limit,
                   "Read a raw, NRRD or NIfTI volume in slabs and write the mesh as it is made, within this much memory (2G, 512M); "
                   "the same output as without it. Chosen by itself when the volume would not fit in the memory free. Needs "
-                  "--iso and a .ply output")
+                  "--iso and a .ply, .obj or .stl output")
       ->check(non_empty());
   cmd->add_option("--slab-height", args->slab_height,
                   "With --memory-limit (or alone): cell layers per slab (default: as many as the limit allows)")

@@ -137,13 +137,6 @@ void check_index_range(const IndexedMesh& mesh, const char* format) {
     throw InputError(std::string(format) + ": more vertices than 32-bit indices can name");
 }
 
-Vec3f face_normal(const IndexedMesh& mesh, const Triangle& t) {
-  const Vec3 a = mesh.positions[t[0]], b = mesh.positions[t[1]], c = mesh.positions[t[2]];
-  const Vec3 n = glm::cross(b - a, c - a);
-  const double len = glm::length(n);
-  return len > 0.0 ? Vec3f(n / len) : Vec3f(0.0f);
-}
-
 }  // namespace
 
 std::string ply_header(std::size_t vertices, std::size_t triangles, bool normals, const MeshEncoding& e) {
@@ -229,49 +222,123 @@ void encode_ply(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e) 
   ply_faces(sink, mesh.triangles.data(), mesh.triangles.size(), 0, e, tally);
 }
 
-void encode_stl(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e) {
-  refuse_face_properties(e, "STL");
-  Tally tally{e.progress, mesh.triangles.size()};
-  if (e.ascii) {
-    sink.write("solid isomesh\n");
-  } else {
-    if (mesh.triangles.size() > std::numeric_limits<std::uint32_t>::max())
-      throw InputError("STL: more triangles than binary STL's 32-bit count holds");
-    std::string h(80, ' ');
-    const char title[] = "binary STL written by isomesh";
-    std::memcpy(h.data(), title, sizeof title - 1);
-    put_binary(h, std::uint32_t(mesh.triangles.size()));
-    sink.write(h);
-  }
-  encode_chunks(sink, mesh.triangles.size(), tally, [&](std::size_t b, std::size_t end, std::string& s) {
+namespace {
+
+Vec3f face_normal_of(const Vec3f& a0, const Vec3f& b0, const Vec3f& c0) {
+  const Vec3 a = a0, b = b0, c = c0;
+  const Vec3 n = glm::cross(b - a, c - a);
+  const double len = glm::length(n);
+  return len > 0.0 ? Vec3f(n / len) : Vec3f(0.0f);
+}
+
+// STL facets of triangles [0, count), `position(v)` the position of vertex v.
+template <class Position>
+void stl_facets(ByteSink& sink, const Triangle* triangles, std::size_t count, const Position& position, bool ascii, Tally& tally) {
+  encode_chunks(sink, count, tally, [&](std::size_t b, std::size_t end, std::string& s) {
     for (std::size_t f = b; f < end; ++f) {
-      const Triangle& t = mesh.triangles[f];
-      const Vec3f n = face_normal(mesh, t);
-      if (e.ascii) {
+      const Triangle& t = triangles[f];
+      const Vec3f n = face_normal_of(position(t[0]), position(t[1]), position(t[2]));
+      if (ascii) {
         s += "facet normal ";
         put3(s, n);
         s += "\n  outer loop\n";
         for (VertexId v : t) {
           s += "    vertex ";
-          put3(s, mesh.positions[v]);
+          put3(s, position(v));
           s += '\n';
         }
         s += "  endloop\nendfacet\n";
       } else {
         for (int a = 0; a < 3; ++a) put_binary(s, n[a]);
         for (VertexId v : t)
-          for (int a = 0; a < 3; ++a) put_binary(s, mesh.positions[v][a]);
+          for (int a = 0; a < 3; ++a) put_binary(s, position(v)[a]);
         put_binary(s, std::uint16_t(0));
       }
     }
-  }, e.ascii ? 0 : 50);
-  if (e.ascii) sink.write("endsolid isomesh\n");
+  }, ascii ? 0 : 50);
+}
+
+}  // namespace
+
+std::string stl_header(std::uint64_t triangles, bool ascii) {
+  if (ascii) return "solid isomesh\n";
+  if (triangles > std::numeric_limits<std::uint32_t>::max())
+    throw InputError("STL: more triangles than binary STL's 32-bit count holds");
+  std::string h(80, ' ');
+  const char title[] = "binary STL written by isomesh";
+  std::memcpy(h.data(), title, sizeof title - 1);
+  put_binary(h, std::uint32_t(triangles));
+  return h;
+}
+
+std::string stl_footer(bool ascii) { return ascii ? "endsolid isomesh\n" : ""; }
+
+void encode_stl_facets(ByteSink& sink, const Triangle* triangles, std::size_t count, const Vec3f* positions, std::uint64_t first,
+                       bool ascii) {
+  const ProgressCallback none;
+  Tally tally{none, count};
+  stl_facets(sink, triangles, count, [&](VertexId v) -> const Vec3f& { return positions[v - first]; }, ascii, tally);
+}
+
+void encode_stl(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e) {
+  refuse_face_properties(e, "STL");
+  Tally tally{e.progress, mesh.triangles.size()};
+  sink.write(stl_header(mesh.triangles.size(), e.ascii));
+  stl_facets(sink, mesh.triangles.data(), mesh.triangles.size(), [&](VertexId v) -> const Vec3f& { return mesh.positions[v]; },
+             e.ascii, tally);
+  sink.write(stl_footer(e.ascii));
+}
+
+namespace {
+
+void obj_vertices(ByteSink& sink, const Vec3f* positions, const Vec3f* normals, std::size_t count, Tally& tally) {
+  encode_chunks(sink, count, tally, [&](std::size_t b, std::size_t end, std::string& s) {
+    for (std::size_t v = b; v < end; ++v) {
+      s += "v ";
+      put3(s, positions[v]);
+      s += '\n';
+      if (normals) {
+        s += "vn ";
+        put3(s, normals[v]);
+        s += '\n';
+      }
+    }
+  });
+}
+
+}  // namespace
+
+std::string obj_header(const MeshEncoding& e) { return "# isomesh\n" + comment_lines(e, "# "); }
+
+void encode_obj_vertices(ByteSink& sink, const Vec3f* positions, const Vec3f* normals, std::size_t count) {
+  const ProgressCallback none;
+  Tally tally{none, count};
+  obj_vertices(sink, positions, normals, count, tally);
+}
+
+void encode_obj_faces(ByteSink& sink, const Triangle* triangles, std::size_t count, bool normals) {
+  const ProgressCallback none;
+  Tally tally{none, count};
+  encode_chunks(sink, count, tally, [&](std::size_t b, std::size_t end, std::string& s) {
+    for (std::size_t f = b; f < end; ++f) {
+      s += 'f';
+      for (VertexId v : triangles[f]) {
+        s += ' ';
+        put(s, std::uint64_t(v) + 1);  // OBJ counts from 1
+        if (normals) {
+          s += "//";
+          put(s, std::uint64_t(v) + 1);
+        }
+      }
+      s += '\n';
+    }
+  });
 }
 
 void encode_obj(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e) {
   Tally tally{e.progress, mesh.positions.size() + mesh.triangles.size()};
   const bool normals = has_normals(mesh, e);
-  sink.write("# isomesh\n" + comment_lines(e, "# "));
+  sink.write(obj_header(e));
   const std::vector<FaceProperty>& faces = face_properties(e);
   const std::int32_t* group = faces.empty() ? nullptr : faces.front().values;
   auto group_line = [&](std::string& s, std::int32_t value) {
@@ -281,18 +348,7 @@ void encode_obj(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e) 
     s += name;
     s += '\n';
   };
-  encode_chunks(sink, mesh.positions.size(), tally, [&](std::size_t b, std::size_t end, std::string& s) {
-    for (std::size_t v = b; v < end; ++v) {
-      s += "v ";
-      put3(s, mesh.positions[v]);
-      s += '\n';
-      if (normals) {
-        s += "vn ";
-        put3(s, mesh.normals[v]);
-        s += '\n';
-      }
-    }
-  });
+  obj_vertices(sink, mesh.positions.data(), normals ? mesh.normals.data() : nullptr, mesh.positions.size(), tally);
   encode_chunks(sink, mesh.triangles.size(), tally, [&](std::size_t b, std::size_t end, std::string& s) {
     for (std::size_t f = b; f < end; ++f) {
       if (group && (f == 0 || group[f] != group[f - 1])) group_line(s, group[f]);

@@ -26,7 +26,17 @@ std::string ply_header(std::size_t vertices, std::size_t triangles, bool normals
 void encode_ply_vertices(ByteSink& sink, const Vec3f* positions, const Vec3f* normals, std::size_t count, bool ascii);
 void encode_ply_faces(ByteSink& sink, const Triangle* triangles, std::size_t count, const MeshEncoding& e);
 void encode_stl(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e);
+// encode_stl's parts: the header for the final count, facets of triangles
+// whose vertices are positions[v - first], and the text form's last line.
+std::string stl_header(std::uint64_t triangles, bool ascii);
+void encode_stl_facets(ByteSink& sink, const Triangle* triangles, std::size_t count, const Vec3f* positions, std::uint64_t first,
+                       bool ascii);
+std::string stl_footer(bool ascii);
 void encode_obj(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e);
+// encode_obj's parts (without groups): the header, vertex lines, face lines.
+std::string obj_header(const MeshEncoding& e);
+void encode_obj_vertices(ByteSink& sink, const Vec3f* positions, const Vec3f* normals, std::size_t count);
+void encode_obj_faces(ByteSink& sink, const Triangle* triangles, std::size_t count, bool normals);
 void encode_off(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e);
 
 // VTK's XML polydata, encoded by VTK (vtp_encoder.cpp; its own file, for

@@ -83,7 +83,7 @@ fs::path folder_of(const fs::path& output) {
 StreamedMeshWriter::StreamedMeshWriter(const fs::path& output, MeshFormat format, const MeshWriteOptions& options)
     : output_(output), format_(format), options_(options) {
   if (!can_stream(format))
-    throw InputError(output_name(output) + ": a mesh written as it is made must be PLY (its counts are written last)");
+    throw InputError(output_name(output) + ": a mesh written as it is made must be PLY, OBJ or STL");
   if (!options.face_properties.empty()) throw InputError(output_name(output) + ": a streamed mesh carries no face properties");
   if (written_in_place(output))
     throw InputError(output_name(output) + ": a mesh written as it is made goes to a file, not to a device or a pipe");
@@ -95,21 +95,47 @@ StreamedMeshWriter::StreamedMeshWriter(const fs::path& output, MeshFormat format
 StreamedMeshWriter::~StreamedMeshWriter() = default;
 
 void StreamedMeshWriter::add_vertices(const Vec3f* positions, const Vec3f* normals, std::size_t count) {
+  // STL's facets hold their vertices: the last two pieces' positions are kept for them.
+  if (format_ == MeshFormat::stl) {
+    previous_.swap(current_);
+    previous_first_ = current_first_;
+    current_.assign(positions, positions + count);
+    current_first_ = vertices_;
+    vertices_ += count;
+    return;
+  }
   if (count == 0) return;
   const int with = normals && options_.normals ? 1 : 0;
   if (normals_ == -1) normals_ = with;
   if (normals_ != with) throw std::logic_error("StreamedMeshWriter: pieces with and without normals");
   if (vertices_ + count > std::uint64_t(std::numeric_limits<std::int32_t>::max()))
-    throw InputError("PLY: more vertices than 32-bit indices can name");
-  detail::encode_ply_vertices(*vertex_part_, positions, with ? normals : nullptr, count, options_.ascii);
+    throw InputError(output_name(output_) + ": more vertices than 32-bit indices can name");
+  if (format_ == MeshFormat::ply)
+    detail::encode_ply_vertices(*vertex_part_, positions, with ? normals : nullptr, count, options_.ascii);
+  else
+    detail::encode_obj_vertices(*vertex_part_, positions, with ? normals : nullptr, count);
   vertices_ += count;
 }
 
 void StreamedMeshWriter::add_triangles(const Triangle* triangles, std::size_t count) {
   if (count == 0) return;
-  detail::MeshEncoding e;
-  e.ascii = options_.ascii;
-  detail::encode_ply_faces(*face_part_, triangles, count, e);
+  if (format_ == MeshFormat::stl) {
+    // The two pieces are contiguous: previous_ then current_.
+    std::vector<Vec3f> both(previous_);
+    both.insert(both.end(), current_.begin(), current_.end());
+    const std::uint64_t first = previous_.empty() ? current_first_ : previous_first_;
+    for (std::size_t f = 0; f < count; ++f)
+      for (VertexId v : triangles[f])
+        if (v < first || v >= first + both.size())
+          throw std::logic_error("StreamedMeshWriter: an STL triangle uses a vertex older than the last two pieces");
+    detail::encode_stl_facets(*face_part_, triangles, count, both.data(), first, options_.ascii);
+  } else if (format_ == MeshFormat::ply) {
+    detail::MeshEncoding e;
+    e.ascii = options_.ascii;
+    detail::encode_ply_faces(*face_part_, triangles, count, e);
+  } else {
+    detail::encode_obj_faces(*face_part_, triangles, count, normals_ == 1);
+  }
   triangles_ += count;
 }
 
@@ -121,9 +147,12 @@ void StreamedMeshWriter::finish() {
   e.normals = options_.normals;
   e.comments = &options_.comments;
   OutputFile out(output_);
-  out.write(detail::ply_header(std::size_t(vertices_), std::size_t(triangles_), normals_ == 1, e));
+  if (format_ == MeshFormat::ply) out.write(detail::ply_header(std::size_t(vertices_), std::size_t(triangles_), normals_ == 1, e));
+  if (format_ == MeshFormat::obj) out.write(detail::obj_header(e));
+  if (format_ == MeshFormat::stl) out.write(detail::stl_header(triangles_, options_.ascii));
   vertex_part_->copy_to(out);
   face_part_->copy_to(out);
+  if (format_ == MeshFormat::stl) out.write(detail::stl_footer(options_.ascii));
   out.commit();
 }
 

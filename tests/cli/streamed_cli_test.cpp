@@ -4,7 +4,8 @@
 // files (raw and gzip data, attached and detached, an oblique LPS frame) and
 // NIfTI-1 files (.nii and .nii.gz, scaled int16 with an sform), mc
 // and mc33, slab heights 1 to 100, 1 and 2 threads, binary and text PLY; the
-// figures counted on the fly equal the whole mesh's; options it cannot
+// figures counted on the fly equal the whole mesh's; OBJ and STL (binary and
+// text) are the in-core bytes too; options it cannot
 // honour, inputs it cannot stream and damaged data are one-line errors that
 // leave no file.
 #include "cli_runner.h"
@@ -153,6 +154,24 @@ TEST_F(StreamedCli, SlabsGiveTheInCoreBytes) {
     }
 }
 
+TEST_F(StreamedCli, ObjAndStlGiveTheInCoreBytesToo) {
+  const std::vector<Input> all = inputs();
+  for (const Input& in : {all[0], all[5]})
+    for (const std::string out : {"m.obj", "m.stl", "m.stl --ascii", "m.obj --ascii"})
+      for (const std::string method : {"mc", "mc33"}) {
+        SCOPED_TRACE(in.args + " " + out + " " + method);
+        const std::string common = "extract " + in.args + " --iso " + std::to_string(in.iso) + " --method " + method + " -q -o " +
+                                   path(out);
+        ASSERT_EQ(run(common).exit_code, 0);
+        const std::string whole = slurp(path(out.substr(0, 5)));
+        for (const std::string slabs : {"--slab-height 1", "--slab-height 4", "--memory-limit 300K"}) {
+          const Result r = run(common + " " + slabs);
+          ASSERT_EQ(r.exit_code, 0) << r.err;
+          EXPECT_EQ(slurp(path(out.substr(0, 5))), whole) << slabs;
+        }
+      }
+}
+
 TEST_F(StreamedCli, TextPlyAndTheReport) {
   const Input in = inputs()[5];  // u16.nrrd, oblique LPS: written in RAS
   const std::string common = "extract " + in.args + " --iso 140 --ascii";
@@ -170,7 +189,7 @@ TEST_F(StreamedCli, WhatItCannotDoIsOneLineAndNoFile) {
   const std::size_t files = file_count();
   const std::string u8 = "extract " + in[0].args;
   expect_bad_input(run(u8 + " --memory-limit 1M -o " + path("x.ply")), "a streamed mesh cannot have no --iso");
-  expect_bad_input(run(u8 + " --iso 100 --memory-limit 1M -o " + path("x.stl")), "a .stl output (PLY only");
+  expect_bad_input(run(u8 + " --iso 100 --memory-limit 1M -o " + path("x.off")), "a .off output (PLY, OBJ and STL are written as made)");
   expect_bad_input(run(u8 + " --iso 100 --memory-limit 1M --smooth 3 -o " + path("x.ply")), "cannot have --smooth");
   expect_bad_input(run(u8 + " --iso 100 --memory-limit 2X -o " + path("x.ply")), "--memory-limit: '2X' is not a size");
   expect_bad_input(run("extract sphere --iso 0 --memory-limit 1M -o " + path("x.ply")), "is not a volume file");

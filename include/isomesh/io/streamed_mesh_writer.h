@@ -1,8 +1,9 @@
 #pragma once
 // A mesh written as it is made (extract --memory-limit): vertices and
-// triangles handed in pieces, their counts known only at the end. PLY
-// (binary or text) and OBJ, the very bytes write_mesh writes for the whole
-// mesh. The vertices and the faces go to two nameless temporary files in the
+// triangles handed in pieces, their counts known only at the end. PLY and
+// STL (binary or text) and OBJ, the very bytes write_mesh writes for the
+// whole mesh. STL's facets hold their vertices' positions: its triangles may
+// use only the vertices of the last two pieces (as the slab mesher's do). The vertices and the faces go to two nameless temporary files in the
 // output's folder (O_TMPFILE: they vanish with the process, whatever stops
 // it); finish() writes the header and copies both under it through an
 // OutputFile, so the output appears whole or not at all.
@@ -12,6 +13,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <vector>
 
 namespace isomesh {
 
@@ -36,7 +38,9 @@ class StreamedMeshWriter {
   // Bytes held in the temporary files (the output's size, less its header).
   std::uint64_t body_bytes() const;
 
-  static bool can_stream(MeshFormat format) { return format == MeshFormat::ply || format == MeshFormat::obj; }
+  static bool can_stream(MeshFormat format) {
+    return format == MeshFormat::ply || format == MeshFormat::obj || format == MeshFormat::stl;
+  }
 
  private:
   class Part;
@@ -46,6 +50,9 @@ class StreamedMeshWriter {
   std::unique_ptr<Part> vertex_part_, face_part_;
   std::uint64_t vertices_ = 0, triangles_ = 0;
   int normals_ = -1;  // unknown until the first piece: 0 without, 1 with
+  // STL: the positions of the last two vertex pieces, and their first numbers.
+  std::vector<Vec3f> previous_, current_;
+  std::uint64_t previous_first_ = 0, current_first_ = 0;
 };
 
 }  // namespace isomesh
