@@ -19,6 +19,7 @@
 #include <cstdio>
 #include <exception>
 #include <limits>
+#include <unordered_map>
 
 namespace isomesh::cli {
 namespace {
@@ -44,6 +45,130 @@ void write_at(MPI_File file, std::uint64_t offset, const std::string& bytes, con
       throw WriteError(output_name(output) + ": MPI-IO could not write " + std::to_string(n) + " bytes at " +
                        std::to_string(offset + done));
   }
+}
+
+std::uint64_t edge_key(std::uint64_t a, std::uint64_t b) { return a < b ? (a << 32) | b : (b << 32) | a; }
+
+// Sends a vector of 64-bit words to rank `to` (its size first).
+void send_words(const std::vector<std::uint64_t>& words, int to, int tag) {
+  const std::uint64_t size = words.size();
+  MPI_Send(&size, 1, MPI_UINT64_T, to, tag, MPI_COMM_WORLD);
+  MPI_Send(words.data(), int(words.size()), MPI_UINT64_T, to, tag + 1, MPI_COMM_WORLD);
+}
+std::vector<std::uint64_t> receive_words(int from, int tag) {
+  std::uint64_t size = 0;
+  MPI_Recv(&size, 1, MPI_UINT64_T, from, tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  std::vector<std::uint64_t> words(static_cast<std::size_t>(size));
+  MPI_Recv(words.data(), int(size), MPI_UINT64_T, from, tag + 1, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  return words;
+}
+
+// The edge figures and the components of the whole mesh, from each rank's
+// part: a rank's triangles meet the rank above's only in the face they
+// share, so the edges between two vertices of that face are counted from
+// both ranks' uses, and the components that hold a vertex of it are joined
+// (the pairs gathered to rank 0, which counts the roots).
+void add_topology(DistributedFigures& out, std::size_t own, std::uint64_t first, const std::vector<Triangle>& triangles,
+                  const std::vector<std::uint64_t>& bottom, const std::vector<std::uint64_t>& top, int r, int n) {
+  // Local numbers: own vertices, then the rank above's bottom face.
+  std::unordered_map<std::uint64_t, std::uint32_t> above;
+  for (std::size_t k = 0; k < top.size(); ++k) above.emplace(top[k], std::uint32_t(own + k));
+  const auto local = [&](std::uint64_t g) {
+    return g >= first && g < first + own ? std::uint32_t(g - first) : above.at(g);
+  };
+  const std::size_t count = own + top.size();
+  // Edges, with their uses here.
+  std::unordered_map<std::uint64_t, std::uint32_t> uses;
+  uses.reserve(triangles.size() * 2);
+  for (const Triangle& t : triangles)
+    for (int c = 0; c < 3; ++c) ++uses[edge_key(t[c], t[(c + 1) % 3])];
+  std::uint64_t figures[3] = {uses.size(), 0, 0};  // edges, boundary, non-manifold
+  for (const auto& [key, k] : uses) figures[1] += k == 1, figures[2] += k > 2;
+  // Edges of the face above go up with their uses; the rank below's come here.
+  std::vector<std::uint64_t> face_edges;
+  for (const auto& [key, k] : uses)
+    if (above.count(key >> 32) && above.count(key & 0xFFFFFFFFu)) face_edges.insert(face_edges.end(), {key, k});
+  if (r + 1 < n) send_words(face_edges, r + 1, 10);
+  if (r > 0) {
+    const std::vector<std::uint64_t> below = receive_words(r - 1, 10);
+    for (std::size_t k = 0; k + 1 < below.size(); k += 2) {
+      const auto it = uses.find(below[k]);
+      if (it == uses.end()) continue;  // used only below: counted there
+      const std::uint64_t there = below[k + 1], here = it->second, total = here + there;
+      figures[0] -= 1;
+      figures[1] -= (here == 1) + (there == 1);
+      figures[1] += total == 1;
+      figures[2] -= (here > 2) + (there > 2);
+      figures[2] += total > 2;
+    }
+  }
+  std::uint64_t sums[3] = {0, 0, 0};
+  MPI_Allreduce(figures, sums, 3, MPI_UINT64_T, MPI_SUM, MPI_COMM_WORLD);
+  out.edges = sums[0];
+  out.boundary_edges = sums[1];
+  out.non_manifold_edges = sums[2];
+  out.euler = (long long)out.vertices - (long long)out.edges + (long long)out.triangles;
+
+  // Components: a union-find here, numbered after the ranks below's.
+  std::vector<std::uint32_t> parent(count);
+  for (std::size_t v = 0; v < count; ++v) parent[v] = std::uint32_t(v);
+  const auto find = [&](std::uint32_t v) {
+    while (parent[v] != v) v = parent[v] = parent[parent[v]];
+    return v;
+  };
+  std::vector<std::uint8_t> used(count, 0);
+  for (const Triangle& t : triangles) {
+    const std::uint32_t a = local(t[0]), b = local(t[1]), c = local(t[2]);
+    used[a] = used[b] = used[c] = 1;
+    parent[find(b)] = find(a);
+    parent[find(c)] = find(a);
+  }
+  std::vector<std::uint64_t> id(count, ~std::uint64_t(0));
+  std::uint64_t components = 0;
+  for (std::size_t v = 0; v < count; ++v)
+    if (used[v] && id[find(std::uint32_t(v))] == ~std::uint64_t(0)) id[find(std::uint32_t(v))] = components++;
+  std::uint64_t base = 0, total = 0;
+  MPI_Exscan(&components, &base, 1, MPI_UINT64_T, MPI_SUM, MPI_COMM_WORLD);
+  if (r == 0) base = 0;
+  MPI_Allreduce(&components, &total, 1, MPI_UINT64_T, MPI_SUM, MPI_COMM_WORLD);
+  const auto gid = [&](std::uint32_t v) { return base + id[find(v)]; };
+  // The face above: (vertex, component) up; the face below's pairs joined here.
+  std::vector<std::uint64_t> face;
+  for (std::size_t k = 0; k < top.size(); ++k)
+    if (used[own + k]) face.insert(face.end(), {top[k], gid(std::uint32_t(own + k))});
+  if (r + 1 < n) send_words(face, r + 1, 20);
+  std::vector<std::uint64_t> joins;
+  if (r > 0) {
+    const std::vector<std::uint64_t> below = receive_words(r - 1, 20);
+    for (std::size_t k = 0; k + 1 < below.size(); k += 2) {
+      const std::uint32_t v = local(below[k]);
+      if (used[v]) joins.insert(joins.end(), {below[k + 1], gid(v)});
+    }
+  }
+  (void)bottom;
+  // Rank 0 joins every pair and counts the roots.
+  const int mine = int(joins.size());
+  std::vector<int> sizes(r == 0 ? std::size_t(n) : 0), starts(r == 0 ? std::size_t(n) : 0);
+  MPI_Gather(&mine, 1, MPI_INT, sizes.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
+  std::vector<std::uint64_t> all;
+  if (r == 0) {
+    int at = 0;
+    for (int k = 0; k < n; ++k) starts[std::size_t(k)] = at, at += sizes[std::size_t(k)];
+    all.resize(std::size_t(at));
+  }
+  MPI_Gatherv(joins.data(), mine, MPI_UINT64_T, all.data(), sizes.data(), starts.data(), MPI_UINT64_T, 0, MPI_COMM_WORLD);
+  if (r != 0) return;
+  std::vector<std::uint64_t> root(static_cast<std::size_t>(total));
+  for (std::uint64_t k = 0; k < total; ++k) root[std::size_t(k)] = k;
+  const auto find_root = [&](std::uint64_t k) {
+    while (root[std::size_t(k)] != k) k = root[std::size_t(k)] = root[std::size_t(root[std::size_t(k)])];
+    return k;
+  };
+  for (std::size_t k = 0; k + 1 < all.size(); k += 2) {
+    const std::uint64_t a = find_root(all[k]), b = find_root(all[k + 1]);
+    if (a != b) root[std::size_t(std::max(a, b))] = std::min(a, b);
+  }
+  for (std::uint64_t k = 0; k < total; ++k) out.components += find_root(k) == k;
 }
 
 }  // namespace
@@ -234,6 +359,7 @@ DistributedFigures extract_distributed(SlabReader& reader, const std::string& so
   out.triangles = totals[1];
   out.area = sums[0];
   out.volume = sums[1] / 6.0;
+  add_topology(out, positions.size(), offsets[0], numbered, bottom, top, r, n);
   out.ranks.resize(r == 0 ? std::size_t(n) : 0);
   MPI_Gather(&mine, int(sizeof mine), MPI_BYTE, out.ranks.data(), int(sizeof mine), MPI_BYTE, 0, MPI_COMM_WORLD);
   return out;

@@ -26,8 +26,11 @@ struct RankFigures {
 };
 
 struct DistributedFigures {
-  std::uint64_t vertices = 0, triangles = 0;
+  std::uint64_t vertices = 0, triangles = 0, edges = 0, boundary_edges = 0, non_manifold_edges = 0;
+  std::uint64_t components = 0;  // rank 0 only
+  long long euler = 0;
   double area = 0.0, volume = 0.0;
+  bool closed() const { return boundary_edges == 0 && non_manifold_edges == 0; }
   std::vector<RankFigures> ranks;  // rank 0 only: every rank's, by rank
 };
 

@@ -229,9 +229,19 @@ void run_distributed_extract(const ExtractArgs& args, StreamPlan& plan, MeshMeth
   r.add("triangles", f.triangles);
   r.add("seconds", {{"wall", wall}}, "wall " + format_number(wall, 3));
   r.add("area", f.area, format_number(f.area, 8));
+  const std::string volume_text = format_number(f.volume, 8);
+  if (f.closed())
+    r.add("volume", f.volume, volume_text);
+  else
+    r.add("volume", nullptr,
+          "not defined: the mesh is open (" + std::to_string(f.boundary_edges) +
+              (f.boundary_edges == 1 ? " boundary edge" : " boundary edges") + "); its triangles' signed volume is " + volume_text);
   r.add_json("signed_volume", f.volume);
-  r.add("volume", f.volume, format_number(f.volume, 8) + " (signed; closed or not is not counted across ranks)");
-  r.add("components", nullptr, "not counted: they need the whole mesh, which no rank holds");
+  r.add("components", f.components);
+  r.add("euler", f.euler);
+  r.add("boundary_edges", f.boundary_edges);
+  r.add("non_manifold_edges", f.non_manifold_edges);
+  r.add("closed", f.closed(), yes_no(f.closed()));
   r.add("output", args.output);
   if (!args.quiet) r.print(summary_stream({args.output, args.stats}));
   if (!args.stats.empty()) r.save(args.stats);

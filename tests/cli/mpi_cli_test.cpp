@@ -2,7 +2,9 @@
 // single-process output byte for byte, at N = 1 to 4 (oversubscribed on this
 // 2-core machine), for mc and mc33, raw and NRRD (gzip: each rank inflates
 // up to its slab) inputs, with ranks meshing their slab in one piece or in
-// slabs of their own; the report names every rank's slab; a bad input is one
+// slabs of their own; the figures joined over the ranks (components, Euler
+// characteristic, boundary) are the single process's; the report names
+// every rank's slab; a bad input is one
 // line from rank 0 and no file. Skipped where mpirun or an MPI build is missing.
 #include "cli_runner.h"
 
@@ -83,18 +85,24 @@ TEST_F(MpiCli, EveryRankCountWritesTheSingleProcessBytes) {
     for (const std::string method : {"mc", "mc33"}) {
       SCOPED_TRACE(input + " " + method);
       const std::string common = "extract " + input + " --iso 110 --method " + method;
-      const Result one = run(common + " -q -o " + path("one.ply"));
+      const Result one = run(common + " -q -o " + path("one.ply") + " --stats " + path("one.json"));
       ASSERT_EQ(one.exit_code, 0) << one.err;
       const std::string expected = slurp(path("one.ply"));
+      std::ifstream one_file(path("one.json"));
+      const nlohmann::json w = nlohmann::json::parse(one_file);
       for (int np = 1; np <= 4; ++np)
         for (const std::string slabs : {"", " --slab-height 2"}) {
           SCOPED_TRACE("np " + std::to_string(np) + slabs);
           const Result r = mpirun(np, common + slabs + " -o " + path("shared.ply") + " --stats " + path("shared.json"));
           ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
           EXPECT_EQ(slurp(path("shared.ply")), expected);
+          std::ifstream f(path("shared.json"));
+          const nlohmann::json s = nlohmann::json::parse(f);
+          // The figures joined over the ranks' faces are the whole mesh's.
+          for (const char* key : {"vertices", "triangles", "components", "euler", "boundary_edges", "non_manifold_edges", "closed"})
+            EXPECT_EQ(s[key], w[key]) << key;
+          EXPECT_NEAR(s["area"].get<double>(), w["area"].get<double>(), 1e-9 * w["area"].get<double>());
           if (np > 1) {
-            std::ifstream f(path("shared.json"));
-            const nlohmann::json s = nlohmann::json::parse(f);
             EXPECT_EQ(s["ranks"], np);
             ASSERT_EQ(s["rank_figures"].size(), std::size_t(np));
             EXPECT_EQ(s["rank_figures"][0]["layers"][0], 0);
