@@ -173,9 +173,93 @@ void add_topology(DistributedFigures& out, std::size_t own, std::uint64_t first,
 
 }  // namespace
 
+std::filesystem::path piece_path(const std::filesystem::path& output, int rank) {
+  std::filesystem::path p = output;
+  return p.replace_filename(output.stem().string() + "_" + std::to_string(rank) + ".vtp");
+}
+
+namespace {
+
+// The .pvtp naming every rank's piece (VTK's parallel polydata, version 0.1).
+std::string pvtp_text(const std::filesystem::path& output, int ranks, bool normals) {
+  std::string x = "<?xml version=\"1.0\"?>\n<VTKFile type=\"PPolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+                  "  <PPolyData GhostLevel=\"0\">\n";
+  if (normals)
+    x += "    <PPointData Normals=\"Normals\">\n      <PDataArray type=\"Float32\" Name=\"Normals\" NumberOfComponents=\"3\"/>\n"
+         "    </PPointData>\n";
+  x += "    <PPoints>\n      <PDataArray type=\"Float32\" Name=\"Points\" NumberOfComponents=\"3\"/>\n    </PPoints>\n";
+  for (int r = 0; r < ranks; ++r) x += "    <Piece Source=\"" + piece_path(output, r).filename().string() + "\"/>\n";
+  return x + "  </PPolyData>\n</VTKFile>\n";
+}
+
+}  // namespace
+
+namespace {
+
+// Rank r's part of one binary PLY at its offsets in `temp` (`failure` gets
+// what went wrong here).
+void write_shared_file(const std::filesystem::path& output, const std::string& temp, int r, const std::vector<Vec3f>& positions,
+                       const std::vector<Vec3f>& vertex_normals, bool normals, const std::vector<Triangle>& numbered,
+                       const std::uint64_t* offsets, const std::uint64_t* totals, RankFigures& mine, std::string& failure) {
+  StringSink vertex_bytes, face_bytes;
+  ply_binary_vertices(vertex_bytes, positions.data(), normals ? vertex_normals.data() : nullptr, positions.size());
+  ply_binary_faces(face_bytes, numbered.data(), numbered.size());
+  MPI_File file;
+  if (MPI_File_open(MPI_COMM_WORLD, temp.c_str(), MPI_MODE_CREATE | MPI_MODE_WRONLY, MPI_INFO_NULL, &file) != MPI_SUCCESS) {
+    failure = output_name(output) + ": MPI-IO cannot create " + temp;
+    return;
+  }
+  const std::string header = ply_binary_header(totals[0], totals[1], normals);
+  const std::uint64_t vertex_size = normals ? 24 : 12;
+  try {
+    if (r == 0) write_at(file, 0, header, output);
+    write_at(file, header.size() + offsets[0] * vertex_size, vertex_bytes.bytes(), output);
+    write_at(file, header.size() + totals[0] * vertex_size + offsets[1] * 13, face_bytes.bytes(), output);
+  } catch (const std::exception& e) {
+    failure = e.what();
+  }
+  MPI_File_close(&file);
+  mine.bytes_written = vertex_bytes.bytes().size() + face_bytes.bytes().size() + (r == 0 ? header.size() : 0);
+}
+
+// Rank r's own .vtp: its vertices, then the rank above's bottom face
+// (`above`: x y z, and nx ny nz with normals), and its triangles in the
+// piece's numbers.
+void write_piece(const std::filesystem::path& output, int r, const std::vector<Vec3f>& positions,
+                 const std::vector<Vec3f>& vertex_normals, bool normals, const std::vector<Triangle>& closed,
+                 const std::vector<std::array<std::uint64_t, 3>>& open, const std::vector<float>& above, RankFigures& mine,
+                 std::string& failure) {
+  try {
+    IndexedMesh piece;
+    piece.positions.assign(positions.begin(), positions.end());
+    if (normals) piece.normals.assign(vertex_normals.begin(), vertex_normals.end());
+    const std::size_t own = positions.size(), stride = normals ? 6 : 3;
+    for (std::size_t k = 0; k + stride <= above.size(); k += stride) {
+      piece.positions.push_back(Vec3f(above[k], above[k + 1], above[k + 2]));
+      if (normals) piece.normals.push_back(Vec3f(above[k + 3], above[k + 4], above[k + 5]));
+    }
+    piece.triangles.assign(closed.begin(), closed.end());
+    for (const auto& t : open) {
+      Triangle tri;
+      for (int c = 0; c < 3; ++c)
+        tri[c] = VertexId(t[c] >= SlabMesher::pending_base ? own + (t[c] - SlabMesher::pending_base) : t[c]);
+      piece.triangles.push_back(tri);
+    }
+    MeshWriteOptions w;
+    w.format = MeshFormat::vtp;
+    w.normals = normals;
+    write_mesh(piece_path(output, r), piece, w);
+    mine.bytes_written = std::filesystem::file_size(piece_path(output, r));
+  } catch (const std::exception& e) {
+    failure = e.what();
+  }
+}
+
+}  // namespace
+
 DistributedFigures extract_distributed(SlabReader& reader, const std::string& source, double iso, MeshMethod method,
                                        const MeshOptions& options, const SlabPlan& plan, const std::filesystem::path& output,
-                                       bool normals) {
+                                       bool normals, bool pieces) {
   const MpiWorld& world = mpi_world();
   const GridGeometry& g = reader.geometry();
   const Index cells = g.nz() - 1;
@@ -246,14 +330,30 @@ DistributedFigures extract_distributed(SlabReader& reader, const std::string& so
     top.resize(std::size_t(size));
     MPI_Recv(top.data(), int(size), MPI_UINT64_T, r + 1, 2, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
   }
-  mine.wait_seconds += since(t);
-
-  // The triangles in the whole mesh's numbers; the area and volume terms.
-  t = std::chrono::steady_clock::now();
-  const bool with_normals = normals && !vertex_normals.empty();
-  const std::uint64_t header_normals_flag = with_normals ? 1 : 0;
+  const std::uint64_t header_normals_flag = normals && !vertex_normals.empty() ? 1 : 0;
   std::uint64_t any_normals = 0;
   MPI_Allreduce(&header_normals_flag, &any_normals, 1, MPI_UINT64_T, MPI_MAX, MPI_COMM_WORLD);
+  // The bottom face's positions (and normals) go down too: the rank below's
+  // area, volume and piece need them. `above`: x y z (nx ny nz) each.
+  const std::size_t stride = any_normals ? 6 : 3;
+  std::vector<float> above;
+  {
+    std::vector<float> face;
+    for (std::uint64_t v : bottom) {
+      const std::size_t k = std::size_t(v - offsets[0]);
+      face.insert(face.end(), {positions[k].x, positions[k].y, positions[k].z});
+      if (any_normals) face.insert(face.end(), {vertex_normals[k].x, vertex_normals[k].y, vertex_normals[k].z});
+    }
+    if (r > 0) MPI_Send(face.data(), int(face.size()), MPI_FLOAT, r - 1, 3, MPI_COMM_WORLD);
+    if (r + 1 < n) {
+      above.resize(top.size() * stride);
+      MPI_Recv(above.data(), int(above.size()), MPI_FLOAT, r + 1, 3, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    }
+  }
+  mine.wait_seconds += since(t);
+
+  // The triangles in the whole mesh's numbers.
+  t = std::chrono::steady_clock::now();
   std::vector<Triangle> numbered(closed.size() + open.size());
   for (std::size_t f = 0; f < closed.size(); ++f)
     for (int c = 0; c < 3; ++c) numbered[f][c] = VertexId(closed[f][c] + offsets[0]);
@@ -263,47 +363,47 @@ DistributedFigures extract_distributed(SlabReader& reader, const std::string& so
       numbered[closed.size() + f][c] =
           VertexId(v >= SlabMesher::pending_base ? top.at(std::size_t(v - SlabMesher::pending_base)) : v + offsets[0]);
     }
-  StringSink vertex_bytes, face_bytes;
-  ply_binary_vertices(vertex_bytes, positions.data(), any_normals ? vertex_normals.data() : nullptr, positions.size());
-  ply_binary_faces(face_bytes, numbered.data(), numbered.size());
-
-  // One file, under a temporary name in the output's folder until whole.
+  // One file under a temporary name in the output's folder until whole, or
+  // one piece per rank and the .pvtp naming them.
   std::string temp;
-  if (r == 0) {
-    const std::filesystem::path out = std::filesystem::absolute(output);
-    temp = (out.parent_path() / ("." + out.filename().string() + ".isomesh-mpi-" + std::to_string(::getpid()))).string();
+  if (!pieces) {
+    if (r == 0) {
+      const std::filesystem::path out = std::filesystem::absolute(output);
+      temp = (out.parent_path() / ("." + out.filename().string() + ".isomesh-mpi-" + std::to_string(::getpid()))).string();
+    }
+    std::uint64_t temp_size = temp.size();
+    MPI_Bcast(&temp_size, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD);
+    temp.resize(std::size_t(temp_size));
+    MPI_Bcast(temp.data(), int(temp_size), MPI_CHAR, 0, MPI_COMM_WORLD);
+    write_shared_file(output, temp, r, positions, vertex_normals, any_normals != 0, numbered, offsets, totals, mine, failure);
+  } else {
+    write_piece(output, r, positions, vertex_normals, any_normals != 0, closed, open, above, mine, failure);
   }
-  std::uint64_t temp_size = temp.size();
-  MPI_Bcast(&temp_size, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD);
-  temp.resize(std::size_t(temp_size));
-  MPI_Bcast(temp.data(), int(temp_size), MPI_CHAR, 0, MPI_COMM_WORLD);
-  MPI_File file;
-  if (MPI_File_open(MPI_COMM_WORLD, temp.c_str(), MPI_MODE_CREATE | MPI_MODE_WRONLY, MPI_INFO_NULL, &file) != MPI_SUCCESS)
-    throw OutputError(output_name(output) + ": MPI-IO cannot create " + temp);
-  const std::string header = ply_binary_header(totals[0], totals[1], any_normals != 0);
-  const std::uint64_t vertex_size = any_normals ? 24 : 12;
-  try {
-    if (r == 0) write_at(file, 0, header, output);
-    write_at(file, header.size() + offsets[0] * vertex_size, vertex_bytes.bytes(), output);
-    write_at(file, header.size() + totals[0] * vertex_size + offsets[1] * 13, face_bytes.bytes(), output);
-    failure.clear();
-  } catch (const std::exception& e) {
-    failure = e.what();
-  }
-  MPI_File_close(&file);
-  mine.bytes_written = vertex_bytes.bytes().size() + face_bytes.bytes().size() + (r == 0 ? header.size() : 0);
   mine.write_seconds = since(t);
   t = std::chrono::steady_clock::now();
   const bool written = all_ok(failure.empty());
-  if (r == 0) {
-    if (written) {
-      std::error_code ec;
-      std::filesystem::rename(temp, output, ec);
-      if (ec) failure = output_name(output) + ": cannot rename " + temp + " into place (" + ec.message() + ")";
+  if (r == 0 && written) {
+    try {
+      if (pieces) {
+        OutputFile list(output);
+        list.write(pvtp_text(output, n, any_normals != 0));
+        list.commit();
+      } else {
+        std::error_code ec;
+        std::filesystem::rename(temp, output, ec);
+        if (ec) failure = output_name(output) + ": cannot rename " + temp + " into place (" + ec.message() + ")";
+      }
+    } catch (const std::exception& e) {
+      failure = e.what();
     }
-    if (!written || !failure.empty()) std::filesystem::remove(temp);
   }
   const bool placed = all_ok(failure.empty());
+  if (!placed) {
+    // Nothing half-made stays: the temporary file, or every piece.
+    std::error_code ec;
+    if (!pieces && r == 0) std::filesystem::remove(temp, ec);
+    if (pieces) std::filesystem::remove(piece_path(output, r), ec);
+  }
   mine.wait_seconds += since(t);
   if (!placed) {
     if (!failure.empty()) throw WriteError(failure);
@@ -322,25 +422,10 @@ DistributedFigures extract_distributed(SlabReader& reader, const std::string& so
   MPI_Allreduce(lo, glo, 3, MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD);
   MPI_Allreduce(hi, ghi, 3, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
   const Vec3 centre = glo[0] <= ghi[0] ? 0.5 * (Vec3(glo[0], glo[1], glo[2]) + Vec3(ghi[0], ghi[1], ghi[2])) : Vec3(0.0);
-  // A triangle's vertices on the rank above are not here: the rank above's
-  // bottom-face positions are needed for the open triangles' terms.
-  std::vector<float> above_positions;
-  {
-    std::vector<float> mine_bottom;
-    for (std::uint64_t v : bottom) {
-      const Vec3f& p = positions[std::size_t(v - offsets[0])];
-      mine_bottom.insert(mine_bottom.end(), {p.x, p.y, p.z});
-    }
-    if (r > 0) MPI_Send(mine_bottom.data(), int(mine_bottom.size()), MPI_FLOAT, r - 1, 3, MPI_COMM_WORLD);
-    if (r + 1 < n) {
-      above_positions.resize(top.size() * 3);
-      MPI_Recv(above_positions.data(), int(above_positions.size()), MPI_FLOAT, r + 1, 3, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-    }
-  }
   const auto position = [&](std::uint64_t local_or_pending) {
     if (local_or_pending >= SlabMesher::pending_base) {
-      const std::size_t k = std::size_t(local_or_pending - SlabMesher::pending_base) * 3;
-      return Vec3(above_positions[k], above_positions[k + 1], above_positions[k + 2]) - centre;
+      const std::size_t k = std::size_t(local_or_pending - SlabMesher::pending_base) * stride;
+      return Vec3(above[k], above[k + 1], above[k + 2]) - centre;
     }
     return Vec3(positions[std::size_t(local_or_pending)]) - centre;
   };

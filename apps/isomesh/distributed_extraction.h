@@ -38,9 +38,17 @@ struct DistributedFigures {
 // Rank 0 returns the figures; a failure on any rank (an InputError, say)
 // makes every rank throw: the failing ones their own error, the others a
 // RankFailed, and no output is left.
+//
+// With `pieces`, the output is instead VTK's parallel polydata: `output`
+// (.pvtp) names one piece per rank, OUT_<rank>.vtp beside it, each rank's
+// triangles with the vertices they use (its own, and the rank above's bottom
+// face again: ParaView opens the pieces as one dataset, the face's vertices
+// once per piece).
 struct RankFailed {};
 DistributedFigures extract_distributed(SlabReader& reader, const std::string& source, double iso, MeshMethod method,
                                        const MeshOptions& options, const SlabPlan& plan, const std::filesystem::path& output,
-                                       bool normals);
+                                       bool normals, bool pieces = false);
+// The name of rank r's piece for the .pvtp `output`: OUT_<r>.vtp.
+std::filesystem::path piece_path(const std::filesystem::path& output, int rank);
 
 }  // namespace isomesh::cli

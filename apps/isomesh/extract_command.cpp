@@ -88,6 +88,7 @@ struct ExtractArgs {
   std::string save_volume;     // also write the meshed volume as .vdb
   ComponentArgs components;
   bool sparse = false;         // scenes: voxelize and mesh only the band around iso
+  bool pieces = false;         // under mpirun: VTK's parallel pieces (.pvtp and a .vtp per rank)
   std::string memory_limit;    // stream the volume in slabs within this many bytes ("2G")
   Index slab_height = 0;       // cell layers per streamed slab (0: from the memory limit)
 };
@@ -133,9 +134,10 @@ std::string stream_conflicts(const ExtractArgs& args, MeshFormat format) {
   if (args.smooth > 0) c.push_back("--smooth");
   if (args.max_error != "0" && parse_error_bound(args.max_error)->value > 0.0) c.push_back("--max-error");
   if (!args.non_finite.nan_as.empty() || !args.non_finite.inf_as.empty()) c.push_back("--nan-as/--inf-as");
-  if (!StreamedMeshWriter::can_stream(format))
+  if (!args.pieces && !StreamedMeshWriter::can_stream(format))
     c.push_back("a " + std::filesystem::path(args.output).extension().string() + " output (PLY, OBJ and STL are written as made)");
-  if (mpi_world().size > 1 && format != MeshFormat::ply) c.push_back("a non-PLY output (the ranks' shared file is binary PLY)");
+  if (mpi_world().size > 1 && !args.pieces && format != MeshFormat::ply)
+    c.push_back("a non-PLY output (the ranks' shared file is binary PLY; --pieces writes VTK's pieces)");
   if (written_in_place(args.output)) c.push_back("an output that is a device, a pipe or standard output");
   std::string out;
   for (const std::string& x : c) out += (out.empty() ? "" : ", ") + x;
@@ -144,7 +146,7 @@ std::string stream_conflicts(const ExtractArgs& args, MeshFormat format) {
 
 std::optional<StreamPlan> stream_plan(const ExtractArgs& args, MeshFormat format) {
   // Under mpirun with several ranks the work is shared: streamed by nature.
-  const bool asked = !args.memory_limit.empty() || args.slab_height > 0 || mpi_world().size > 1;
+  const bool asked = !args.memory_limit.empty() || args.slab_height > 0 || mpi_world().size > 1 || args.pieces;
   StreamPlan plan;
   if (!args.memory_limit.empty()) {
     const auto limit = parse_memory_size(args.memory_limit);
@@ -180,7 +182,8 @@ std::optional<StreamPlan> stream_plan(const ExtractArgs& args, MeshFormat format
               << " free; it is read whole, since streaming it (--memory-limit) cannot have " << conflicts << "\n";
     return std::nullopt;
   }
-  if (mpi_world().size > 1 && args.ascii) throw InputError("extract under mpirun: the shared file is binary PLY (no --ascii)");
+  if (mpi_world().size > 1 && args.ascii && !args.pieces)
+    throw InputError("extract under mpirun: the shared file is binary PLY (no --ascii)");
   if (plan.limit == 0) plan.limit = available_memory().value_or(std::uint64_t(1) << 31) / 2 / std::uint64_t(mpi_world().size);
   return plan;
 }
@@ -200,7 +203,7 @@ void run_distributed_extract(const ExtractArgs& args, StreamPlan& plan, MeshMeth
   const auto t0 = std::chrono::steady_clock::now();
   DistributedFigures f;
   try {
-    f = extract_distributed(*plan.reader, args.input, *args.iso, method, mopt, slabs, args.output, true);
+    f = extract_distributed(*plan.reader, args.input, *args.iso, method, mopt, slabs, args.output, true, args.pieces);
   } catch (const RankFailed&) {
     std::exit(2);  // another rank failed and said why
   }
@@ -242,13 +245,15 @@ void run_distributed_extract(const ExtractArgs& args, StreamPlan& plan, MeshMeth
   r.add("boundary_edges", f.boundary_edges);
   r.add("non_manifold_edges", f.non_manifold_edges);
   r.add("closed", f.closed(), yes_no(f.closed()));
-  r.add("output", args.output);
+  r.add("output", args.output + (args.pieces ? " (with " + piece_path(args.output, 0).filename().string() + " .. " +
+                                                   piece_path(args.output, world.size - 1).filename().string() + ")"
+                                             : ""));
   if (!args.quiet) r.print(summary_stream({args.output, args.stats}));
   if (!args.stats.empty()) r.save(args.stats);
 }
 
 void run_streamed_extract(const ExtractArgs& args, StreamPlan& plan, MeshMethod method, MeshFormat format) {
-  if (mpi_world().size > 1) return run_distributed_extract(args, plan, method);
+  if (mpi_world().size > 1 || args.pieces) return run_distributed_extract(args, plan, method);
   ThreadLimit limit(args.grid.threads);
   ProgressLine progress("extract", args.quiet);
   const GridGeometry g = plan.reader->geometry();
@@ -316,6 +321,13 @@ void run_extract(const ExtractArgs& args) {
   // Check everything that can be checked before the long work starts.
   note_input_file(args.input);
   std::optional<MeshFormat> format = mesh_format_for(args.output);
+  if (args.pieces) {
+    // VTK's parallel polydata: the .pvtp names one .vtp per rank.
+    if (std::filesystem::path(args.output).extension() != ".pvtp")
+      throw InputError("--pieces: the output names the pieces: give OUT.pvtp (each rank writes OUT_<rank>.vtp beside it)");
+    if (!mpi_world().started) throw InputError("--pieces: one piece per rank, under mpirun (mpirun -np N isomesh extract ...)");
+    format = MeshFormat::vtp;
+  }
   if (!args.format.empty()) {
     format = mesh_format_named(args.format);
     if (!format) throw InputError("--format: unknown mesh format '" + args.format + "' (use " + mesh_format_list() + ")");
@@ -614,6 +626,9 @@ void add_extract_command(CLI::App& app) {
   cmd->add_option("--slab-height", args->slab_height,
                   "With --memory-limit (or alone): cell layers per slab (default: as many as the limit allows)")
       ->check(whole_in(1, 1 << 30));
+  cmd->add_flag("--pieces", args->pieces,
+                "Under mpirun: write VTK's parallel pieces instead of one file: OUT.pvtp naming OUT_<rank>.vtp, one per rank "
+                "(ParaView opens them as one dataset)");
   cmd->add_flag("--ascii", args->ascii, "Write text PLY/STL instead of binary");
   cmd->add_flag("--quiet,-q", args->quiet, "Do not print the summary");
   cmd->callback([args] { run_extract(*args); });

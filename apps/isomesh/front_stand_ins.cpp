@@ -38,9 +38,10 @@ const MpiWorld one_process;
 }  // namespace
 void start_mpi_if_launched(int*, char***) {}
 const MpiWorld& mpi_world() { return one_process; }
+std::filesystem::path piece_path(const std::filesystem::path&, int) { unreachable(); }
 bool built_with_mpi() { return false; }
 DistributedFigures extract_distributed(SlabReader&, const std::string&, double, MeshMethod, const MeshOptions&, const SlabPlan&,
-                                       const std::filesystem::path&, bool) {
+                                       const std::filesystem::path&, bool, bool) {
   unreachable();
 }
 

@@ -4,12 +4,22 @@
 // up to its slab) inputs, with ranks meshing their slab in one piece or in
 // slabs of their own; the figures joined over the ranks (components, Euler
 // characteristic, boundary) are the single process's; the report names
-// every rank's slab; a bad input is one
-// line from rank 0 and no file. Skipped where mpirun or an MPI build is missing.
+// every rank's slab; --pieces writes VTK's parallel pieces, read back as the
+// single-process mesh; a bad input is one line from rank 0 and no file.
+// Skipped where mpirun or an MPI build is missing.
 #include "cli_runner.h"
 
 #include <nlohmann/json.hpp>
+#include <vtkCellArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPPolyDataReader.h>
+#include <vtkXMLPolyDataReader.h>
 #include <zlib.h>
+
+#include <array>
+#include <vector>
 
 #include <cmath>
 #include <cstdint>
@@ -110,6 +120,49 @@ TEST_F(MpiCli, EveryRankCountWritesTheSingleProcessBytes) {
           }
         }
     }
+}
+
+// --pieces: OUT.pvtp naming a .vtp per rank, read back by VTK's parallel
+// reader as one dataset: every triangle of the single-process mesh, each as
+// the same triple of positions, the shared faces' vertices once per piece.
+TEST_F(MpiCli, PiecesReadBackAsTheSingleProcessMesh) {
+  put("ball.raw", ball_samples());
+  const std::string common = "extract " + path("ball.raw") + " --raw-dims " + std::to_string(kNx) + "," + std::to_string(kNy) +
+                             "," + std::to_string(kNz) + " --raw-type uint8 --iso 110 -q";
+  ASSERT_EQ(run(common + " -o " + path("one.vtp")).exit_code, 0);
+  const auto triangles = [](vtkPolyData* pd) {
+    std::vector<std::array<float, 9>> out;
+    vtkIdType n = 0;
+    const vtkIdType* ids = nullptr;
+    vtkCellArray* polys = pd->GetPolys();
+    for (polys->InitTraversal(); polys->GetNextCell(n, ids);) {
+      std::array<float, 9> t{};
+      for (int c = 0; c < 3; ++c) {
+        double p[3];
+        pd->GetPoint(ids[c], p);
+        for (int a = 0; a < 3; ++a) t[std::size_t(3 * c + a)] = float(p[a]);
+      }
+      out.push_back(t);
+    }
+    return out;
+  };
+  vtkNew<vtkXMLPolyDataReader> one;
+  one->SetFileName(path("one.vtp").c_str());
+  one->Update();
+  const auto expected = triangles(one->GetOutput());
+  for (int np : {2, 3}) {
+    SCOPED_TRACE(np);
+    const Result r = mpirun(np, common + " --pieces -o " + path("p.pvtp"));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    for (int k = 0; k < np; ++k) EXPECT_TRUE(std::filesystem::exists(path("p_" + std::to_string(k) + ".vtp")));
+    vtkNew<vtkXMLPPolyDataReader> pieces;
+    pieces->SetFileName(path("p.pvtp").c_str());
+    pieces->Update();
+    EXPECT_EQ(triangles(pieces->GetOutput()), expected);  // the single-process order: pieces in rank order
+    EXPECT_NE(pieces->GetOutput()->GetPointData()->GetNormals(), nullptr);
+  }
+  const Result wrong = mpirun(2, common + " --pieces -o " + path("p.ply"));
+  EXPECT_NE(wrong.err.find("--pieces: the output names the pieces: give OUT.pvtp"), std::string::npos) << wrong.err;
 }
 
 TEST_F(MpiCli, BadInputIsOneLineFromRankZeroAndNoFile) {
