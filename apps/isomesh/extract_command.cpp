@@ -106,6 +106,34 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 std::string yes_no(bool b) { return b ? "yes" : "no"; }
 
+// The surface's figures, in the order every extract path reports them:
+// area, volume (an open mesh encloses nothing: its triangles' signed volume
+// depends on where the origin is, so it is given as such), signed_volume,
+// components, euler, boundary_edges. `unit`: "mm" on scans, else "".
+struct SurfaceFigures {
+  double area = 0.0, volume = 0.0;
+  bool closed = false;
+  std::uint64_t boundary_edges = 0, components = 0;
+  long long euler = 0;
+};
+void add_surface_figures(Report& r, const SurfaceFigures& s, const std::string& unit) {
+  r.add("area", s.area, format_number(s.area, 8) + (unit.empty() ? "" : " " + unit + "²"));
+  const std::string volume_text = format_number(s.volume, 8) + (unit.empty() ? "" : " " + unit + "³");
+  if (s.closed)
+    r.add("volume", s.volume, volume_text);
+  else
+    r.add("volume", nullptr,
+          "not defined: the mesh is open (" + std::to_string(s.boundary_edges) +
+              (s.boundary_edges == 1 ? " boundary edge" : " boundary edges") + "); its triangles' signed volume is " + volume_text);
+  r.add_json("signed_volume", s.volume);
+  r.add("components", s.components);
+  r.add("euler", s.euler);
+  r.add("boundary_edges", s.boundary_edges);
+}
+
+// The length unit of a volume file's positions: "mm" in a patient frame.
+std::string file_unit(const VolumeInfo& info) { return info.frame.empty() || info.frame == "index" ? "" : "mm"; }
+
 // ---- streamed: --memory-limit, or a volume too big for the memory free ------
 
 struct StreamPlan {
@@ -231,18 +259,7 @@ void run_distributed_extract(const ExtractArgs& args, StreamPlan& plan, MeshMeth
   r.add("vertices", f.vertices);
   r.add("triangles", f.triangles);
   r.add("seconds", {{"wall", wall}}, "wall " + format_number(wall, 3));
-  r.add("area", f.area, format_number(f.area, 8));
-  const std::string volume_text = format_number(f.volume, 8);
-  if (f.closed())
-    r.add("volume", f.volume, volume_text);
-  else
-    r.add("volume", nullptr,
-          "not defined: the mesh is open (" + std::to_string(f.boundary_edges) +
-              (f.boundary_edges == 1 ? " boundary edge" : " boundary edges") + "); its triangles' signed volume is " + volume_text);
-  r.add_json("signed_volume", f.volume);
-  r.add("components", f.components);
-  r.add("euler", f.euler);
-  r.add("boundary_edges", f.boundary_edges);
+  add_surface_figures(r, {f.area, f.volume, f.closed(), f.boundary_edges, f.components, f.euler}, file_unit(plan.info));
   r.add("non_manifold_edges", f.non_manifold_edges);
   r.add("closed", f.closed(), yes_no(f.closed()));
   r.add("output", args.output + (args.pieces ? " (with " + piece_path(args.output, 0).filename().string() + " .. " +
@@ -297,19 +314,7 @@ void run_streamed_extract(const ExtractArgs& args, StreamPlan& plan, MeshMethod 
   r.add("seconds", {{"read", f.read_seconds}, {"mesh", f.mesh_seconds}, {"write", f.write_seconds}},
         "read " + format_number(f.read_seconds, 3) + ", mesh " + format_number(f.mesh_seconds, 3) + ", write " +
             format_number(f.write_seconds, 3));
-  const std::string unit = plan.info.frame.empty() || plan.info.frame == "index" ? "" : "mm";
-  r.add("area", f.area, format_number(f.area, 8) + (unit.empty() ? "" : " " + unit + "²"));
-  const std::string volume_text = format_number(f.volume, 8) + (unit.empty() ? "" : " " + unit + "³");
-  if (f.closed())
-    r.add("volume", f.volume, volume_text);
-  else
-    r.add("volume", nullptr,
-          "not defined: the mesh is open (" + std::to_string(f.boundary_edges) +
-              (f.boundary_edges == 1 ? " boundary edge" : " boundary edges") + "); its triangles' signed volume is " + volume_text);
-  r.add_json("signed_volume", f.volume);
-  r.add("components", f.components);
-  r.add("euler", f.euler);
-  r.add("boundary_edges", f.boundary_edges);
+  add_surface_figures(r, {f.area, f.volume, f.closed(), f.boundary_edges, f.components, f.euler}, file_unit(plan.info));
   r.add("non_manifold_edges", f.non_manifold_edges);
   r.add("closed", f.closed(), yes_no(f.closed()));
   r.add("output", args.output);
@@ -532,20 +537,7 @@ void run_extract(const ExtractArgs& args) {
   r.add("seconds", seconds, seconds_line);
   // Scans are in millimetres; scenes and other volumes in their own units.
   const std::string unit = length_unit(in);
-  r.add("area", m.area, format_number(m.area, 8) + (unit.empty() ? "" : " " + unit + "²"));
-  // An open mesh encloses nothing: its triangles' signed volume depends on
-  // where the origin is, so it is given as such, not as "volume".
-  const std::string volume_text = format_number(m.volume, 8) + (unit.empty() ? "" : " " + unit + "³");
-  if (m.closed())
-    r.add("volume", m.volume, volume_text);
-  else
-    r.add("volume", nullptr,
-          "not defined: the mesh is open (" + std::to_string(m.boundary_edges) +
-              (m.boundary_edges == 1 ? " boundary edge" : " boundary edges") + "); its triangles' signed volume is " + volume_text);
-  r.add_json("signed_volume", m.volume);
-  r.add("components", m.components);
-  r.add("euler", m.euler);
-  r.add("boundary_edges", m.boundary_edges);
+  add_surface_figures(r, {m.area, m.volume, m.closed(), m.boundary_edges, m.components, m.euler}, unit);
   r.add("boundary_loops", m.boundary_loops);
   r.add("non_manifold_edges", m.non_manifold_edges);
   r.add("degenerate_triangles", m.degenerate_triangles);

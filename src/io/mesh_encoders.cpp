@@ -316,11 +316,14 @@ void encode_obj_vertices(ByteSink& sink, const Vec3f* positions, const Vec3f* no
   obj_vertices(sink, positions, normals, count, tally);
 }
 
-void encode_obj_faces(ByteSink& sink, const Triangle* triangles, std::size_t count, bool normals) {
-  const ProgressCallback none;
-  Tally tally{none, count};
+namespace {
+
+// "f a b c" lines (a//a with normals); `before(f, s)` may start a group first.
+template <class Before>
+void obj_faces(ByteSink& sink, const Triangle* triangles, std::size_t count, bool normals, Tally& tally, const Before& before) {
   encode_chunks(sink, count, tally, [&](std::size_t b, std::size_t end, std::string& s) {
     for (std::size_t f = b; f < end; ++f) {
+      before(f, s);
       s += 'f';
       for (VertexId v : triangles[f]) {
         s += ' ';
@@ -333,6 +336,14 @@ void encode_obj_faces(ByteSink& sink, const Triangle* triangles, std::size_t cou
       s += '\n';
     }
   });
+}
+
+}  // namespace
+
+void encode_obj_faces(ByteSink& sink, const Triangle* triangles, std::size_t count, bool normals) {
+  const ProgressCallback none;
+  Tally tally{none, count};
+  obj_faces(sink, triangles, count, normals, tally, [](std::size_t, std::string&) {});
 }
 
 void encode_obj(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e) {
@@ -349,20 +360,8 @@ void encode_obj(ByteSink& sink, const IndexedMesh& mesh, const MeshEncoding& e) 
     s += '\n';
   };
   obj_vertices(sink, mesh.positions.data(), normals ? mesh.normals.data() : nullptr, mesh.positions.size(), tally);
-  encode_chunks(sink, mesh.triangles.size(), tally, [&](std::size_t b, std::size_t end, std::string& s) {
-    for (std::size_t f = b; f < end; ++f) {
-      if (group && (f == 0 || group[f] != group[f - 1])) group_line(s, group[f]);
-      s += 'f';
-      for (VertexId v : mesh.triangles[f]) {
-        s += ' ';
-        put(s, std::uint64_t(v) + 1);  // OBJ counts from 1
-        if (normals) {
-          s += "//";
-          put(s, std::uint64_t(v) + 1);
-        }
-      }
-      s += '\n';
-    }
+  obj_faces(sink, mesh.triangles.data(), mesh.triangles.size(), normals, tally, [&](std::size_t f, std::string& s) {
+    if (group && (f == 0 || group[f] != group[f - 1])) group_line(s, group[f]);
   });
 }
 

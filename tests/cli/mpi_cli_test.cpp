@@ -8,6 +8,7 @@
 // single-process mesh; a bad input is one line from rank 0 and no file.
 // Skipped where mpirun or an MPI build is missing.
 #include "cli_runner.h"
+#include "gzip_bytes.h"
 
 #include <nlohmann/json.hpp>
 #include <vtkCellArray.h>
@@ -16,7 +17,6 @@
 #include <vtkPolyData.h>
 #include <vtkXMLPPolyDataReader.h>
 #include <vtkXMLPolyDataReader.h>
-#include <zlib.h>
 
 #include <array>
 #include <vector>
@@ -48,19 +48,7 @@ std::string ball_samples() {
   return out;
 }
 
-std::string gzipped(const std::string& data) {
-  z_stream z{};
-  EXPECT_EQ(deflateInit2(&z, 6, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY), Z_OK);
-  std::string out(deflateBound(&z, uLong(data.size())) + 64, '\0');
-  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(data.data()));
-  z.avail_in = uInt(data.size());
-  z.next_out = reinterpret_cast<Bytef*>(out.data());
-  z.avail_out = uInt(out.size());
-  EXPECT_EQ(deflate(&z, Z_FINISH), Z_STREAM_END);
-  out.resize(out.size() - z.avail_out);
-  deflateEnd(&z);
-  return out;
-}
+using isomesh::test::gzip_bytes;
 
 class MpiCli : public isomesh::test::CliTest {
  protected:
@@ -88,7 +76,7 @@ TEST_F(MpiCli, EveryRankCountWritesTheSingleProcessBytes) {
   const std::string sizes = std::to_string(kNx) + " " + std::to_string(kNy) + " " + std::to_string(kNz);
   put("ball.nrrd", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: " + sizes +
                        "\nspace: right-anterior-superior\nspace directions: (0.5,0,0) (0,0.5,0.2) (0,-0.1,1.5)\n"
-                       "space origin: (1,2,3)\nencoding: gzip\n\n" + gzipped(samples));
+                       "space origin: (1,2,3)\nencoding: gzip\n\n" + gzip_bytes(samples));
   const std::string raw = path("ball.raw") + " --raw-dims " + std::to_string(kNx) + "," + std::to_string(kNy) + "," +
                           std::to_string(kNz) + " --raw-type uint8";
   for (const std::string input : {raw, path("ball.nrrd")})

@@ -9,9 +9,9 @@
 // honour, inputs it cannot stream and damaged data are one-line errors that
 // leave no file.
 #include "cli_runner.h"
+#include "gzip_bytes.h"
 
 #include <nlohmann/json.hpp>
-#include <zlib.h>
 
 #include <cmath>
 #include <cstdint>
@@ -50,19 +50,7 @@ std::string samples(bool big_endian) {
   return out;
 }
 
-std::string gzipped(const std::string& data) {
-  z_stream z{};
-  EXPECT_EQ(deflateInit2(&z, 6, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY), Z_OK);
-  std::string out(deflateBound(&z, uLong(data.size())) + 64, '\0');
-  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(data.data()));
-  z.avail_in = uInt(data.size());
-  z.next_out = reinterpret_cast<Bytef*>(out.data());
-  z.avail_out = uInt(out.size());
-  EXPECT_EQ(deflate(&z, Z_FINISH), Z_STREAM_END);
-  out.resize(out.size() - z.avail_out);
-  deflateEnd(&z);
-  return out;
-}
+using isomesh::test::gzip_bytes;
 
 class StreamedCli : public isomesh::test::CliTest {
  protected:
@@ -86,7 +74,7 @@ class StreamedCli : public isomesh::test::CliTest {
     put("u16.nrrd", "NRRD0004\ntype: uint16\ndimension: 3\n" + sizes + oblique + "encoding: raw\nendian: little\n\n" +
                         samples<std::uint16_t>(false));
     put("f32gz.nrrd", "NRRD0004\ntype: float\ndimension: 3\n" + sizes + "spacings: 0.5 0.75 1.25\nencoding: gzip\n\n" +
-                          gzipped(samples<float>(false)));
+                          gzip_bytes(samples<float>(false)));
     put("detached.raw", std::string(100, 'x') + samples<std::int16_t>(true));
     put("detached.nhdr", "NRRD0004\ntype: short\ndimension: 3\n" + sizes + oblique +
                              "encoding: raw\nendian: big\nbyte skip: -1\ndata file: detached.raw\n\n");
@@ -110,7 +98,7 @@ class StreamedCli : public isomesh::test::CliTest {
     for (int n = 0; n < 12; ++n) putf(280 + 4 * std::size_t(n), srow[n]);
     std::memcpy(&nifti[344], "n+1\0", 4);
     put("i16.nii", nifti + samples<std::int16_t>(false));
-    put("i16.nii.gz", gzipped(nifti + samples<std::int16_t>(false)));
+    put("i16.nii.gz", gzip_bytes(nifti + samples<std::int16_t>(false)));
     return {{path("u8.raw") + dims + " --raw-type uint8", 120.0},
             {path("i16.nii"), 45.0},
             {path("i16.nii.gz"), 45.0},
