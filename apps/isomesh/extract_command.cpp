@@ -216,16 +216,23 @@ std::optional<StreamPlan> stream_plan(const ExtractArgs& args, MeshFormat format
   return plan;
 }
 
+// The slabs get what the process does not hold already (its code, the
+// libraries, 64 MiB of buffers), less a fifth: measured peaks at 1 GiB were
+// 7% above the limit without it (docs/large-volumes.md).
+SlabPlan slab_plan(const ExtractArgs& args, const StreamPlan& plan) {
+  SlabPlan slabs;
+  slabs.height = args.slab_height;
+  const std::uint64_t held = resident_bytes() + (std::uint64_t(64) << 20);
+  slabs.memory_limit = plan.limit > held ? (plan.limit - held) / 5 * 4 : plan.limit / 4;
+  slabs.sample_bytes = plan.reader->sample_bytes();
+  return slabs;
+}
+
 void run_distributed_extract(const ExtractArgs& args, StreamPlan& plan, MeshMethod method) {
   const MpiWorld& world = mpi_world();
   ThreadLimit limit(args.grid.threads);
   const GridGeometry g = plan.reader->geometry();
-  SlabPlan slabs;
-  slabs.height = args.slab_height;
-  // As run_streamed_extract's.
-  const std::uint64_t held = resident_bytes() + (std::uint64_t(64) << 20);
-  slabs.memory_limit = plan.limit > held ? (plan.limit - held) / 5 * 4 : plan.limit / 4;  // a fifth for the allocator's slack
-  slabs.sample_bytes = plan.reader->sample_bytes();
+  const SlabPlan slabs = slab_plan(args, plan);
   MeshOptions mopt = args.grid.mesh_options();
   mopt.progress = {};
   const auto t0 = std::chrono::steady_clock::now();
@@ -274,14 +281,7 @@ void run_streamed_extract(const ExtractArgs& args, StreamPlan& plan, MeshMethod 
   ThreadLimit limit(args.grid.threads);
   ProgressLine progress("extract", args.quiet);
   const GridGeometry g = plan.reader->geometry();
-  SlabPlan slabs;
-  slabs.height = args.slab_height;
-  // The slabs get what the process does not hold already (its code, the
-  // libraries, 64 MiB of buffers), less a fifth: measured peaks at 1 GiB
-  // were 7% above the limit without it (docs/large-volumes.md).
-  const std::uint64_t held = resident_bytes() + (std::uint64_t(64) << 20);
-  slabs.memory_limit = plan.limit > held ? (plan.limit - held) / 5 * 4 : plan.limit / 4;  // a fifth for the allocator's slack
-  slabs.sample_bytes = plan.reader->sample_bytes();
+  const SlabPlan slabs = slab_plan(args, plan);
   const double iso = *args.iso;
   MeshOptions mopt = args.grid.mesh_options();
   mopt.progress = {};
