@@ -69,7 +69,7 @@ std::vector<std::uint64_t> receive_words(int from, int tag) {
 // both ranks' uses, and the components that hold a vertex of it are joined
 // (the pairs gathered to rank 0, which counts the roots).
 void add_topology(DistributedFigures& out, std::size_t own, std::uint64_t first, const std::vector<Triangle>& triangles,
-                  const std::vector<std::uint64_t>& bottom, const std::vector<std::uint64_t>& top, int r, int n) {
+                  const std::vector<std::uint64_t>& top, int r, int n) {
   // Local numbers: own vertices, then the rank above's bottom face.
   std::unordered_map<std::uint64_t, std::uint32_t> above;
   for (std::size_t k = 0; k < top.size(); ++k) above.emplace(top[k], std::uint32_t(own + k));
@@ -145,7 +145,6 @@ void add_topology(DistributedFigures& out, std::size_t own, std::uint64_t first,
       if (used[v]) joins.insert(joins.end(), {below[k + 1], gid(v)});
     }
   }
-  (void)bottom;
   // Rank 0 joins every pair and counts the roots.
   const int mine = int(joins.size());
   std::vector<int> sizes(r == 0 ? std::size_t(n) : 0), starts(r == 0 ? std::size_t(n) : 0);
@@ -444,7 +443,7 @@ DistributedFigures extract_distributed(SlabReader& reader, const std::string& so
   out.triangles = totals[1];
   out.area = sums[0];
   out.volume = sums[1] / 6.0;
-  add_topology(out, positions.size(), offsets[0], numbered, bottom, top, r, n);
+  add_topology(out, positions.size(), offsets[0], numbered, top, r, n);
   out.ranks.resize(r == 0 ? std::size_t(n) : 0);
   MPI_Gather(&mine, int(sizeof mine), MPI_BYTE, out.ranks.data(), int(sizeof mine), MPI_BYTE, 0, MPI_COMM_WORLD);
   return out;
