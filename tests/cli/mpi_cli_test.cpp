@@ -60,6 +60,10 @@ class MpiCli : public isomesh::test::CliTest {
     if (std::system("command -v mpirun > /dev/null") != 0) GTEST_SKIP() << "mpirun (openmpi-bin) is missing";
     const Result probe = run("--version");
     if (probe.out.find("MPI") == std::string::npos) GTEST_SKIP() << "this isomesh was built without MPI: " << probe.out;
+    // mpirun itself must be able to start processes here (a container may
+    // lack what OpenMPI's launcher needs): that is the machine's, not isomesh's.
+    const Result launcher = run_executable("mpirun", "--oversubscribe -np 2 true", kMpiEnv);
+    if (launcher.exit_code != 0) GTEST_SKIP() << "mpirun cannot start two processes here: " << launcher.err;
   }
   Result mpirun(int np, const std::string& args) const {
     return run_executable("mpirun", "--oversubscribe -np " + std::to_string(np) + " " + std::string(ISOMESH_EXE) + " " + args,
