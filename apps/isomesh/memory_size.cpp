@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -40,6 +41,8 @@ std::string memory_size_text(std::uint64_t bytes) {
 }
 
 std::optional<std::uint64_t> available_memory() {
+  // Tests stand in a small machine (docs/large-volumes.md).
+  if (const char* given = std::getenv("ISOMESH_MEMORY_AVAILABLE")) return parse_memory_size(given);
   std::ifstream in("/proc/meminfo");
   std::string line;
   while (std::getline(in, line)) {

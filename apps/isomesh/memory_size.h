@@ -12,7 +12,8 @@ namespace isomesh::cli {
 std::optional<std::uint64_t> parse_memory_size(const std::string& text);
 // "1.5 GiB": the size for messages.
 std::string memory_size_text(std::uint64_t bytes);
-// MemAvailable from /proc/meminfo, or nullopt where the system does not say.
+// MemAvailable from /proc/meminfo, or nullopt where the system does not say;
+// ISOMESH_MEMORY_AVAILABLE (a size, as --memory-limit takes) in its place if set.
 std::optional<std::uint64_t> available_memory();
 
 }  // namespace isomesh::cli

@@ -172,6 +172,27 @@ TEST_F(StreamedCli, TextPlyAndTheReport) {
   EXPECT_NE(r.out.find("components          "), std::string::npos) << r.out;
 }
 
+// A volume larger than the memory free (ISOMESH_MEMORY_AVAILABLE stands in a
+// small machine) is streamed without being asked, and says so; where the
+// run needs the whole mesh it is read whole with a warning that says why.
+TEST_F(StreamedCli, ChosenByItselfWhenTheVolumeWouldNotFit) {
+  const Input in = inputs()[0];
+  const std::string common = "extract " + in.args + " --iso 120 -o " + path("m.ply");
+  ASSERT_EQ(run(common + " -q").exit_code, 0);
+  const std::string whole = slurp(path("m.ply"));
+  const Result small = run(common, "ISOMESH_MEMORY_AVAILABLE=20K");
+  ASSERT_EQ(small.exit_code, 0) << small.err;
+  EXPECT_NE(small.out.find("automatically (the volume would not fit in the memory free)"), std::string::npos) << small.out;
+  EXPECT_EQ(slurp(path("m.ply")), whole);
+  const Result big = run(common, "ISOMESH_MEMORY_AVAILABLE=16G");
+  EXPECT_EQ(big.out.find("streamed"), std::string::npos) << big.out;  // it fits: read whole
+  const Result smooth = run(common + " --smooth 2", "ISOMESH_MEMORY_AVAILABLE=20K");
+  ASSERT_EQ(smooth.exit_code, 0) << smooth.err;
+  EXPECT_NE(smooth.err.find("warning: the volume"), std::string::npos) << smooth.err;
+  EXPECT_NE(smooth.err.find("it is read whole, since streaming it (--memory-limit) cannot have --smooth"), std::string::npos)
+      << smooth.err;
+}
+
 TEST_F(StreamedCli, WhatItCannotDoIsOneLineAndNoFile) {
   const std::vector<Input> in = inputs();
   const std::size_t files = file_count();
