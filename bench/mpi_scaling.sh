@@ -5,8 +5,9 @@
 # so). The volumes are the MRI head resampled by bench_make_large_volume
 # (written to WORK once, reused). Per rank, from --stats: its cell layers,
 # bytes read, the halo (the two sample layers it reads beyond its own, which
-# its neighbours read too), and the seconds reading, meshing, writing and
-# waiting. Every run's output is compared with the single-process one.
+# its neighbours read too), the bytes it sends its neighbours (the shared
+# faces' vertex numbers, positions, edges and component labels), and the
+# seconds reading, meshing, writing and waiting. Every run's output is compared with the single-process one.
 #
 #   bench/mpi_scaling.sh [--nxy 1024] [--layers 512] [--work cache/bench]
 set -euo pipefail
@@ -58,7 +59,7 @@ run() {
   if [[ $np == 1 ]]; then
     jq -r '"  \(.streamed.bytes_read / 1048576 | floor) MiB read, read \(.seconds.read * 100 | round / 100) s, mesh \(.seconds.mesh * 100 | round / 100) s, write \(.seconds.write * 100 | round / 100) s |"' "$out/r.json"
   else
-    jq -r --argjson layer $((nxy * nxy)) '[.rank_figures[] | "rank \(.rank): layers \(.layers[0])..\(.layers[1]), \(.bytes_read / 1048576 | floor) MiB read (halo \(2 * $layer / 1048576 | floor) MiB), read \(.seconds.read * 100 | round / 100) s, mesh \(.seconds.mesh * 100 | round / 100) s, write \(.seconds.write * 100 | round / 100) s, wait \(.seconds.wait * 100 | round / 100) s"] | join("; ") + " |"' "$out/r.json"
+    jq -r --argjson layer $((nxy * nxy)) '[.rank_figures[] | "rank \(.rank): layers \(.layers[0])..\(.layers[1]), \(.bytes_read / 1048576 | floor) MiB read (halo \(2 * $layer / 1048576 | floor) MiB), \(.bytes_sent / 1024 | floor) KiB sent, read \(.seconds.read * 100 | round / 100) s, mesh \(.seconds.mesh * 100 | round / 100) s, write \(.seconds.write * 100 | round / 100) s, wait \(.seconds.wait * 100 | round / 100) s"] | join("; ") + " |"' "$out/r.json"
   fi
 }
 

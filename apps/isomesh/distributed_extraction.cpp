@@ -69,7 +69,7 @@ std::vector<std::uint64_t> receive_words(int from, int tag) {
 // both ranks' uses, and the components that hold a vertex of it are joined
 // (the pairs gathered to rank 0, which counts the roots).
 void add_topology(DistributedFigures& out, std::size_t own, std::uint64_t first, const std::vector<Triangle>& triangles,
-                  const std::vector<std::uint64_t>& top, int r, int n) {
+                  const std::vector<std::uint64_t>& top, int r, int n, RankFigures& mine) {
   // Local numbers: own vertices, then the rank above's bottom face.
   std::unordered_map<std::uint64_t, std::uint32_t> above;
   for (std::size_t k = 0; k < top.size(); ++k) above.emplace(top[k], std::uint32_t(own + k));
@@ -88,7 +88,10 @@ void add_topology(DistributedFigures& out, std::size_t own, std::uint64_t first,
   std::vector<std::uint64_t> face_edges;
   for (const auto& [key, k] : uses)
     if (above.count(key >> 32) && above.count(key & 0xFFFFFFFFu)) face_edges.insert(face_edges.end(), {key, k});
-  if (r + 1 < n) send_words(face_edges, r + 1, 10);
+  if (r + 1 < n) {
+    send_words(face_edges, r + 1, 10);
+    mine.bytes_sent += 8 * (face_edges.size() + 1);
+  }
   if (r > 0) {
     const std::vector<std::uint64_t> below = receive_words(r - 1, 10);
     for (std::size_t k = 0; k + 1 < below.size(); k += 2) {
@@ -136,7 +139,10 @@ void add_topology(DistributedFigures& out, std::size_t own, std::uint64_t first,
   std::vector<std::uint64_t> face;
   for (std::size_t k = 0; k < top.size(); ++k)
     if (used[own + k]) face.insert(face.end(), {top[k], gid(std::uint32_t(own + k))});
-  if (r + 1 < n) send_words(face, r + 1, 20);
+  if (r + 1 < n) {
+    send_words(face, r + 1, 20);
+    mine.bytes_sent += 8 * (face.size() + 1);
+  }
   std::vector<std::uint64_t> joins;
   if (r > 0) {
     const std::vector<std::uint64_t> below = receive_words(r - 1, 20);
@@ -146,16 +152,16 @@ void add_topology(DistributedFigures& out, std::size_t own, std::uint64_t first,
     }
   }
   // Rank 0 joins every pair and counts the roots.
-  const int mine = int(joins.size());
+  const int joins_here = int(joins.size());
   std::vector<int> sizes(r == 0 ? std::size_t(n) : 0), starts(r == 0 ? std::size_t(n) : 0);
-  MPI_Gather(&mine, 1, MPI_INT, sizes.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
+  MPI_Gather(&joins_here, 1, MPI_INT, sizes.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
   std::vector<std::uint64_t> all;
   if (r == 0) {
     int at = 0;
     for (int k = 0; k < n; ++k) starts[std::size_t(k)] = at, at += sizes[std::size_t(k)];
     all.resize(std::size_t(at));
   }
-  MPI_Gatherv(joins.data(), mine, MPI_UINT64_T, all.data(), sizes.data(), starts.data(), MPI_UINT64_T, 0, MPI_COMM_WORLD);
+  MPI_Gatherv(joins.data(), joins_here, MPI_UINT64_T, all.data(), sizes.data(), starts.data(), MPI_UINT64_T, 0, MPI_COMM_WORLD);
   if (r != 0) return;
   std::vector<std::uint64_t> root(static_cast<std::size_t>(total));
   for (std::uint64_t k = 0; k < total; ++k) root[std::size_t(k)] = k;
@@ -322,6 +328,7 @@ DistributedFigures extract_distributed(SlabReader& reader, const std::string& so
     const std::uint64_t size = bottom.size();
     MPI_Send(&size, 1, MPI_UINT64_T, r - 1, 1, MPI_COMM_WORLD);
     MPI_Send(bottom.data(), int(bottom.size()), MPI_UINT64_T, r - 1, 2, MPI_COMM_WORLD);
+    mine.bytes_sent += 8 * (bottom.size() + 1);
   }
   if (r + 1 < n) {
     std::uint64_t size = 0;
@@ -343,7 +350,10 @@ DistributedFigures extract_distributed(SlabReader& reader, const std::string& so
       face.insert(face.end(), {positions[k].x, positions[k].y, positions[k].z});
       if (any_normals) face.insert(face.end(), {vertex_normals[k].x, vertex_normals[k].y, vertex_normals[k].z});
     }
-    if (r > 0) MPI_Send(face.data(), int(face.size()), MPI_FLOAT, r - 1, 3, MPI_COMM_WORLD);
+    if (r > 0) {
+      MPI_Send(face.data(), int(face.size()), MPI_FLOAT, r - 1, 3, MPI_COMM_WORLD);
+      mine.bytes_sent += 4 * face.size();
+    }
     if (r + 1 < n) {
       above.resize(top.size() * stride);
       MPI_Recv(above.data(), int(above.size()), MPI_FLOAT, r + 1, 3, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
@@ -443,7 +453,7 @@ DistributedFigures extract_distributed(SlabReader& reader, const std::string& so
   out.triangles = totals[1];
   out.area = sums[0];
   out.volume = sums[1] / 6.0;
-  add_topology(out, positions.size(), offsets[0], numbered, top, r, n);
+  add_topology(out, positions.size(), offsets[0], numbered, top, r, n, mine);
   out.ranks.resize(r == 0 ? std::size_t(n) : 0);
   MPI_Gather(&mine, int(sizeof mine), MPI_BYTE, out.ranks.data(), int(sizeof mine), MPI_BYTE, 0, MPI_COMM_WORLD);
   return out;

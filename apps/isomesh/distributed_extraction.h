@@ -22,6 +22,10 @@ namespace isomesh::cli {
 struct RankFigures {
   std::int64_t rank = 0, z0 = 0, z1 = 0;  // cell layers [z0, z1)
   std::uint64_t bytes_read = 0, vertices = 0, triangles = 0, bytes_written = 0, slabs = 0;
+  // Sent to the neighbours: the bottom face's vertex numbers and positions
+  // down, the top face's edges and component labels up (no samples: each
+  // rank reads its two halo layers from the file).
+  std::uint64_t bytes_sent = 0;
   double read_seconds = 0.0, mesh_seconds = 0.0, write_seconds = 0.0, wait_seconds = 0.0;
 };
 

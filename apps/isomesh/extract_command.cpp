@@ -255,9 +255,11 @@ void run_distributed_extract(const ExtractArgs& args, StreamPlan& plan, MeshMeth
   for (const RankFigures& k : f.ranks) {
     ranks.push_back({{"rank", k.rank}, {"layers", {k.z0, k.z1}}, {"slabs", k.slabs}, {"bytes_read", k.bytes_read},
                      {"vertices", k.vertices}, {"triangles", k.triangles}, {"bytes_written", k.bytes_written},
+                     {"bytes_sent", k.bytes_sent},
                      {"seconds", {{"read", k.read_seconds}, {"mesh", k.mesh_seconds}, {"write", k.write_seconds}, {"wait", k.wait_seconds}}}});
     lines += "\n  rank " + std::to_string(k.rank) + ": cell layers " + std::to_string(k.z0) + ".." + std::to_string(k.z1) + ", " +
-             memory_size_text(k.bytes_read) + " read, " + std::to_string(k.triangles) + " triangles, read " +
+             memory_size_text(k.bytes_read) + " read, " + memory_size_text(k.bytes_sent) + " sent, " +
+             std::to_string(k.triangles) + " triangles, read " +
              format_number(k.read_seconds, 3) + " s, mesh " + format_number(k.mesh_seconds, 3) + " s, write " +
              format_number(k.write_seconds, 3) + " s, wait " + format_number(k.wait_seconds, 3) + " s";
   }
