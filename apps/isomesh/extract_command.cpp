@@ -190,7 +190,7 @@ std::optional<StreamPlan> stream_plan(const ExtractArgs& args, MeshFormat format
   plan.reader = SlabReader::open(args.input, args.volume.read_options(), &plan.info);
   if (!plan.reader) {
     if (asked)
-      throw InputError("--memory-limit: " + args.input + " cannot be read in slabs (raw, NRRD and NIfTI files can; " +
+      throw InputError("--memory-limit: " + args.input + " cannot be read in slabs (raw, NRRD, NIfTI and MetaImage files can; " +
                        volume_file_extension(args.input) + " files are read whole)");
     return std::nullopt;
   }
@@ -363,7 +363,7 @@ void run_extract(const ExtractArgs& args) {
     throw;
   }
   if (plan) return run_streamed_extract(args, *plan, method, *format);
-  if (mpi_world().size > 1) throw InputError("extract under mpirun: " + args.input + " is meshed whole; give a raw, NRRD or NIfTI file");
+  if (mpi_world().size > 1) throw InputError("extract under mpirun: " + args.input + " is meshed whole; give a raw, NRRD, NIfTI or MetaImage file");
   ThreadLimit limit(args.grid.threads);
   ProgressLine progress("extract", args.quiet);
 
@@ -613,7 +613,7 @@ void add_extract_command(CLI::App& app) {
                 "bounds, its Lipschitz bound or the block's samples) into an OpenVDB grid and mesh those; the same mesh as "
                 "without it, in another vertex order. With --save-volume, saves the sparse grid");
   cmd->add_option("--memory-limit", args->memory_limit,
-                  "Read a raw, NRRD or NIfTI volume in slabs and write the mesh as it is made, within this much memory (2G, 512M); "
+                  "Read a raw, NRRD, NIfTI or MetaImage volume in slabs and write the mesh as it is made, within this much memory (2G, 512M); "
                   "the same output as without it. Chosen by itself when the volume would not fit in the memory free. Needs "
                   "--iso and a .ply, .obj or .stl output")
       ->check(non_empty());

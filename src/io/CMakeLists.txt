@@ -22,6 +22,7 @@ add_library(isomesh_io
   raw_reader.cpp
   sample_decoding.cpp
   metaimage_reader.cpp
+  metaimage_header.cpp
   vti_reader.cpp
   vtk_legacy_reader.cpp
   nifti_reader.cpp

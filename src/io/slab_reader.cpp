@@ -146,6 +146,7 @@ std::unique_ptr<SlabReader> SlabReader::open(const fs::path& path, const ReadOpt
     const std::string ext = volume_file_extension(path);
     if (ext == ".nrrd" || ext == ".nhdr") place = detail::nrrd_sample_place(path, out);
     else if (ext == ".nii" || ext == ".nii.gz") place = detail::nifti_sample_place(path, out);
+    else if (ext == ".mha" || ext == ".mhd") place = detail::metaimage_sample_place(path, out);
     else return nullptr;
   }
   if (!place) return nullptr;

@@ -10,6 +10,7 @@
 #include "isomesh/io/nrrd.h"
 #include "isomesh/io/volume_reader.h"
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -55,6 +56,23 @@ void describe_nrrd(const NrrdInfo& nrrd, const std::filesystem::path& path, Volu
 // nullopt for 64-bit integers and the gzip data VTK decodes. `info` as
 // read_nifti fills it.
 std::optional<SamplePlace> nifti_sample_place(const std::filesystem::path& path, VolumeInfo& info);
+// MetaImage: the header read and checked (metaimage_header.cpp), what the
+// decoding needs; metaimage_sample_place gives its place for the slab reader
+// (raw or zlib data, attached or detached), nullopt for no such type.
+struct MetaImageLayout {
+  GridGeometry geometry;
+  std::array<std::uint64_t, 3> dims{1, 1, 1};
+  std::uint64_t samples = 0;
+  std::string type_name;    // MET_UCHAR ...
+  std::string sample_type;  // uint8 ...
+  std::size_t type_bytes = 1;
+  std::filesystem::path data_path;
+  std::uint64_t data_offset = 0;
+  bool compressed = false;
+  bool msb = false;
+};
+MetaImageLayout read_metaimage_layout(const std::filesystem::path& path, VolumeInfo& info);
+std::optional<SamplePlace> metaimage_sample_place(const std::filesystem::path& path, VolumeInfo& info);
 
 // Raw files: the layout given, checked against the file's size.
 SamplePlace raw_sample_place(const std::filesystem::path& path, const RawLayout& layout, VolumeInfo& info);

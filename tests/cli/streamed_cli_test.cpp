@@ -1,8 +1,9 @@
 // `isomesh extract --memory-limit` / `--slab-height`: the volume read in
 // slabs and the mesh written as it is made give the very bytes of the
 // in-core run, for raw files (8-bit, 16-bit big-endian, float32), NRRD
-// files (raw and gzip data, attached and detached, an oblique LPS frame) and
-// NIfTI-1 files (.nii and .nii.gz, scaled int16 with an sform), mc
+// files (raw and gzip data, attached and detached, an oblique LPS frame),
+// NIfTI-1 files (.nii and .nii.gz, scaled int16 with an sform) and MetaImage
+// files (attached, detached big-endian, zlib-compressed; scaled, rotated), mc
 // and mc33, slab heights 1 to 100, 1 and 2 threads, binary and text PLY; the
 // figures counted on the fly equal the whole mesh's; OBJ and STL (binary and
 // text) are the in-core bytes too; options it cannot
@@ -10,6 +11,8 @@
 // leave no file.
 #include "cli_runner.h"
 #include "gzip_bytes.h"
+
+#include <zlib.h>
 
 #include <nlohmann/json.hpp>
 
@@ -99,7 +102,31 @@ class StreamedCli : public isomesh::test::CliTest {
     std::memcpy(&nifti[344], "n+1\0", 4);
     put("i16.nii", nifti + samples<std::int16_t>(false));
     put("i16.nii.gz", gzip_bytes(nifti + samples<std::int16_t>(false)));
+    // MetaImage: attached uint16 with an LPS orientation and a scaling, a
+    // detached big-endian int16 .mhd, and zlib-compressed float data.
+    const std::string mdims = "DimSize = " + std::to_string(kNx) + " " + std::to_string(kNy) + " " + std::to_string(kNz) + "\n";
+    put("u16.mha", "ObjectType = Image\nNDims = 3\n" + mdims +
+                       "ElementSpacing = 0.7 0.8 1.2\nOffset = -5 3 10\nTransformMatrix = 0 1 0 -1 0 0 0 0 1\n"
+                       "AnatomicalOrientation = RAI\nElementToIntensityFunctionSlope = 0.25\n"
+                       "ElementToIntensityFunctionOffset = 7\nElementType = MET_USHORT\nElementDataFile = LOCAL\n" +
+                       samples<std::uint16_t>(false));
+    put("i16be.data", samples<std::int16_t>(true));
+    put("i16be.mhd", "ObjectType = Image\nNDims = 3\n" + mdims +
+                         "BinaryDataByteOrderMSB = True\nElementType = MET_SHORT\nElementDataFile = i16be.data\n");
+    {
+      const std::string raw = samples<float>(false);
+      uLongf size = compressBound(uLong(raw.size()));
+      std::string z(size, '\0');
+      EXPECT_EQ(compress(reinterpret_cast<Bytef*>(z.data()), &size, reinterpret_cast<const Bytef*>(raw.data()), uLong(raw.size())),
+                Z_OK);
+      z.resize(size);
+      put("f32z.mha", "ObjectType = Image\nNDims = 3\n" + mdims + "CompressedData = True\nCompressedDataSize = " +
+                          std::to_string(z.size()) + "\nElementType = MET_FLOAT\nElementDataFile = LOCAL\n" + z);
+    }
     return {{path("u8.raw") + dims + " --raw-type uint8", 120.0},
+            {path("u16.mha"), 40.0},
+            {path("i16be.mhd"), 97.0},
+            {path("f32z.mha"), 1.2},
             {path("i16.nii"), 45.0},
             {path("i16.nii.gz"), 45.0},
             {path("i16be.raw") + dims + " --raw-type int16 --raw-endian big", 97.0},
@@ -144,7 +171,7 @@ TEST_F(StreamedCli, SlabsGiveTheInCoreBytes) {
 
 TEST_F(StreamedCli, ObjAndStlGiveTheInCoreBytesToo) {
   const std::vector<Input> all = inputs();
-  for (const Input& in : {all[0], all[5]})
+  for (const Input& in : {all[0], all[8]})
     for (const std::string out : {"m.obj", "m.stl", "m.stl --ascii", "m.obj --ascii"})
       for (const std::string method : {"mc", "mc33"}) {
         SCOPED_TRACE(in.args + " " + out + " " + method);
@@ -161,7 +188,7 @@ TEST_F(StreamedCli, ObjAndStlGiveTheInCoreBytesToo) {
 }
 
 TEST_F(StreamedCli, TextPlyAndTheReport) {
-  const Input in = inputs()[5];  // u16.nrrd, oblique LPS: written in RAS
+  const Input in = inputs()[8];  // u16.nrrd, oblique LPS: written in RAS
   const std::string common = "extract " + in.args + " --iso 140 --ascii";
   ASSERT_EQ(run(common + " -q -o " + path("whole.ply")).exit_code, 0);
   const Result r = run(common + " --slab-height 3 -o " + path("slabs.ply"));

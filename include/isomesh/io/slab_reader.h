@@ -2,8 +2,9 @@
 // A volume file read z-layer by z-layer, from the first on (extract
 // --memory-limit): only the layers asked for are held. Raw files (a layout
 // given), NRRD files (raw data read in place from their offset; gzip data
-// inflated once, front to back), attached or detached, and NIfTI-1 files
-// (.nii in place, .nii.gz inflated) of 8- to 32-bit and float samples. Each piece holds
+// inflated once, front to back), attached or detached, NIfTI-1 files (.nii
+// in place, .nii.gz inflated) of 8- to 32-bit and float samples, and
+// MetaImage files (raw in place, zlib inflated; attached or detached). Each piece holds
 // exactly the samples read_volume_samples gives those layers (the stored
 // type kept, the same value map), and the geometry is its geometry, in the
 // same world frame; so a mesh made from the pieces is the mesh of the whole.
