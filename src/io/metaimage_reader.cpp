@@ -29,11 +29,6 @@ DenseVolume read_metaimage(const fs::path& path, VolumeInfo& info) {
   const std::array<std::uint64_t, 3>& dims = L.dims;
   const std::uint64_t samples = L.samples;
   const GridGeometry& g = L.geometry;
-  struct {
-    const char* name;
-    std::size_t bytes;
-  } const type_info{L.type_name.c_str(), L.type_bytes};
-  const auto* type = &type_info;
 
   // Decode with VTK.
   VtkReadGuard guard(path);
@@ -48,9 +43,9 @@ DenseVolume read_metaimage(const fs::path& path, VolumeInfo& info) {
   if (image) image->GetDimensions(vtk_dims);
   if (!scalars || vtk_dims[0] != int(dims[0]) || vtk_dims[1] != int(dims[1]) || vtk_dims[2] != int(dims[2]) ||
       scalars->GetNumberOfComponents() != 1 || std::uint64_t(scalars->GetNumberOfTuples()) != samples ||
-      vtk_sample_bytes(scalars->GetDataType()) != type->bytes) {
+      vtk_sample_bytes(scalars->GetDataType()) != L.type_bytes) {
     fail(path, "VTK's vtkMetaImageReader did not read the " + std::to_string(dims[0]) + " x " + std::to_string(dims[1]) +
-                   " x " + std::to_string(dims[2]) + " " + type->name + " samples the header states");
+                   " x " + std::to_string(dims[2]) + " " + L.type_name + " samples the header states");
   }
 
   DenseVolume volume = allocate_volume(g, path);
