@@ -1,5 +1,6 @@
 #include "distributed_extraction.h"
 
+#include "piece_topology.h"
 #include "mpi_session.h"
 
 #include "isomesh/core/error.h"
@@ -97,12 +98,7 @@ void add_topology(DistributedFigures& out, std::size_t own, std::uint64_t first,
     for (std::size_t k = 0; k + 1 < below.size(); k += 2) {
       const auto it = uses.find(below[k]);
       if (it == uses.end()) continue;  // used only below: counted there
-      const std::uint64_t there = below[k + 1], here = it->second, total = here + there;
-      figures[0] -= 1;
-      figures[1] -= (here == 1) + (there == 1);
-      figures[1] += total == 1;
-      figures[2] -= (here > 2) + (there > 2);
-      figures[2] += total > 2;
+      count_shared_edge(it->second, below[k + 1], figures[0], figures[1], figures[2]);
     }
   }
   std::uint64_t sums[3] = {0, 0, 0};
@@ -112,33 +108,18 @@ void add_topology(DistributedFigures& out, std::size_t own, std::uint64_t first,
   out.non_manifold_edges = sums[2];
   out.euler = (long long)out.vertices - (long long)out.edges + (long long)out.triangles;
 
-  // Components: a union-find here, numbered after the ranks below's.
-  std::vector<std::uint32_t> parent(count);
-  for (std::size_t v = 0; v < count; ++v) parent[v] = std::uint32_t(v);
-  const auto find = [&](std::uint32_t v) {
-    while (parent[v] != v) v = parent[v] = parent[parent[v]];
-    return v;
-  };
-  std::vector<std::uint8_t> used(count, 0);
-  for (const Triangle& t : triangles) {
-    const std::uint32_t a = local(t[0]), b = local(t[1]), c = local(t[2]);
-    used[a] = used[b] = used[c] = 1;
-    parent[find(b)] = find(a);
-    parent[find(c)] = find(a);
-  }
-  std::vector<std::uint64_t> id(count, ~std::uint64_t(0));
-  std::uint64_t components = 0;
-  for (std::size_t v = 0; v < count; ++v)
-    if (used[v] && id[find(std::uint32_t(v))] == ~std::uint64_t(0)) id[find(std::uint32_t(v))] = components++;
+  // Components: labelled here, numbered after the ranks below's.
+  std::vector<std::uint64_t> label;
+  std::uint64_t components = label_components(triangles, count, local, label);
   std::uint64_t base = 0, total = 0;
   MPI_Exscan(&components, &base, 1, MPI_UINT64_T, MPI_SUM, MPI_COMM_WORLD);
   if (r == 0) base = 0;
   MPI_Allreduce(&components, &total, 1, MPI_UINT64_T, MPI_SUM, MPI_COMM_WORLD);
-  const auto gid = [&](std::uint32_t v) { return base + id[find(v)]; };
+  const auto gid = [&](std::uint64_t v) { return base + label[std::size_t(v)]; };
   // The face above: (vertex, component) up; the face below's pairs joined here.
   std::vector<std::uint64_t> face;
   for (std::size_t k = 0; k < top.size(); ++k)
-    if (used[own + k]) face.insert(face.end(), {top[k], gid(std::uint32_t(own + k))});
+    if (label[own + k] != kNoComponent) face.insert(face.end(), {top[k], gid(own + k)});
   if (r + 1 < n) {
     send_words(face, r + 1, 20);
     mine.bytes_sent += 8 * (face.size() + 1);
@@ -148,7 +129,7 @@ void add_topology(DistributedFigures& out, std::size_t own, std::uint64_t first,
     const std::vector<std::uint64_t> below = receive_words(r - 1, 20);
     for (std::size_t k = 0; k + 1 < below.size(); k += 2) {
       const std::uint32_t v = local(below[k]);
-      if (used[v]) joins.insert(joins.end(), {below[k + 1], gid(v)});
+      if (label[v] != kNoComponent) joins.insert(joins.end(), {below[k + 1], gid(v)});
     }
   }
   // Rank 0 joins every pair and counts the roots.
@@ -163,17 +144,9 @@ void add_topology(DistributedFigures& out, std::size_t own, std::uint64_t first,
   }
   MPI_Gatherv(joins.data(), joins_here, MPI_UINT64_T, all.data(), sizes.data(), starts.data(), MPI_UINT64_T, 0, MPI_COMM_WORLD);
   if (r != 0) return;
-  std::vector<std::uint64_t> root(static_cast<std::size_t>(total));
-  for (std::uint64_t k = 0; k < total; ++k) root[std::size_t(k)] = k;
-  const auto find_root = [&](std::uint64_t k) {
-    while (root[std::size_t(k)] != k) k = root[std::size_t(k)] = root[std::size_t(root[std::size_t(k)])];
-    return k;
-  };
-  for (std::size_t k = 0; k + 1 < all.size(); k += 2) {
-    const std::uint64_t a = find_root(all[k]), b = find_root(all[k + 1]);
-    if (a != b) root[std::size_t(std::max(a, b))] = std::min(a, b);
-  }
-  for (std::uint64_t k = 0; k < total; ++k) out.components += find_root(k) == k;
+  UnionFind ids(total);
+  for (std::size_t k = 0; k + 1 < all.size(); k += 2) ids.join(all[k], all[k + 1]);
+  out.components = ids.roots();
 }
 
 }  // namespace

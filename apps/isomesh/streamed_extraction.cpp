@@ -1,5 +1,7 @@
 #include "streamed_extraction.h"
 
+#include "piece_topology.h"
+
 #include "isomesh/core/error.h"
 #include "isomesh/io/streamed_mesh_writer.h"
 #include "isomesh/mesh/measures.h"
@@ -70,12 +72,7 @@ class EdgeTally {
     for (const auto& [key, here] : bottom) {
       const auto it = carried_.find(key);
       if (it == carried_.end()) continue;
-      const std::uint32_t there = it->second, total = here + there;
-      f.edges -= 1;
-      f.boundary_edges -= (here == 1) + (there == 1);
-      f.boundary_edges += total == 1;
-      f.non_manifold_edges -= (here > 2) + (there > 2);
-      f.non_manifold_edges += total > 2;
+      cli::count_shared_edge(here, it->second, f.edges, f.boundary_edges, f.non_manifold_edges);
     }
     carried_ = std::move(top);
   }
@@ -93,54 +90,26 @@ class ComponentTally {
  public:
   void add(const std::vector<Triangle>& batch, std::size_t window_size, std::uint64_t first,
            const std::vector<std::uint64_t>& below, const std::vector<std::uint64_t>& above) {
-    std::vector<std::uint32_t> parent(window_size);
-    for (std::size_t v = 0; v < window_size; ++v) parent[v] = std::uint32_t(v);
-    const auto find = [&](std::uint32_t v) {
-      while (parent[v] != v) v = parent[v] = parent[parent[v]];
-      return v;
-    };
-    std::vector<std::uint8_t> used(window_size, 0);
-    for (const Triangle& t : batch) {
-      const std::uint32_t a = std::uint32_t(t[0] - first), b = std::uint32_t(t[1] - first), c = std::uint32_t(t[2] - first);
-      used[a] = used[b] = used[c] = 1;
-      const std::uint32_t ra = find(a), rb = find(b), rc = find(c);
-      parent[rb] = ra;
-      parent[find(rc)] = find(ra);
-    }
-    // A new id for each local component; joined with the ids its bottom-face vertices had.
-    std::vector<std::uint64_t> id(window_size, kNone);
-    for (std::size_t v = 0; v < window_size; ++v)
-      if (used[v] && id[find(std::uint32_t(v))] == kNone) id[find(std::uint32_t(v))] = new_id();
+    std::vector<std::uint64_t> label;
+    const std::uint64_t local = cli::label_components(batch, window_size, [&](VertexId v) { return v - first; }, label);
+    // A new id for each of this batch's components; joined with the ids its bottom-face vertices had.
+    const std::uint64_t base = ids_.size();
+    for (std::uint64_t k = 0; k < local; ++k) ids_.add();
     for (std::uint64_t v : below) {
       const auto it = face_ids_.find(v);
-      if (it == face_ids_.end() || !used[std::size_t(v - first)]) continue;
-      join(it->second, id[find(std::uint32_t(v - first))]);
+      const std::uint64_t here = label[std::size_t(v - first)];
+      if (it != face_ids_.end() && here != cli::kNoComponent) ids_.join(it->second, base + here);
     }
     face_ids_.clear();
-    for (std::uint64_t v : above)
-      if (used[std::size_t(v - first)]) face_ids_[v] = id[find(std::uint32_t(v - first))];
+    for (std::uint64_t v : above) {
+      const std::uint64_t here = label[std::size_t(v - first)];
+      if (here != cli::kNoComponent) face_ids_[v] = base + here;
+    }
   }
-  std::uint64_t components() {
-    std::uint64_t roots = 0;
-    for (std::uint64_t i = 0; i < parent_.size(); ++i) roots += root(i) == i;
-    return roots;
-  }
+  std::uint64_t components() { return ids_.roots(); }
 
  private:
-  static constexpr std::uint64_t kNone = ~std::uint64_t(0);
-  std::uint64_t new_id() {
-    parent_.push_back(parent_.size());
-    return parent_.size() - 1;
-  }
-  std::uint64_t root(std::uint64_t i) {
-    while (parent_[i] != i) i = parent_[i] = parent_[parent_[i]];
-    return i;
-  }
-  void join(std::uint64_t a, std::uint64_t b) {
-    a = root(a), b = root(b);
-    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
-  }
-  std::vector<std::uint64_t> parent_;                       // over component ids
+  cli::UnionFind ids_;                                         // over component ids
   std::unordered_map<std::uint64_t, std::uint64_t> face_ids_;  // the last batch's top-face vertices -> ids
 };
 
@@ -244,12 +213,12 @@ StreamedFigures extract_streamed(SlabReader& reader, const std::string& source, 
   std::vector<std::uint64_t> last_bottom;  // the previous call's bottom face
 
   SlabOutput out;
-  const auto take_output = [&](SlabOutput& out) {
+  const auto take_output = [&](SlabOutput& call) {
     auto t = std::chrono::steady_clock::now();
-    for (const Vec3f& p : out.positions)
+    for (const Vec3f& p : call.positions)
       if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) box.expand(Vec3(p));
-    window_positions.insert(window_positions.end(), out.positions.begin(), out.positions.end());
-    for (const Triangle& tri : out.triangles) {
+    window_positions.insert(window_positions.end(), call.positions.begin(), call.positions.end());
+    for (const Triangle& tri : call.triangles) {
       const Vec3 a = Vec3(window_positions[tri[0] - window_first_vertex]) - grid_centre;
       const Vec3 b = Vec3(window_positions[tri[1] - window_first_vertex]) - grid_centre;
       const Vec3 c = Vec3(window_positions[tri[2] - window_first_vertex]) - grid_centre;
@@ -258,18 +227,18 @@ StreamedFigures extract_streamed(SlabReader& reader, const std::string& source, 
     }
     // These triangles are the previous slab's: its bottom face is the last
     // call's, its top face this call's.
-    edges.add(out.triangles, window_positions, window_first_vertex, last_bottom, out.bottom_face, f);
-    components.add(out.triangles, window_positions.size(), window_first_vertex, last_bottom, out.bottom_face);
-    writer.add_vertices(out.positions.data(), out.normals.empty() ? nullptr : out.normals.data(), out.positions.size());
-    writer.add_triangles(out.triangles.data(), out.triangles.size());
+    edges.add(call.triangles, window_positions, window_first_vertex, last_bottom, call.bottom_face, f);
+    components.add(call.triangles, window_positions.size(), window_first_vertex, last_bottom, call.bottom_face);
+    writer.add_vertices(call.positions.data(), call.normals.empty() ? nullptr : call.normals.data(), call.positions.size());
+    writer.add_triangles(call.triangles.data(), call.triangles.size());
     // Keep only this call's vertices for the next batch.
-    const std::size_t keep = out.positions.size();
+    const std::size_t keep = call.positions.size();
     window_positions.erase(window_positions.begin(), window_positions.end() - std::ptrdiff_t(keep));
     f.vertices += keep;
     window_first_vertex = f.vertices - keep;
-    f.triangles += out.triangles.size();
-    last_bottom = out.bottom_face;
-    out.clear();
+    f.triangles += call.triangles.size();
+    last_bottom = call.bottom_face;
+    call.clear();
     f.write_seconds += since(t);
   };
 

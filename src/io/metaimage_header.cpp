@@ -173,7 +173,7 @@ const ElementType* element_type(const fs::path& path, const Field& f) {
 
 }  // namespace
 
-MetaImageLayout read_metaimage_layout(const fs::path& path, VolumeInfo& info) {
+MetaImageLayout read_metaimage_layout(const fs::path& path, VolumeInfo& info, bool count_compressed) {
   info = {};
   info.format = "MetaImage";
   info.files = {path};
@@ -359,8 +359,11 @@ MetaImageLayout read_metaimage_layout(const fs::path& path, VolumeInfo& info) {
       fail(path, what + "CompressedDataSize " + std::to_string(*compressed_size) + " is more than the " +
                      std::to_string(available) + " bytes there");
     }
-    const InflateResult r = inflate_count(data_path, data_offset, compressed_size.value_or(available), data_bytes + 1,
-                                          path, what);
+    // Counted here for VTK, which reads cut-short data as zeros; the slab
+    // reader finds a short stream itself, without a pass of its own.
+    const InflateResult r = count_compressed ? inflate_count(data_path, data_offset, compressed_size.value_or(available),
+                                                             data_bytes + 1, path, what)
+                                             : InflateResult{data_bytes, true};
     if (r.bytes < data_bytes) {
       fail(path, what + "compressed data holds " + std::to_string(r.bytes) + " bytes, expected " +
                      std::to_string(data_bytes) + (r.complete ? "" : " (cut short)"));
@@ -382,7 +385,7 @@ MetaImageLayout read_metaimage_layout(const fs::path& path, VolumeInfo& info) {
 }
 
 std::optional<SamplePlace> metaimage_sample_place(const fs::path& path, VolumeInfo& info) {
-  const MetaImageLayout L = read_metaimage_layout(path, info);
+  const MetaImageLayout L = read_metaimage_layout(path, info, false);
   const std::optional<RawSampleType> type = raw_sample_type_from_name(L.sample_type);
   if (!type) return std::nullopt;
   SamplePlace place;

@@ -187,6 +187,8 @@ SampleVolume read_nifti_or_place(const fs::path& path, VolumeInfo& info, const P
   // it can hold that much (deflate expands at most kMaxDeflateRatio times);
   // else, and for VTK's decoding, it is counted first.
   const bool inflate_into_volume = gzip && raw_type && (offset + data_bytes) / kMaxDeflateRatio <= file_size;
+  // The slab reader takes only what is inflated into samples: no counting pass for it.
+  if (place && gzip && !inflate_into_volume) return {};
   if (gzip && !inflate_into_volume) {
     const InflateResult r = inflate_count(path, 0, std::numeric_limits<std::uint64_t>::max(), offset + data_bytes + 1, path, "");
     if (r.bytes < offset + data_bytes) too_little_gzip_data(r);

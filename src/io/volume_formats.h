@@ -71,7 +71,8 @@ struct MetaImageLayout {
   bool compressed = false;
   bool msb = false;
 };
-MetaImageLayout read_metaimage_layout(const std::filesystem::path& path, VolumeInfo& info);
+// `count_compressed`: inflate compressed data once to check it holds the samples.
+MetaImageLayout read_metaimage_layout(const std::filesystem::path& path, VolumeInfo& info, bool count_compressed = true);
 std::optional<SamplePlace> metaimage_sample_place(const std::filesystem::path& path, VolumeInfo& info);
 
 // Raw files: the layout given, checked against the file's size.
